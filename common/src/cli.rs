@@ -1,0 +1,148 @@
+//! The command line every stage shares.
+//!
+//! A stage's binary declares its own options beside these (`#[command(flatten)]`) and parses with
+//! [`parse`], which turns every usage error into one line on stderr and exit code 2.
+
+use std::path::PathBuf;
+
+use clap::error::ErrorKind;
+use clap::{Args, Parser};
+
+/// The largest width or height accepted.
+pub const MAX_DIMENSION: u32 = 65_536;
+
+/// The largest image accepted, in pixels (8192 x 8192): its buffers take about 1 GB.
+pub const MAX_PIXELS: u64 = 8192 * 8192;
+
+/// Options of every stage.
+#[derive(Args, Clone, Debug, PartialEq)]
+pub struct CommonArgs {
+    /// Image width in pixels
+    #[arg(long, default_value_t = 512, value_name = "PIXELS", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_DIMENSION)))]
+    pub width: u32,
+
+    /// Image height in pixels
+    #[arg(long, default_value_t = 512, value_name = "PIXELS", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_DIMENSION)))]
+    pub height: u32,
+
+    /// Where to write the image: .png or .bmp (8-bit, for a display) or .exr (linear radiance,
+    /// 32-bit floats) [default: <stage name>.png in the current folder]
+    #[arg(long, short, value_name = "PATH")]
+    pub output: Option<PathBuf>,
+
+    /// Render the scene described in this JSON file instead of the chapter's own (write one with
+    /// --describe)
+    #[arg(long, value_name = "FILE.json")]
+    pub scene: Option<PathBuf>,
+
+    /// Print the scene as JSON and exit without rendering
+    #[arg(long)]
+    pub describe: bool,
+
+    /// Worker threads [default: one per core]. The image is the same for any number
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = clap::value_parser!(u16).range(1..=1024))]
+    pub threads: Option<u16>,
+}
+
+/// Parses the command line into `P`. `--help` and `--version` print and exit 0; any other
+/// error prints one line and exits with code 2.
+pub fn parse<P: Parser>() -> P {
+    parse_from(std::env::args_os()).unwrap_or_else(|error| {
+        if error.use_stderr() {
+            eprintln!("{}", one_line(&error));
+            std::process::exit(2);
+        }
+        error.exit()
+    })
+}
+
+/// Parses `args` (the first is the program's name) into `P`.
+pub fn parse_from<P, I, T>(args: I) -> Result<P, clap::Error>
+where
+    P: Parser,
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    P::try_parse_from(args)
+}
+
+/// The first line of a clap error, which names the option and what is wrong with it.
+fn one_line(error: &clap::Error) -> String {
+    let text = error.render().to_string();
+    let first = text
+        .lines()
+        .next()
+        .unwrap_or("error: invalid arguments")
+        .trim_end();
+    match error.kind() {
+        ErrorKind::UnknownArgument
+        | ErrorKind::InvalidSubcommand
+        | ErrorKind::MissingRequiredArgument => {
+            format!("{first} (see --help)")
+        }
+        _ => first.to_string(),
+    }
+}
+
+/// A value parser for a finite number of at least 0: `#[arg(value_parser = non_negative)]`.
+pub fn non_negative(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(value) if value.is_finite() && value >= 0.0 => Ok(value),
+        _ => Err("must be a finite number >= 0".to_string()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Parser, Debug)]
+    #[command(name = "stage_test")]
+    struct Cli {
+        #[command(flatten)]
+        common: CommonArgs,
+        #[arg(long, default_value_t = 1e-4, allow_negative_numbers = true, value_parser = non_negative)]
+        epsilon: f64,
+    }
+
+    fn parse(args: &[&str]) -> Result<Cli, clap::Error> {
+        parse_from(std::iter::once("stage_test").chain(args.iter().copied()))
+    }
+
+    #[test]
+    fn the_defaults_make_the_chapter_figure() {
+        let cli = parse(&[]).unwrap();
+        assert_eq!((cli.common.width, cli.common.height), (512, 512));
+        assert_eq!(cli.common.output, None);
+        assert!(!cli.common.describe);
+        assert_eq!(cli.epsilon, 1e-4);
+    }
+
+    #[test]
+    fn every_usage_error_is_one_line_naming_the_option() {
+        for (args, option) in [
+            (&["--width", "0"][..], "--width"),
+            (&["--height", "-3"][..], "--height"),
+            (&["--width", "70000"][..], "--width"),
+            (&["--threads", "0"][..], "--threads"),
+            (&["--epsilon", "-1"][..], "--epsilon"),
+            (&["--epsilon", "nan"][..], "--epsilon"),
+            (&["--epsilon", "inf"][..], "--epsilon"),
+            (&["--bogus"][..], "--bogus"),
+        ] {
+            let error = parse(args).unwrap_err();
+            let line = one_line(&error);
+            assert!(!line.contains('\n'), "{args:?}: {line}");
+            assert!(line.starts_with("error: "), "{args:?}: {line}");
+            assert!(line.contains(option), "{args:?}: {line}");
+        }
+    }
+
+    #[test]
+    fn help_is_not_an_error() {
+        let error = parse(&["--help"]).unwrap_err();
+        assert!(!error.use_stderr());
+    }
+}

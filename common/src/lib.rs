@@ -1,0 +1,39 @@
+//! What no chapter of the course is about, written once for every stage.
+//!
+//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, the scene's closest
+//! hit, the course camera, the linear-RGB image and its output, the parallel render loop, the
+//! command line every stage shares, and a stable pixel hash. The shading, which is what each
+//! chapter teaches, lives in the stage crates.
+
+pub mod camera;
+pub mod cli;
+pub mod encode;
+pub mod hash;
+pub mod hit;
+pub mod image;
+pub mod light;
+pub mod material;
+pub mod output;
+pub mod random;
+pub mod ray;
+pub mod render;
+pub mod run;
+pub mod scene;
+pub mod scene_file;
+pub mod sphere;
+pub mod spheres;
+pub mod stage;
+
+pub use glam::DVec3;
+
+pub use camera::{Camera, CameraRays};
+pub use hit::Hit;
+pub use image::Image;
+pub use light::PointLight;
+pub use material::Material;
+pub use ray::Ray;
+pub use run::run;
+pub use scene::Scene;
+pub use sphere::Sphere;
+pub use spheres::Spheres;
+pub use stage::Stage;

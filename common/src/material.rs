@@ -1,0 +1,44 @@
+//! What a surface does with the light that reaches it.
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// A sphere's material. Each chapter adds one; a stage refuses the ones it cannot shade yet.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Material {
+    /// Scatters light equally in every direction (Lambert): BRDF `albedo / pi`.
+    Diffuse {
+        /// The fraction of light reflected, per colour channel, from 0 to 1.
+        albedo: DVec3,
+    },
+    /// A perfect mirror (chapter 5).
+    Mirror,
+    /// A transparent surface that refracts light (chapter 6).
+    Glass {
+        /// Refractive index of the inside; the outside is air, index 1.
+        ior: f64,
+    },
+}
+
+impl Material {
+    /// The material's name as the scene files spell it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Material::Diffuse { .. } => "diffuse",
+            Material::Mirror => "mirror",
+            Material::Glass { .. } => "glass",
+        }
+    }
+}
+
+impl Material {
+    /// The stage that first shades this material.
+    pub fn first_stage(&self) -> &'static str {
+        match self {
+            Material::Diffuse { .. } => "stage1_light",
+            Material::Mirror => "stage5_mirror",
+            Material::Glass { .. } => "stage6_refraction",
+        }
+    }
+}

@@ -1,0 +1,33 @@
+//! # Chapter 2: several spheres
+//!
+//! The centre sphere now stands in a room. There are no planes in this course, only spheres: the
+//! walls, floor and ceiling are six huge spheres, of which the camera sees only the near caps,
+//! nearly flat. A ray may pass through several spheres; the one it meets first is the one seen
+//! (the closest hit, `Scene::hit` in `common`). Shading is still chapter 1's (Figure 2).
+
+mod scene;
+
+pub use scene::{INTENSITY, room, scene};
+pub use stage1_light::radiance;
+
+use common::{CameraRays, DVec3, Material, Scene, Stage};
+
+/// The stage: Figure 2.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Spheres;
+
+impl Stage for Spheres {
+    const NAME: &'static str = "stage2_spheres";
+
+    fn scene(&self) -> Scene {
+        scene()
+    }
+
+    fn shades(&self, material: &Material) -> bool {
+        matches!(material, Material::Diffuse { .. })
+    }
+
+    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        radiance(scene, &camera.through_pixel(x, y))
+    }
+}

@@ -1,0 +1,21 @@
+//! The `stage2_spheres` binary as a user runs it.
+
+use course_tests::cli::{check_default_run, check_failures, common_cases, describe, unshadable};
+use serde_json::json;
+
+const BINARY: &str = env!("CARGO_BIN_EXE_stage2_spheres");
+
+#[test]
+fn the_default_run_writes_the_chapter_figure() {
+    check_default_run(BINARY, "stage2_spheres");
+}
+
+#[test]
+fn bad_invocations_fail_with_one_line_and_write_nothing() {
+    let scene = describe(BINARY);
+    let mut cases = common_cases(&scene);
+    cases.push(unshadable(&scene, json!({ "type": "mirror" })));
+    cases.push(unshadable(&scene, json!({ "type": "glass", "ior": 1.5 })));
+
+    check_failures(BINARY, &cases);
+}

@@ -1,0 +1,33 @@
+//! # Chapter 3: colours
+//!
+//! Each sphere gets an albedo: the fraction of the light it sends back, per colour channel. The
+//! white diffuse surface of chapter 1 had a BRDF of `1 / pi`; a coloured one has `albedo / pi`
+//! (Figure 3).
+
+mod scene;
+mod shading;
+
+pub use scene::{INTENSITY, albedo_of, scene};
+pub use shading::radiance;
+
+use common::{CameraRays, DVec3, Material, Scene, Stage};
+
+/// The stage: Figure 3.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Colors;
+
+impl Stage for Colors {
+    const NAME: &'static str = "stage3_colors";
+
+    fn scene(&self) -> Scene {
+        scene()
+    }
+
+    fn shades(&self, material: &Material) -> bool {
+        matches!(material, Material::Diffuse { .. })
+    }
+
+    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        radiance(scene, &camera.through_pixel(x, y))
+    }
+}

@@ -1,0 +1,56 @@
+//! Every figure of the course, rendered small and pinned by a snapshot.
+//!
+//! A snapshot changes only when the pixels change. When one does, `cargo insta review` shows the
+//! old and new block colours side by side; the commit that accepts it says why the pixels moved.
+
+use course_tests::snapshot;
+use insta::assert_snapshot;
+
+const SIZE: u32 = 64;
+
+#[test]
+fn figure_01_flat_disc() {
+    let stage = stage1_light::Light { flat: true };
+    assert_snapshot!("fig01_flat", snapshot(&stage, "--flat", SIZE, SIZE));
+}
+
+#[test]
+fn figure_01_light() {
+    assert_snapshot!(
+        "fig01_light",
+        snapshot(&stage1_light::Light::default(), "", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_02_spheres() {
+    assert_snapshot!(
+        "fig02_spheres",
+        snapshot(&stage2_spheres::Spheres, "", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_03_colors() {
+    assert_snapshot!(
+        "fig03_colors",
+        snapshot(&stage3_colors::Colors, "", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_04_shadows_without_offset() {
+    let stage = stage4_shadows::Shadows { epsilon: 0.0 };
+    assert_snapshot!(
+        "fig04_shadow_acne",
+        snapshot(&stage, "--epsilon 0", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_05_shadows() {
+    assert_snapshot!(
+        "fig05_shadows",
+        snapshot(&stage4_shadows::Shadows::default(), "", SIZE, SIZE)
+    );
+}

@@ -1,0 +1,35 @@
+//! The image is a function of the arguments alone: the same pixels on 1, 2 or 3 threads.
+
+use common::Stage;
+use course_tests::render;
+
+fn same_on_any_number_of_threads<S: Stage>(stage: &S) {
+    // An odd size, so that rows do not split evenly between threads.
+    let one = render(stage, 37, 29, 1);
+    for threads in [2, 3] {
+        let many = render(stage, 37, 29, threads);
+        assert!(one == many, "{} differs on {threads} threads", S::NAME);
+    }
+}
+
+#[test]
+fn stage1_light() {
+    same_on_any_number_of_threads(&stage1_light::Light::default());
+    same_on_any_number_of_threads(&stage1_light::Light { flat: true });
+}
+
+#[test]
+fn stage2_spheres() {
+    same_on_any_number_of_threads(&stage2_spheres::Spheres);
+}
+
+#[test]
+fn stage3_colors() {
+    same_on_any_number_of_threads(&stage3_colors::Colors);
+}
+
+#[test]
+fn stage4_shadows() {
+    same_on_any_number_of_threads(&stage4_shadows::Shadows::default());
+    same_on_any_number_of_threads(&stage4_shadows::Shadows { epsilon: 0.0 });
+}
