@@ -54,3 +54,25 @@ fn figure_05_shadows() {
         snapshot(&stage4_shadows::Shadows::default(), "", SIZE, SIZE)
     );
 }
+
+#[test]
+fn figure_06_mirror() {
+    assert_snapshot!(
+        "fig06_mirror",
+        snapshot(&stage5_mirror::Mirror::default(), "", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_07_refraction() {
+    let stage = stage6_refraction::Refraction::default();
+    assert_snapshot!("fig07_refraction", snapshot(&stage, "", SIZE, SIZE));
+}
+
+#[test]
+fn figure_08_gamma() {
+    assert_snapshot!(
+        "fig08_gamma",
+        snapshot(&stage7_gamma::Gamma::default(), "", SIZE, SIZE)
+    );
+}

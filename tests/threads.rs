@@ -33,3 +33,18 @@ fn stage4_shadows() {
     same_on_any_number_of_threads(&stage4_shadows::Shadows::default());
     same_on_any_number_of_threads(&stage4_shadows::Shadows { epsilon: 0.0 });
 }
+
+#[test]
+fn stage5_mirror() {
+    same_on_any_number_of_threads(&stage5_mirror::Mirror::default());
+}
+
+#[test]
+fn stage6_refraction() {
+    same_on_any_number_of_threads(&stage6_refraction::Refraction::default());
+}
+
+#[test]
+fn stage7_gamma() {
+    same_on_any_number_of_threads(&stage7_gamma::Gamma::default());
+}

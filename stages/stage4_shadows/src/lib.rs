@@ -11,6 +11,8 @@
 mod shading;
 
 pub use shading::{direct_light, light_visible, radiance};
+/// Chapter 3's scene: only the shading changes.
+pub use stage3_colors::scene;
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};
 
@@ -34,9 +36,8 @@ impl Default for Shadows {
 impl Stage for Shadows {
     const NAME: &'static str = "stage4_shadows";
 
-    /// Chapter 3's scene: only the shading changes.
     fn scene(&self) -> Scene {
-        stage3_colors::scene()
+        scene()
     }
 
     fn shades(&self, material: &Material) -> bool {

@@ -1,0 +1,51 @@
+//! # Chapter 5: a mirror
+//!
+//! A mirror has no colour of its own: it shows what lies in the reflected direction. Where a ray
+//! hits the mirror sphere, a new ray leaves the hit point in the direction `r = i - 2 <i, N> N`,
+//! and the pixel takes the radiance that ray brings back. That ray may hit the mirror again, so
+//! shading becomes recursive, bounded by the scene's number of bounces (Figure 6).
+
+mod reflect;
+mod scene;
+mod shading;
+
+pub use reflect::reflect;
+pub use scene::{mirror_sphere, on_the_floor, scene};
+pub use shading::radiance;
+
+use common::{CameraRays, DVec3, Material, Scene, Stage};
+use stage4_shadows::EPSILON;
+
+/// The stage: Figure 6.
+#[derive(Clone, Copy, Debug)]
+pub struct Mirror {
+    /// How far above the surface secondary rays (shadow, reflected) start.
+    pub epsilon: f64,
+}
+
+impl Default for Mirror {
+    fn default() -> Self {
+        Mirror { epsilon: EPSILON }
+    }
+}
+
+impl Stage for Mirror {
+    const NAME: &'static str = "stage5_mirror";
+
+    fn scene(&self) -> Scene {
+        scene()
+    }
+
+    fn shades(&self, material: &Material) -> bool {
+        matches!(material, Material::Diffuse { .. } | Material::Mirror)
+    }
+
+    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        radiance(
+            scene,
+            &camera.through_pixel(x, y),
+            self.epsilon,
+            scene.bounces,
+        )
+    }
+}

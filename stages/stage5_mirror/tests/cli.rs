@@ -1,0 +1,23 @@
+//! The `stage5_mirror` binary as a user runs it.
+
+use course_tests::cli::{
+    Case, check_default_run, check_failures, common_cases, describe, unshadable,
+};
+use serde_json::json;
+
+const BINARY: &str = env!("CARGO_BIN_EXE_stage5_mirror");
+
+#[test]
+fn the_default_run_writes_the_chapter_figure() {
+    check_default_run(BINARY, "stage5_mirror");
+}
+
+#[test]
+fn bad_invocations_fail_with_one_line_and_write_nothing() {
+    let scene = describe(BINARY);
+    let mut cases = common_cases(&scene);
+    cases.push(unshadable(&scene, json!({ "type": "glass", "ior": 1.5 })));
+    cases.push(Case::new(&["--epsilon", "-0.1"], 2, "--epsilon"));
+    cases.push(Case::new(&["--epsilon", "NaN"], 2, "--epsilon"));
+    check_failures(BINARY, &cases);
+}

@@ -1,0 +1,55 @@
+//! # Chapter 6: a glass sphere
+//!
+//! Light that enters glass bends towards the normal, and bends back on the way out (Snell's law,
+//! `n1 sin(theta1) = n2 sin(theta2)`). A ray that hits the glass sphere goes on in the refracted
+//! direction, through the sphere and out of it, and the pixel takes what it finds there: the
+//! room, upside down, as through a lens (Figure 7).
+//!
+//! Leaving the glass at a grazing angle, there is no refracted direction: the square root in the
+//! formula has a negative argument. The light is then reflected entirely, inside the glass (total
+//! internal reflection), and so is our ray.
+
+mod refract;
+mod scene;
+mod shading;
+
+pub use refract::refract;
+pub use scene::{IOR, glass_sphere, scene};
+pub use shading::radiance;
+
+use common::{CameraRays, DVec3, Material, Scene, Stage};
+use stage4_shadows::EPSILON;
+
+/// The stage: Figure 7.
+#[derive(Clone, Copy, Debug)]
+pub struct Refraction {
+    /// How far from the surface secondary rays (shadow, reflected, refracted) start.
+    pub epsilon: f64,
+}
+
+impl Default for Refraction {
+    fn default() -> Self {
+        Refraction { epsilon: EPSILON }
+    }
+}
+
+impl Stage for Refraction {
+    const NAME: &'static str = "stage6_refraction";
+
+    fn scene(&self) -> Scene {
+        scene()
+    }
+
+    fn shades(&self, _material: &Material) -> bool {
+        true // diffuse, mirror and glass: every material of the course
+    }
+
+    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        radiance(
+            scene,
+            &camera.through_pixel(x, y),
+            self.epsilon,
+            scene.bounces,
+        )
+    }
+}

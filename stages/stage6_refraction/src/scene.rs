@@ -1,0 +1,30 @@
+//! The scene of chapter 6: chapter 5's, with a glass sphere on the other side.
+
+use common::{Material, Scene, Sphere};
+use stage5_mirror::on_the_floor;
+
+/// The refractive index of the glass sphere: 1.3, the report's rounding of water's 1.333.
+pub const IOR: f64 = 1.3;
+
+// ANCHOR: scene
+/// The glass sphere: the size of the others, on the floor to the right of the centre sphere.
+pub fn glass_sphere() -> Sphere {
+    Sphere::new(
+        "glass",
+        on_the_floor(21.0, -8.0),
+        10.0,
+        Material::Glass { ior: IOR },
+    )
+}
+
+/// Chapter 5's scene with the glass sphere added.
+pub fn scene() -> Scene {
+    let before = stage5_mirror::scene();
+    let mut spheres = Vec::from(before.spheres);
+    spheres.insert(2, glass_sphere());
+    Scene {
+        spheres: spheres.into(),
+        ..before
+    }
+}
+// ANCHOR_END: scene

@@ -1,0 +1,88 @@
+//! Shading of chapter 6: diffuse surfaces, mirrors and glass.
+
+use common::{DVec3, Material, Ray, Scene};
+use stage4_shadows::direct_light;
+use stage5_mirror::reflect;
+
+use crate::refract::refract;
+
+// ANCHOR: radiance
+/// Radiance towards the ray's origin from what it meets: direct light on a diffuse surface; on a
+/// mirror, what the reflected ray brings; through glass, what the refracted ray brings.
+pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DVec3 {
+    let Some(hit) = scene.hit(ray) else {
+        return DVec3::ZERO;
+    };
+    match hit.sphere.material {
+        Material::Diffuse { albedo } => direct_light(scene, &hit, albedo, epsilon),
+        _ if bounces_left == 0 => DVec3::ZERO, // no bounce left: the path brings back no light
+        Material::Mirror => {
+            let direction = reflect(ray.direction, hit.normal);
+            let reflected = Ray::new(hit.point + epsilon * hit.normal, direction);
+            radiance(scene, &reflected, epsilon, bounces_left - 1)
+        }
+        Material::Glass { ior } => {
+            // Entering, the ray goes from air (1) into glass (ior); leaving, the other way.
+            let eta = if hit.outside { 1.0 / ior } else { ior };
+            let (point, normal) = (hit.point, hit.normal);
+            let next = match refract(ray.direction, normal, eta) {
+                // The refracted ray continues on the far side of the surface: start it there.
+                Some(direction) => Ray::new(point - epsilon * normal, direction),
+                // Total internal reflection: the ray stays on this side.
+                None => Ray::new(point + epsilon * normal, reflect(ray.direction, normal)),
+            };
+            radiance(scene, &next, epsilon, bounces_left - 1)
+        }
+    }
+}
+// ANCHOR_END: radiance
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{glass_sphere, scene};
+    use stage4_shadows::EPSILON;
+
+    #[test]
+    fn a_ray_through_the_centre_of_the_glass_leaves_undeflected() {
+        let scene = scene();
+        let glass = glass_sphere();
+        let ray = Ray::new(glass.center + DVec3::new(0.0, 0.0, 30.0), DVec3::NEG_Z);
+        let through = radiance(&scene, &ray, EPSILON, 5);
+        // Without the glass, the same ray would go on to the same point of the back wall.
+        let beyond = Ray::new(
+            glass.center - DVec3::new(0.0, 0.0, 10.0 + EPSILON),
+            DVec3::NEG_Z,
+        );
+        let expected = stage5_mirror::radiance(&scene, &beyond, EPSILON, 3);
+        assert!(
+            (through - expected).length() < 1e-9,
+            "{through} vs {expected}"
+        );
+    }
+
+    #[test]
+    fn rays_that_stay_inside_the_glass_give_no_nan() {
+        // Rays from the glass sphere's centre outwards, and rays grazing its inside: they leave
+        // the glass or are totally reflected, never NaN.
+        let scene = scene();
+        let glass = glass_sphere();
+        for i in 0..200 {
+            let a = f64::from(i) * 0.0314;
+            let direction = DVec3::new(a.cos(), a.sin() * 0.3, a.sin()).normalize();
+            let from_centre = Ray::new(glass.center, direction);
+            assert!(radiance(&scene, &from_centre, EPSILON, 5).is_finite());
+            let near_wall = glass.center + direction.any_orthonormal_vector() * 9.999;
+            let grazing = Ray::new(near_wall, direction);
+            assert!(radiance(&scene, &grazing, EPSILON, 5).is_finite());
+        }
+    }
+
+    #[test]
+    fn a_grazing_ray_inside_is_reflected_totally() {
+        // From inside, at 80 degrees to the normal, far beyond the critical angle of 50 degrees.
+        let n = DVec3::Y; // facing the ray, inside the glass
+        let i = DVec3::new(80f64.to_radians().sin(), -80f64.to_radians().cos(), 0.0);
+        assert_eq!(refract(i, n, crate::IOR), None);
+    }
+}

@@ -1,0 +1,55 @@
+//! # Chapter 7: gamma correction
+//!
+//! A display does not show a pixel value `v` as the brightness `v`: it shows about `v^2.2`. The
+//! images of chapters 1 to 6 wrote linear radiance straight into the file, so the screen darkened
+//! every mid-tone: a surface receiving a fifth of the light of a white one was shown at a
+//! thirtieth of its brightness. Encoding each value as `v^(1/2.2)` before writing it undoes the
+//! display's power, so what the screen shows is proportional to the radiance computed.
+//!
+//! That changes the exposure. Without gamma, the light had to be made brighter than it should be
+//! for the far walls to show at all, at the risk of burning out what is near the light. With
+//! gamma, the dark parts are lifted by the encoding itself, so the light can be dimmed until
+//! nothing burns out, and the image is brighter and less contrasted (Figure 8). The shading is
+//! chapter 6's, unchanged.
+
+mod scene;
+
+pub use scene::{GAMMA, INTENSITY, scene};
+pub use stage6_refraction::radiance;
+
+use common::{CameraRays, DVec3, Material, Scene, Stage};
+use stage4_shadows::EPSILON;
+
+/// The stage: Figure 8.
+#[derive(Clone, Copy, Debug)]
+pub struct Gamma {
+    /// How far from the surface secondary rays start.
+    pub epsilon: f64,
+}
+
+impl Default for Gamma {
+    fn default() -> Self {
+        Gamma { epsilon: EPSILON }
+    }
+}
+
+impl Stage for Gamma {
+    const NAME: &'static str = "stage7_gamma";
+
+    fn scene(&self) -> Scene {
+        scene()
+    }
+
+    fn shades(&self, _material: &Material) -> bool {
+        true
+    }
+
+    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        radiance(
+            scene,
+            &camera.through_pixel(x, y),
+            self.epsilon,
+            scene.bounces,
+        )
+    }
+}

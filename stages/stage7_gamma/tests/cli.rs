@@ -1,0 +1,20 @@
+//! The `stage7_gamma` binary as a user runs it.
+
+use course_tests::cli::{Case, check_default_run, check_failures, common_cases, describe};
+
+const BINARY: &str = env!("CARGO_BIN_EXE_stage7_gamma");
+
+#[test]
+fn the_default_run_writes_the_chapter_figure() {
+    check_default_run(BINARY, "stage7_gamma");
+}
+
+#[test]
+fn bad_invocations_fail_with_one_line_and_write_nothing() {
+    let scene = describe(BINARY);
+    let mut cases = common_cases(&scene);
+
+    cases.push(Case::new(&["--epsilon", "-0.1"], 2, "--epsilon"));
+    cases.push(Case::new(&["--epsilon", "NaN"], 2, "--epsilon"));
+    check_failures(BINARY, &cases);
+}
