@@ -22,7 +22,9 @@ pub fn render_scene<S: Stage>(
     height: u32,
     threads: usize,
 ) -> Image {
-    render::render(stage, scene, width, height, threads, &Watch::default()).expect("render")
+    render::render(stage, scene, width, height, threads, &Watch::default())
+        .expect("render")
+        .image
 }
 
 /// What a snapshot holds: the stage, its options, the size, the hash of the 8-bit pixels, and a

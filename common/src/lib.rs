@@ -16,6 +16,7 @@ pub mod material;
 pub mod output;
 pub mod random;
 pub mod ray;
+pub mod rays;
 pub mod render;
 pub mod run;
 pub mod scene;

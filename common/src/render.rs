@@ -6,12 +6,13 @@
 //! image is the same whatever the number of threads.
 
 use std::fmt;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 
 use crate::image::{Image, to_f32};
+use crate::rays;
 use crate::scene::Scene;
 use crate::stage::Stage;
 
@@ -58,6 +59,15 @@ impl fmt::Display for RenderError {
 
 impl std::error::Error for RenderError {}
 
+/// A finished render: the image and the number of rays traced for it.
+#[derive(Debug)]
+pub struct Rendered {
+    /// The linear radiance of every pixel.
+    pub image: Image,
+    /// Rays traced: camera rays, bounces and shadow rays.
+    pub rays: u64,
+}
+
 // ANCHOR: render
 /// Renders the stage's view of `scene` at `width` x `height` pixels on `threads` threads.
 pub fn render<S: Stage>(
@@ -67,7 +77,7 @@ pub fn render<S: Stage>(
     height: u32,
     threads: usize,
     watch: &Watch<'_>,
-) -> Result<Image, RenderError> {
+) -> Result<Rendered, RenderError> {
     let camera = scene.camera.rays(width, height);
     let mut image =
         Image::try_new(width, height).map_err(|bytes| RenderError::OutOfMemory { bytes })?;
@@ -75,6 +85,7 @@ pub fn render<S: Stage>(
         .num_threads(threads)
         .build()
         .map_err(|e| RenderError::Threads(e.to_string()))?;
+    let traced = AtomicU64::new(0);
     pool.install(|| {
         image
             .pixels_mut()
@@ -87,12 +98,16 @@ pub fn render<S: Stage>(
                     }
                     *pixel = to_f32(stage.pixel(scene, &camera, x as u32, y as u32));
                 }
+                traced.fetch_add(rays::take(), Ordering::Relaxed);
                 if let Some(bar) = watch.progress {
                     bar.inc(1);
                 }
                 Ok(())
             })
     })?;
-    Ok(image)
+    Ok(Rendered {
+        image,
+        rays: traced.into_inner(),
+    })
 }
 // ANCHOR_END: render

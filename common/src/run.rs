@@ -99,17 +99,18 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<Option<String>, Fai
     let image = render::render(stage, &scene, args.width, args.height, threads, &watch);
     let elapsed = start.elapsed();
     progress.finish_and_clear();
-    let image = image.map_err(Failure::Render)?;
+    let rendered = image.map_err(Failure::Render)?;
 
-    output::write(&path, &image, format, scene.gamma)
+    output::write(&path, &rendered.image, format, scene.gamma)
         .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))?;
+    let seconds = elapsed.as_secs_f64();
     Ok(Some(format!(
-        "wrote {}: {} x {} pixels, rendered in {:.3} s{}",
+        "wrote {}: {} x {} pixels, rendered in {seconds:.3} s{}, {:.1} Mrays/s",
         path.display(),
         args.width,
         args.height,
-        elapsed.as_secs_f64(),
-        stage.summary(args.width, args.height, elapsed),
+        stage.summary(elapsed),
+        rendered.rays as f64 / seconds.max(1e-9) / 1e6,
     )))
 }
 

@@ -6,6 +6,7 @@ use crate::camera::Camera;
 use crate::hit::Hit;
 use crate::light::PointLight;
 use crate::ray::Ray;
+use crate::rays;
 use crate::spheres::Spheres;
 
 /// Everything a stage renders. The built-in scene of each chapter is one of these, and so is a
@@ -31,6 +32,7 @@ impl Scene {
     // ANCHOR: hit
     /// The first surface the ray meets, if any: of all the spheres it hits, the closest wins.
     pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
+        rays::count();
         let (index, t) = self.spheres.closest(ray)?;
         let sphere = &self.spheres[index];
         let point = ray.at(t);
@@ -49,6 +51,7 @@ impl Scene {
 
     /// Whether something lies on the ray closer than `distance`: the question a shadow ray asks.
     pub fn blocks(&self, ray: &Ray, distance: f64) -> bool {
+        rays::count();
         self.spheres.any_closer_than(ray, distance)
     }
 }

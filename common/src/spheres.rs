@@ -1,45 +1,159 @@
 //! The spheres of a scene, and the two questions the renderer asks of them: which one does a ray
 //! meet first, and does anything lie on a ray before a given distance.
+//!
+//! These two queries are where a path tracer spends most of its time, so they are written for
+//! speed (the book's appendix on speed tells the story). The spheres are also kept packed four
+//! at a time, coordinate by coordinate ("structure of arrays"), and each query tests four spheres
+//! at once with no branch inside the group, which the compiler turns into SIMD instructions. The
+//! arithmetic is exactly that of [`Sphere::intersect`], operation for operation, so the packed
+//! queries give the same bits as testing the spheres one by one (a test checks it).
 
 use std::ops::Deref;
 
 use serde::{Deserialize, Serialize};
+use wide::f64x4;
 
 use crate::ray::Ray;
 use crate::sphere::Sphere;
+
+/// Spheres tested together: one SIMD register of four 64-bit floats (AVX).
+const LANES: usize = 4;
+
+type Lanes = f64x4;
 
 /// The spheres of a scene, in the order they were given.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(from = "Vec<Sphere>", into = "Vec<Sphere>")]
 pub struct Spheres {
     list: Vec<Sphere>,
+    #[serde(skip)]
+    packed: Vec<Group>,
+}
+
+/// Four spheres, coordinate by coordinate. Unused lanes hold a sphere no ray can hit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Group {
+    x: Lanes,
+    y: Lanes,
+    z: Lanes,
+    radius2: Lanes,
+}
+
+/// A ray's origin and direction, each coordinate repeated in every lane.
+struct Spread {
+    origin: [Lanes; 3],
+    direction: [Lanes; 3],
+}
+
+impl Spread {
+    fn new(ray: &Ray) -> Self {
+        let (o, d) = (ray.origin, ray.direction);
+        Spread {
+            origin: [Lanes::splat(o.x), Lanes::splat(o.y), Lanes::splat(o.z)],
+            direction: [Lanes::splat(d.x), Lanes::splat(d.y), Lanes::splat(d.z)],
+        }
+    }
+}
+
+impl Group {
+    /// For each sphere of the group, the distance along the ray to its hit as
+    /// `Sphere::intersect` computes it, or infinity for a miss.
+    #[inline(always)]
+    fn distances(&self, ray: &Spread) -> Lanes {
+        let [ox, oy, oz] = [
+            ray.origin[0] - self.x,
+            ray.origin[1] - self.y,
+            ray.origin[2] - self.z,
+        ];
+        let [dx, dy, dz] = ray.direction;
+        let b = dx * ox + dy * oy + dz * oz;
+        let k = (ox * ox + oy * oy + oz * oz) - self.radius2;
+        let discriminant = b * b - k;
+        let root = discriminant.max(Lanes::ZERO).sqrt();
+        let near = -b - root;
+        let far = -b + root;
+        let infinity = Lanes::splat(f64::INFINITY);
+        let nearest = near
+            .simd_gt(Lanes::ZERO)
+            .select(near, far.simd_gt(Lanes::ZERO).select(far, infinity));
+        discriminant.simd_lt(Lanes::ZERO).select(infinity, nearest)
+    }
+}
+
+fn pack(list: &[Sphere]) -> Vec<Group> {
+    list.chunks(LANES)
+        .map(|chunk| {
+            // Unused lanes: an infinitely negative squared radius makes the discriminant
+            // negative whatever the ray, so they are never hit.
+            let mut x = [0.0; LANES];
+            let mut y = [0.0; LANES];
+            let mut z = [0.0; LANES];
+            let mut radius2 = [f64::NEG_INFINITY; LANES];
+            for (lane, sphere) in chunk.iter().enumerate() {
+                x[lane] = sphere.center.x;
+                y[lane] = sphere.center.y;
+                z[lane] = sphere.center.z;
+                radius2[lane] = sphere.radius * sphere.radius;
+            }
+            Group {
+                x: x.into(),
+                y: y.into(),
+                z: z.into(),
+                radius2: radius2.into(),
+            }
+        })
+        .collect()
 }
 
 impl Spheres {
-    /// Index and distance of the sphere the ray meets first, if any.
+    // ANCHOR: closest
+    /// Index and distance of the sphere the ray meets first, if any. Of spheres hit at exactly
+    /// the same distance, the first in the list wins.
     pub fn closest(&self, ray: &Ray) -> Option<(usize, f64)> {
-        let mut closest: Option<(usize, f64)> = None;
-        for (index, sphere) in self.list.iter().enumerate() {
-            if let Some(t) = sphere.intersect(ray) {
-                if closest.is_none_or(|(_, best)| t < best) {
-                    closest = Some((index, t));
-                }
-            }
+        let spread = Spread::new(ray);
+        // Lane by lane, the nearest distance so far and the group it came from.
+        let mut best_t = Lanes::splat(f64::INFINITY);
+        let mut best_group = Lanes::ZERO;
+        for (index, group) in self.packed.iter().enumerate() {
+            let t = group.distances(&spread);
+            let nearer = t.simd_lt(best_t);
+            best_t = nearer.select(t, best_t);
+            best_group = nearer.select(Lanes::splat(index as f64), best_group);
         }
-        closest
+        // Across the lanes, pair by pair: the nearest distance, and of equal distances the
+        // sphere that comes first in the list.
+        let (t, group) = (best_t.to_array(), best_group.to_array());
+        let candidate = |lane: usize| (t[lane], group[lane] as usize * LANES + lane);
+        let nearer = |a: (f64, usize), b: (f64, usize)| {
+            if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) {
+                b
+            } else {
+                a
+            }
+        };
+        let (t, index) = nearer(
+            nearer(candidate(0), candidate(1)),
+            nearer(candidate(2), candidate(3)),
+        );
+        (t < f64::INFINITY).then_some((index, t))
     }
+    // ANCHOR_END: closest
 
-    /// Whether some sphere meets the ray at a distance less than `distance`.
+    /// Whether some sphere meets the ray at a distance less than `distance`. It stops at the
+    /// first group of spheres with such a hit.
     pub fn any_closer_than(&self, ray: &Ray, distance: f64) -> bool {
-        self.list
+        let spread = Spread::new(ray);
+        let distance = Lanes::splat(distance);
+        self.packed
             .iter()
-            .any(|sphere| sphere.intersect(ray).is_some_and(|t| t < distance))
+            .any(|group| group.distances(&spread).simd_lt(distance).any())
     }
 }
 
 impl From<Vec<Sphere>> for Spheres {
     fn from(list: Vec<Sphere>) -> Self {
-        Spheres { list }
+        let packed = pack(&list);
+        Spheres { list, packed }
     }
 }
 
@@ -54,5 +168,77 @@ impl Deref for Spheres {
 
     fn deref(&self) -> &[Sphere] {
         &self.list
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    use crate::material::Material;
+    use crate::random::PixelRng;
+
+    /// The closest hit the plain way: every sphere, one by one.
+    fn closest_one_by_one(list: &[Sphere], ray: &Ray) -> Option<(usize, f64)> {
+        let mut closest: Option<(usize, f64)> = None;
+        for (index, sphere) in list.iter().enumerate() {
+            if let Some(t) = sphere.intersect(ray) {
+                if closest.is_none_or(|(_, best)| t < best) {
+                    closest = Some((index, t));
+                }
+            }
+        }
+        closest
+    }
+
+    fn random_spheres(rng: &mut PixelRng, count: usize) -> Vec<Sphere> {
+        (0..count)
+            .map(|_| {
+                let center = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 40.0 - 20.0;
+                Sphere::new("", center, 0.5 + 8.0 * rng.uniform(), Material::Mirror)
+            })
+            .collect()
+    }
+
+    fn random_ray(rng: &mut PixelRng) -> Ray {
+        let origin = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 60.0 - 30.0;
+        let direction = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) - 0.5;
+        Ray::new(origin, direction.normalize())
+    }
+
+    #[test]
+    fn the_packed_queries_agree_bit_for_bit_with_the_spheres_one_by_one() {
+        let mut rng = PixelRng::new(5, 0, 0);
+        for count in [0, 1, 3, 4, 5, 9, 13] {
+            let list = random_spheres(&mut rng, count);
+            let spheres = Spheres::from(list.clone());
+            for _ in 0..2000 {
+                let ray = random_ray(&mut rng);
+                let packed = spheres.closest(&ray);
+                let plain = closest_one_by_one(&list, &ray);
+                assert_eq!(
+                    packed.map(|(i, t)| (i, t.to_bits())),
+                    plain.map(|(i, t)| (i, t.to_bits()))
+                );
+                let distance = 60.0 * rng.uniform();
+                let blocked = list
+                    .iter()
+                    .any(|s| s.intersect(&ray).is_some_and(|t| t < distance));
+                assert_eq!(spheres.any_closer_than(&ray, distance), blocked);
+            }
+        }
+    }
+
+    #[test]
+    fn of_two_spheres_at_the_same_distance_the_first_wins() {
+        let sphere = Sphere::new("", DVec3::new(0.0, 0.0, -10.0), 1.0, Material::Mirror);
+        for count in [2, 5, 8] {
+            let spheres = Spheres::from(vec![sphere.clone(); count]);
+            let (index, _) = spheres
+                .closest(&Ray::new(DVec3::ZERO, DVec3::NEG_Z))
+                .unwrap();
+            assert_eq!(index, 0);
+        }
     }
 }

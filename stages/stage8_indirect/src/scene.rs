@@ -1,0 +1,21 @@
+//! The scene of chapter 8: chapter 7's, with the light dimmed for the light that walls now add.
+
+use common::{PointLight, Scene};
+
+/// The light's power: below chapter 7's, since every surface now also receives the light sent
+/// back by all the others.
+pub const INTENSITY: f64 = 1.5e4;
+
+// ANCHOR: scene
+/// Chapter 7's scene (gamma 2.2, five bounces), with the light dimmed.
+pub fn scene() -> Scene {
+    let direct_only = stage7_gamma::scene();
+    Scene {
+        light: PointLight {
+            intensity: INTENSITY,
+            ..direct_only.light
+        },
+        ..direct_only
+    }
+}
+// ANCHOR_END: scene
