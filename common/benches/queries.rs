@@ -43,7 +43,7 @@ const RAYS: usize = 4096;
 
 /// Rays from points inside the room in random directions.
 fn rays() -> Vec<Ray> {
-    let mut rng = PixelRng::new(1, 2, 3);
+    let mut rng = PixelRng::new(1, 2, 3, 0);
     (0..RAYS)
         .map(|_| {
             let mut u = || rng.uniform() * 2.0 - 1.0;
@@ -86,13 +86,72 @@ fn shadow_test(bencher: Bencher) {
     });
 }
 
+/// Closest hits one after the other, each ray starting where the last one hit, as along a path:
+/// the time of one query when it cannot overlap with the next (its latency).
 #[divan::bench]
-fn closest_index_only(bencher: Bencher) {
+fn closest_hit_chained(bencher: Bencher) {
     let scene = room();
-    let rays = rays();
+    let directions: Vec<DVec3> = rays().iter().map(|ray| ray.direction).collect();
     bencher.counter(ItemsCount::new(RAYS)).bench(|| {
-        rays.iter()
-            .filter(|ray| scene.spheres.closest(divan::black_box(ray)).is_some())
-            .count()
+        let mut ray = Ray::new(DVec3::new(0.0, 5.0, 30.0), DVec3::NEG_Z);
+        for &direction in &directions {
+            let Some(hit) = scene.hit(divan::black_box(&ray)) else {
+                break;
+            };
+            let d = if direction.dot(hit.normal) < 0.0 {
+                -direction
+            } else {
+                direction
+            };
+            ray = Ray::new(hit.point + 1e-4 * hit.normal, d);
+        }
+        ray
+    });
+}
+
+/// As `closest_hit_chained`, with only the sphere query: no hit point or normal. Each ray starts
+/// at the middle of the last one's path, so it never leaves the room.
+#[divan::bench]
+fn closest_index_chained(bencher: Bencher) {
+    let scene = room();
+    let directions: Vec<DVec3> = rays().iter().map(|ray| ray.direction).collect();
+    bencher.counter(ItemsCount::new(RAYS)).bench(|| {
+        let mut ray = Ray::new(DVec3::new(0.0, 5.0, 30.0), DVec3::NEG_Z);
+        let mut hits = 0;
+        for &direction in &directions {
+            let Some((_, t)) = scene.spheres.closest(divan::black_box(&ray)) else {
+                break;
+            };
+            hits += 1;
+            ray = Ray::new(ray.at(t * 0.5), direction);
+        }
+        assert_eq!(hits, RAYS);
+        ray
+    });
+}
+
+/// Four chains of closest hits advanced side by side: each query waits on its own chain only,
+/// so the processor can work on four at once.
+#[divan::bench]
+fn closest_hit_four_chains(bencher: Bencher) {
+    let scene = room();
+    let directions: Vec<DVec3> = rays().iter().map(|ray| ray.direction).collect();
+    bencher.counter(ItemsCount::new(RAYS)).bench(|| {
+        let start = |x: f64| Ray::new(DVec3::new(x, 5.0, 30.0), DVec3::NEG_Z);
+        let mut rays = [start(-3.0), start(-1.0), start(1.0), start(3.0)];
+        for four in directions.chunks_exact(4) {
+            for (ray, &direction) in rays.iter_mut().zip(four) {
+                let Some(hit) = scene.hit(divan::black_box(ray)) else {
+                    break;
+                };
+                let d = if direction.dot(hit.normal) < 0.0 {
+                    -direction
+                } else {
+                    direction
+                };
+                *ray = Ray::new(hit.point + 1e-4 * hit.normal, d);
+            }
+        }
+        rays
     });
 }

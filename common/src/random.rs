@@ -1,20 +1,26 @@
 //! Random numbers that do not depend on threads or the clock.
 //!
-//! Every pixel has its own stream, derived from the seed and the pixel's position, so a pixel's
-//! samples are the same whichever thread renders it and in whatever order.
+//! Every sample of every pixel has its own stream, derived from the seed, the pixel's position
+//! and the sample's number, so a pixel's samples are the same whichever thread renders it, in
+//! whatever order, and however many are followed side by side.
 
 use rand_core::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-/// The random stream of one pixel: xoshiro256++, a small, fast, portable generator.
+/// The random stream of one sample of one pixel: xoshiro256++, a small, fast, portable
+/// generator.
 #[derive(Clone, Debug)]
 pub struct PixelRng(Xoshiro256PlusPlus);
 
 impl PixelRng {
-    /// The stream of pixel (x, y) for the given seed.
-    pub fn new(seed: u64, x: u32, y: u32) -> Self {
+    /// The stream of sample `sample` of pixel (x, y), for the given seed.
+    pub fn new(seed: u64, x: u32, y: u32, sample: u32) -> Self {
         let pixel = (u64::from(y) << 32) | u64::from(x);
-        PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(mix(seed) ^ pixel)))
+        PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(mix(
+            mix(seed) ^ pixel
+        ) ^ u64::from(
+            sample,
+        ))))
     }
 
     /// A number uniformly distributed in [0, 1), with 53 random bits.
@@ -38,8 +44,8 @@ mod tests {
 
     #[test]
     fn the_same_pixel_and_seed_give_the_same_stream() {
-        let mut a = PixelRng::new(7, 3, 4);
-        let mut b = PixelRng::new(7, 3, 4);
+        let mut a = PixelRng::new(7, 3, 4, 5);
+        let mut b = PixelRng::new(7, 3, 4, 5);
         for _ in 0..100 {
             assert_eq!(a.uniform().to_bits(), b.uniform().to_bits());
         }
@@ -47,16 +53,17 @@ mod tests {
 
     #[test]
     fn other_pixels_and_seeds_give_other_streams() {
-        let first = |seed, x, y| PixelRng::new(seed, x, y).uniform();
-        let base = first(7, 3, 4);
-        assert_ne!(base, first(8, 3, 4));
-        assert_ne!(base, first(7, 4, 3));
-        assert_ne!(base, first(7, 3, 5));
+        let first = |seed, x, y, sample| PixelRng::new(seed, x, y, sample).uniform();
+        let base = first(7, 3, 4, 0);
+        assert_ne!(base, first(8, 3, 4, 0));
+        assert_ne!(base, first(7, 4, 3, 0));
+        assert_ne!(base, first(7, 3, 5, 0));
+        assert_ne!(base, first(7, 3, 4, 1));
     }
 
     #[test]
     fn uniform_numbers_lie_in_the_unit_interval_with_the_right_mean() {
-        let mut rng = PixelRng::new(1, 0, 0);
+        let mut rng = PixelRng::new(1, 0, 0, 0);
         let n = 100_000;
         let mut sum = 0.0;
         for _ in 0..n {

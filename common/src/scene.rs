@@ -36,7 +36,7 @@ impl Scene {
         let (index, t) = self.spheres.closest(ray)?;
         let sphere = &self.spheres[index];
         let point = ray.at(t);
-        let outward = sphere.outward_normal(point);
+        let outward = self.spheres.outward_normal(index, point);
         let outside = outward.dot(ray.direction) < 0.0;
         let normal = if outside { outward } else { -outward };
         Some(Hit {

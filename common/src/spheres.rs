@@ -10,6 +10,7 @@
 
 use std::ops::Deref;
 
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use wide::f64x4;
 
@@ -28,6 +29,9 @@ pub struct Spheres {
     list: Vec<Sphere>,
     #[serde(skip)]
     packed: Vec<Group>,
+    /// `1 / radius` of each sphere, so that a normal costs a multiplication, not a division.
+    #[serde(skip)]
+    inverse_radius: Vec<f64>,
 }
 
 /// Four spheres, coordinate by coordinate. Unused lanes hold a sphere no ray can hit.
@@ -37,6 +41,8 @@ struct Group {
     y: Lanes,
     z: Lanes,
     radius2: Lanes,
+    /// The index of each lane's sphere in the list, as a float (a lane of the same register).
+    index: Lanes,
 }
 
 /// A ray's origin and direction, each coordinate repeated in every lane.
@@ -69,7 +75,7 @@ impl Group {
         let b = dx * ox + dy * oy + dz * oz;
         let k = (ox * ox + oy * oy + oz * oz) - self.radius2;
         let discriminant = b * b - k;
-        let root = discriminant.max(Lanes::ZERO).sqrt();
+        let root = discriminant.fast_max(Lanes::ZERO).sqrt(); // no NaN here: fast_max is exact
         let near = -b - root;
         let far = -b + root;
         let infinity = Lanes::splat(f64::INFINITY);
@@ -82,7 +88,8 @@ impl Group {
 
 fn pack(list: &[Sphere]) -> Vec<Group> {
     list.chunks(LANES)
-        .map(|chunk| {
+        .enumerate()
+        .map(|(group, chunk)| {
             // Unused lanes: an infinitely negative squared radius makes the discriminant
             // negative whatever the ray, so they are never hit.
             let mut x = [0.0; LANES];
@@ -95,11 +102,13 @@ fn pack(list: &[Sphere]) -> Vec<Group> {
                 z[lane] = sphere.center.z;
                 radius2[lane] = sphere.radius * sphere.radius;
             }
+            let index = std::array::from_fn(|lane| (group * LANES + lane) as f64);
             Group {
                 x: x.into(),
                 y: y.into(),
                 z: z.into(),
                 radius2: radius2.into(),
+                index: Lanes::from(index),
             }
         })
         .collect()
@@ -111,33 +120,35 @@ impl Spheres {
     /// the same distance, the first in the list wins.
     pub fn closest(&self, ray: &Ray) -> Option<(usize, f64)> {
         let spread = Spread::new(ray);
-        // Lane by lane, the nearest distance so far and the group it came from.
+        // Lane by lane, the nearest distance so far and the index of its sphere.
         let mut best_t = Lanes::splat(f64::INFINITY);
-        let mut best_group = Lanes::ZERO;
-        for (index, group) in self.packed.iter().enumerate() {
+        let mut best_index = Lanes::ZERO;
+        for group in &self.packed {
             let t = group.distances(&spread);
             let nearer = t.simd_lt(best_t);
             best_t = nearer.select(t, best_t);
-            best_group = nearer.select(Lanes::splat(index as f64), best_group);
+            best_index = nearer.select(group.index, best_index);
         }
-        // Across the lanes, pair by pair: the nearest distance, and of equal distances the
-        // sphere that comes first in the list.
-        let (t, group) = (best_t.to_array(), best_group.to_array());
-        let candidate = |lane: usize| (t[lane], group[lane] as usize * LANES + lane);
-        let nearer = |a: (f64, usize), b: (f64, usize)| {
-            if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) {
-                b
-            } else {
-                a
-            }
+        // Across the lanes, pair by pair: the nearer hit, or of two at the same distance, the
+        // sphere first in the list. Written without branches (`&`, `|` rather than `&&`, `||`),
+        // which random rays would mispredict.
+        let (t, index) = (best_t.to_array(), best_index.to_array());
+        let pick = |(ta, ia): (f64, f64), (tb, ib): (f64, f64)| {
+            let b_wins = (tb < ta) | ((tb == ta) & (ib < ia));
+            if b_wins { (tb, ib) } else { (ta, ia) }
         };
-        let (t, index) = nearer(
-            nearer(candidate(0), candidate(1)),
-            nearer(candidate(2), candidate(3)),
+        let (t, index) = pick(
+            pick((t[0], index[0]), (t[1], index[1])),
+            pick((t[2], index[2]), (t[3], index[3])),
         );
-        (t < f64::INFINITY).then_some((index, t))
+        (t < f64::INFINITY).then_some((index as usize, t))
     }
     // ANCHOR_END: closest
+
+    /// Unit normal of sphere `index` at `point` (which must lie on it), pointing outwards.
+    pub fn outward_normal(&self, index: usize, point: DVec3) -> DVec3 {
+        (point - self.list[index].center) * self.inverse_radius[index]
+    }
 
     /// Whether some sphere meets the ray at a distance less than `distance`. It stops at the
     /// first group of spheres with such a hit.
@@ -153,7 +164,12 @@ impl Spheres {
 impl From<Vec<Sphere>> for Spheres {
     fn from(list: Vec<Sphere>) -> Self {
         let packed = pack(&list);
-        Spheres { list, packed }
+        let inverse_radius = list.iter().map(|sphere| 1.0 / sphere.radius).collect();
+        Spheres {
+            list,
+            packed,
+            inverse_radius,
+        }
     }
 }
 
@@ -174,8 +190,6 @@ impl Deref for Spheres {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::DVec3;
-
     use crate::material::Material;
     use crate::random::PixelRng;
 
@@ -209,7 +223,7 @@ mod tests {
 
     #[test]
     fn the_packed_queries_agree_bit_for_bit_with_the_spheres_one_by_one() {
-        let mut rng = PixelRng::new(5, 0, 0);
+        let mut rng = PixelRng::new(5, 0, 0, 0);
         for count in [0, 1, 3, 4, 5, 9, 13] {
             let list = random_spheres(&mut rng, count);
             let spheres = Spheres::from(list.clone());

@@ -3,29 +3,32 @@
 use std::f64::consts::PI;
 
 use common::{DVec3, Hit, Material, Ray, Scene};
-use stage1_light::irradiance;
 
 // ANCHOR: light_visible
-/// Whether the light is in sight from the hit: a shadow ray from `P + epsilon N` towards the
-/// light meets nothing before reaching it. (The ray goes from P to the light, along `L - P`.)
-pub fn light_visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {
-    let origin = hit.point + epsilon * hit.normal;
-    let to_light = scene.light.position - origin;
-    let distance = to_light.length();
-    let shadow_ray = Ray::new(origin, to_light / distance);
+/// Whether the light is in sight from the hit: a shadow ray from `P + epsilon N`, along the unit
+/// direction `l` towards the light at `distance`, meets nothing before reaching it. (The ray goes
+/// from P to the light, along `L - P`.)
+pub fn light_visible(scene: &Scene, hit: &Hit, l: DVec3, distance: f64, epsilon: f64) -> bool {
+    let shadow_ray = Ray::new(hit.point + epsilon * hit.normal, l);
     !scene.blocks(&shadow_ray, distance)
 }
 // ANCHOR_END: light_visible
 
 // ANCHOR: direct_light
 /// Radiance that a diffuse surface of the given albedo sends back from the point light:
-/// `albedo / pi` times the irradiance, or black when the light is hidden.
+/// `albedo / pi` times the irradiance `I / (4 pi d^2) <l, N>`, or black when the light is behind
+/// the surface or hidden from it.
 pub fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DVec3 {
-    let irradiance = irradiance(&scene.light, hit.point, hit.normal);
-    if irradiance == 0.0 || !light_visible(scene, hit, epsilon) {
+    let light = &scene.light;
+    let to_light = light.position - hit.point;
+    let d2 = to_light.length_squared();
+    let distance = d2.sqrt();
+    let l = to_light / distance;
+    let cos = l.dot(hit.normal);
+    if cos <= 0.0 || !light_visible(scene, hit, l, distance, epsilon) {
         return DVec3::ZERO; // facing away from the light, or in the shadow of something
     }
-    albedo / PI * irradiance
+    albedo / PI * (light.intensity / (4.0 * PI * d2) * cos)
 }
 // ANCHOR_END: direct_light
 
@@ -47,6 +50,12 @@ mod tests {
     use super::*;
     use crate::EPSILON;
 
+    fn visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {
+        let to_light = scene.light.position - hit.point;
+        let distance = to_light.length();
+        light_visible(scene, hit, to_light / distance, distance, epsilon)
+    }
+
     fn floor_hit_below_the_sphere(scene: &Scene) -> Hit<'_> {
         // The floor point straight below the centre sphere, on the far side from the light.
         let ray = Ray::new(DVec3::new(3.0, -9.5, 3.0), DVec3::NEG_Y);
@@ -58,7 +67,7 @@ mod tests {
         let scene = stage3_colors::scene();
         let hit = floor_hit_below_the_sphere(&scene);
         assert_eq!(hit.sphere.name, "floor");
-        assert!(!light_visible(&scene, &hit, EPSILON));
+        assert!(!visible(&scene, &hit, EPSILON));
         assert_eq!(direct_light(&scene, &hit, DVec3::ONE, EPSILON), DVec3::ZERO);
     }
 
@@ -68,7 +77,7 @@ mod tests {
         let towards_light = scene.light.position.normalize();
         let ray = Ray::new(towards_light * 30.0, -towards_light);
         let hit = scene.hit(&ray).unwrap();
-        assert!(light_visible(&scene, &hit, EPSILON));
+        assert!(visible(&scene, &hit, EPSILON));
         let shadowed = radiance(&scene, &ray, EPSILON);
         assert_eq!(
             shadowed,
@@ -88,17 +97,17 @@ mod tests {
             let y = -9.0 + f64::from(i / 20) * 0.9;
             let ray = Ray::new(DVec3::new(x, y, 30.0), DVec3::NEG_Z);
             let Some(hit) = scene.hit(&ray) else { continue };
-            if hit.sphere.name != "centre" || irradiance(&scene.light, hit.point, hit.normal) == 0.0
-            {
+            let facing = (scene.light.position - hit.point).dot(hit.normal) > 0.0;
+            if hit.sphere.name != "centre" || !facing {
                 continue;
             }
             lit += 1;
             assert!(
-                light_visible(&scene, &hit, EPSILON),
+                visible(&scene, &hit, EPSILON),
                 "offset ray blocked at {}",
                 hit.point
             );
-            if !light_visible(&scene, &hit, 0.0) {
+            if !visible(&scene, &hit, 0.0) {
                 self_shadowed += 1;
             }
         }

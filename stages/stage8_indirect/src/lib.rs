@@ -14,11 +14,12 @@ mod shading;
 
 pub use sampling::{cosine_direction, tangent_frame};
 pub use scene::{INTENSITY, scene};
-pub use shading::{Path, radiance};
+pub use shading::LightPath;
 
 use std::time::Duration;
 
 use common::random::PixelRng;
+use common::side_by_side::{self, SIDE_BY_SIDE};
 use common::{CameraRays, DVec3, Material, Scene, Stage};
 use stage4_shadows::EPSILON;
 
@@ -63,18 +64,21 @@ impl Stage for Indirect {
 
     // ANCHOR: pixel
     /// The mean radiance of `samples` paths through the pixel's centre, each with its own random
-    /// bounces drawn from the pixel's stream.
+    /// numbers, followed four at a time side by side.
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        let mut rng = PixelRng::new(self.seed, x, y);
-        let mut path = Path {
-            rng: &mut rng,
-            epsilon: self.epsilon,
-            roulette: self.roulette,
-        };
         let ray = camera.through_pixel(x, y);
         let mut sum = DVec3::ZERO;
-        for _ in 0..self.samples {
-            sum += radiance(scene, &ray, scene.bounces, &mut path);
+        for first in (0..self.samples).step_by(SIDE_BY_SIDE) {
+            let count = (self.samples - first).min(SIDE_BY_SIDE as u32) as usize;
+            let mut paths: [LightPath; SIDE_BY_SIDE] = std::array::from_fn(|i| {
+                let rng = PixelRng::new(self.seed, x, y, first + i as u32);
+                LightPath::new(ray, scene.bounces, rng, self.epsilon, self.roulette)
+            });
+            side_by_side::follow(scene, &mut paths[..count]);
+            sum += paths[..count]
+                .iter()
+                .map(|path| path.radiance)
+                .sum::<DVec3>();
         }
         sum / f64::from(self.samples)
     }

@@ -6,20 +6,15 @@ use common::DVec3;
 use common::random::PixelRng;
 
 // ANCHOR: tangent_frame
-/// Two unit vectors that make, with the unit normal `n`, an orthonormal frame. The first is the
-/// cross product of `n` with an axis far from parallel to it, the second `n` cross the first.
+/// Two unit vectors that make, with the unit normal `n`, an orthonormal frame.
 pub fn tangent_frame(n: DVec3) -> (DVec3, DVec3) {
-    let a = n.abs();
-    let axis = if a.x <= a.y && a.x <= a.z {
-        DVec3::X
-    } else if a.y <= a.z {
-        DVec3::Y
-    } else {
-        DVec3::Z
-    };
-    let t1 = n.cross(axis).normalize();
-    let t2 = n.cross(t1);
-    (t1, t2)
+    let sign = 1.0f64.copysign(n.z);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    (
+        DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
+        DVec3::new(b, sign + n.y * n.y * a, -n.y),
+    )
 }
 // ANCHOR_END: tangent_frame
 
@@ -64,7 +59,7 @@ mod tests {
 
     #[test]
     fn directions_are_unit_vectors_on_the_side_of_the_normal() {
-        let mut rng = PixelRng::new(3, 1, 2);
+        let mut rng = PixelRng::new(3, 1, 2, 0);
         for n in normals() {
             for _ in 0..200 {
                 let d = cosine_direction(n, &mut rng);
@@ -81,7 +76,7 @@ mod tests {
         // to 5 standard errors of n samples.
         let n = DVec3::new(0.3, -0.4, 0.866).normalize();
         let (t1, _) = tangent_frame(n);
-        let mut rng = PixelRng::new(11, 0, 0);
+        let mut rng = PixelRng::new(11, 0, 0, 0);
         let count = 200_000;
         let (mut sum_cos, mut sum_cos2, mut sum_t1) = (0.0, 0.0, 0.0);
         for _ in 0..count {

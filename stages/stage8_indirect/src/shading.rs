@@ -1,68 +1,103 @@
-//! Shading of chapter 8: direct and indirect light, mirrors and glass.
+//! Shading of chapter 8: a path of light, bounce by bounce.
 
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Scene};
+use common::side_by_side::Path;
+use common::{DVec3, Hit, Material, Ray, Scene};
 use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
 use stage6_refraction::refract;
 
 use crate::sampling::cosine_direction;
 
-/// What a path needs besides the scene: its random numbers and its options.
-pub struct Path<'a> {
-    /// The pixel's random stream.
-    pub rng: &'a mut PixelRng,
-    /// How far from the surface secondary rays start.
-    pub epsilon: f64,
-    /// Whether paths may end at random at diffuse bounces (Russian roulette).
-    pub roulette: bool,
+/// One path of light, followed from the camera: the ray it goes along, the light it has
+/// gathered, and the weight of what it gathers next.
+///
+/// Chapters 5 to 7 followed a ray recursively: the radiance at a hit is the light found there
+/// plus the albedo times the radiance of the next ray. Unrolled, that is a sum along the path:
+/// at each diffuse hit, the direct light times the product of the albedos met before it, which
+/// is `weight`.
+#[derive(Clone, Debug)]
+pub struct LightPath {
+    ray: Option<Ray>,
+    /// The light gathered so far: the estimate, once the path has ended.
+    pub radiance: DVec3,
+    weight: DVec3,
+    bounces_left: u32,
+    rng: PixelRng,
+    epsilon: f64,
+    roulette: bool,
 }
 
-// ANCHOR: radiance
-/// One Monte Carlo estimate of the radiance towards the ray's origin. At a diffuse surface: the
-/// direct light, plus the albedo times the radiance from one direction drawn with density
-/// `cos / pi`. (The estimator of the bounce integral is `f L cos / p = (albedo / pi) L cos /
-/// (cos / pi) = albedo L`.) Mirrors and glass as in chapter 6.
-pub fn radiance(scene: &Scene, ray: &Ray, bounces_left: u32, path: &mut Path) -> DVec3 {
-    let Some(hit) = scene.hit(ray) else {
-        return DVec3::ZERO;
-    };
-    let epsilon = path.epsilon;
-    match hit.sphere.material {
-        Material::Diffuse { albedo } => {
-            let direct = direct_light(scene, &hit, albedo, epsilon);
-            if bounces_left == 0 {
-                return direct;
-            }
-            let mut weight = albedo;
-            if path.roulette {
-                // Go on with probability `survival`, and count the survivors 1 / survival
-                // times over: on average the same light, for fewer rays.
-                let survival = albedo.max_element();
-                if path.rng.uniform() >= survival {
-                    return direct;
-                }
-                weight /= survival;
-            }
-            let direction = cosine_direction(hit.normal, path.rng);
-            let bounce = Ray::new(hit.point + epsilon * hit.normal, direction);
-            direct + weight * radiance(scene, &bounce, bounces_left - 1, path)
-        }
-        _ if bounces_left == 0 => DVec3::ZERO, // no bounce left: the path brings back no light
-        Material::Mirror => {
-            let direction = reflect(ray.direction, hit.normal);
-            let reflected = Ray::new(hit.point + epsilon * hit.normal, direction);
-            radiance(scene, &reflected, bounces_left - 1, path)
-        }
-        Material::Glass { ior } => {
-            let eta = if hit.outside { 1.0 / ior } else { ior };
-            let (point, normal) = (hit.point, hit.normal);
-            let next = match refract(ray.direction, normal, eta) {
-                Some(direction) => Ray::new(point - epsilon * normal, direction),
-                None => Ray::new(point + epsilon * normal, reflect(ray.direction, normal)),
-            };
-            radiance(scene, &next, bounces_left - 1, path)
+impl LightPath {
+    /// A path starting along `ray`, drawing its random numbers from `rng`.
+    pub fn new(ray: Ray, bounces: u32, rng: PixelRng, epsilon: f64, roulette: bool) -> Self {
+        LightPath {
+            ray: Some(ray),
+            radiance: DVec3::ZERO,
+            weight: DVec3::ONE,
+            bounces_left: bounces,
+            rng,
+            epsilon,
+            roulette,
         }
     }
+
+    /// Goes on along `ray`, using up one bounce.
+    fn go_on(&mut self, ray: Ray) {
+        self.ray = Some(ray);
+        self.bounces_left -= 1;
+    }
 }
-// ANCHOR_END: radiance
+
+impl Path for LightPath {
+    fn ray(&self) -> Option<Ray> {
+        self.ray
+    }
+
+    // ANCHOR: bounce
+    /// At a diffuse surface: gathers the direct light, then goes on in one direction drawn with
+    /// density `cos / pi`, its weight multiplied by the albedo. (The estimator of the bounce
+    /// integral is `f L cos / p = (albedo / pi) L cos / (cos / pi) = albedo L`.) Mirrors and
+    /// glass as in chapter 6.
+    fn bounce(&mut self, scene: &Scene, hit: Option<Hit<'_>>) {
+        // The path ends here, unless a next ray is chosen below.
+        let (Some(ray), Some(hit)) = (self.ray.take(), hit) else {
+            return;
+        };
+        let (incoming, epsilon) = (ray.direction, self.epsilon);
+        match hit.sphere.material {
+            Material::Diffuse { albedo } => {
+                self.radiance += self.weight * direct_light(scene, &hit, albedo, epsilon);
+                if self.bounces_left == 0 {
+                    return;
+                }
+                let mut survival = 1.0;
+                if self.roulette {
+                    // Go on with probability `survival`, and count the survivors 1 / survival
+                    // times over: on average the same light, for fewer rays.
+                    survival = albedo.max_element();
+                    if self.rng.uniform() >= survival {
+                        return;
+                    }
+                }
+                self.weight *= albedo / survival;
+                let direction = cosine_direction(hit.normal, &mut self.rng);
+                self.go_on(Ray::new(hit.point + epsilon * hit.normal, direction));
+            }
+            _ if self.bounces_left == 0 => {} // no bounce left: the path brings back no more
+            Material::Mirror => {
+                let direction = reflect(incoming, hit.normal);
+                self.go_on(Ray::new(hit.point + epsilon * hit.normal, direction));
+            }
+            Material::Glass { ior } => {
+                let eta = if hit.outside { 1.0 / ior } else { ior };
+                let (point, normal) = (hit.point, hit.normal);
+                self.go_on(match refract(incoming, normal, eta) {
+                    Some(direction) => Ray::new(point - epsilon * normal, direction),
+                    None => Ray::new(point + epsilon * normal, reflect(incoming, normal)),
+                });
+            }
+        }
+    }
+    // ANCHOR_END: bounce
+}
