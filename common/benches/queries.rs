@@ -155,3 +155,23 @@ fn closest_hit_four_chains(bencher: Bencher) {
         rays
     });
 }
+
+/// The closest hit of four rays at once (one per SIMD lane), counted per ray.
+#[divan::bench]
+fn closest_of_four(bencher: Bencher) {
+    let scene = room();
+    let rays = rays();
+    bencher.counter(ItemsCount::new(RAYS)).bench(|| {
+        rays.chunks_exact(4)
+            .map(|four| {
+                let four = [four[0], four[1], four[2], four[3]];
+                scene
+                    .spheres
+                    .closest_of_four(divan::black_box(&four))
+                    .iter()
+                    .flatten()
+                    .count()
+            })
+            .sum::<usize>()
+    });
+}

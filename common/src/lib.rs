@@ -25,7 +25,9 @@ pub mod side_by_side;
 pub mod sphere;
 pub mod spheres;
 pub mod stage;
+pub mod turns;
 
+pub use glam;
 pub use glam::DVec3;
 
 pub use camera::{Camera, CameraRays};

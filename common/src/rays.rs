@@ -20,3 +20,9 @@ pub fn count() {
 pub fn take() -> u64 {
     TRACED.with(|traced| traced.replace(0))
 }
+
+/// Counts `n` rays traced by this thread.
+#[inline]
+pub fn count_many(n: u64) {
+    TRACED.with(|traced| traced.set(traced.get() + n));
+}

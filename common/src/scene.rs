@@ -1,5 +1,6 @@
 //! A scene: a camera, a light, spheres, and how the image is made of them.
 
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::camera::Camera;
@@ -34,32 +35,45 @@ impl Scene {
     pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         rays::count();
         let (index, t) = self.spheres.closest(ray)?;
+        Some(self.hit_at(ray, index, t))
+    }
+    // ANCHOR_END: hit
+
+    /// The hit of `ray` on sphere `index` at distance `t`, as [`Spheres::closest`] or
+    /// [`Spheres::closest_of_four`] found them.
+    pub fn hit_at(&self, ray: &Ray, index: usize, t: f64) -> Hit<'_> {
         let sphere = &self.spheres[index];
         let point = ray.at(t);
         let outward = self.spheres.outward_normal(index, point);
         let outside = outward.dot(ray.direction) < 0.0;
         let normal = if outside { outward } else { -outward };
-        Some(Hit {
+        Hit {
             t,
             point,
             normal,
             outside,
             sphere,
-        })
+        }
     }
-    // ANCHOR_END: hit
 
-    /// Whether something lies on the ray closer than `distance`: the question a shadow ray asks.
+    /// Whether something lies on the ray closer than `distance`.
     pub fn blocks(&self, ray: &Ray, distance: f64) -> bool {
         rays::count();
         self.spheres.any_closer_than(ray, distance)
     }
+
+    // ANCHOR: shadowed
+    /// Whether something lies between `point` and the light: the question a shadow ray from
+    /// `point` asks.
+    pub fn shadowed(&self, point: DVec3) -> bool {
+        rays::count();
+        self.spheres.any_between(self.light.position, point)
+    }
+    // ANCHOR_END: shadowed
 }
 
 #[cfg(test)]
 mod tests {
-    use glam::DVec3;
-
     use super::*;
     use crate::material::Material;
     use crate::sphere::Sphere;

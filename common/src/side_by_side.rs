@@ -9,6 +9,7 @@
 
 use crate::hit::Hit;
 use crate::ray::Ray;
+use crate::rays;
 use crate::scene::Scene;
 
 /// How many paths to follow side by side: more hide no more waiting.
@@ -25,19 +26,43 @@ pub trait Path {
 }
 
 // ANCHOR: follow
-/// Follows every path to its end, one bounce of each in turn.
+/// Follows up to four paths to their ends, a bounce of each in turn: the scene query of their
+/// four rays at once (one per SIMD lane), then what each path does at its hit.
+///
+/// # Panics
+///
+/// If there are more than [`SIDE_BY_SIDE`] paths, or none.
 pub fn follow<P: Path>(scene: &Scene, paths: &mut [P]) {
+    assert!(
+        (1..=SIDE_BY_SIDE).contains(&paths.len()),
+        "1 to {SIDE_BY_SIDE} paths side by side"
+    );
+    let Some(first) = paths[0].ray() else { return };
+    // A lane without a path of its own repeats the first ray; its answer is not used.
+    let mut rays = [first; SIDE_BY_SIDE];
+    let mut going = [false; SIDE_BY_SIDE];
     loop {
-        let mut going = false;
-        for path in paths.iter_mut() {
-            if let Some(ray) = path.ray() {
-                let hit = scene.hit(&ray);
-                path.bounce(scene, hit);
-                going = true;
-            }
+        let mut live = 0;
+        for (lane, path) in paths.iter().enumerate() {
+            going[lane] = match path.ray() {
+                Some(ray) => {
+                    rays[lane] = ray;
+                    live += 1;
+                    true
+                }
+                None => false,
+            };
         }
-        if !going {
+        if live == 0 {
             return;
+        }
+        rays::count_many(live);
+        let closest = scene.spheres.closest_of_four(&rays);
+        for (lane, path) in paths.iter_mut().enumerate() {
+            if going[lane] {
+                let hit = closest[lane].map(|(index, t)| scene.hit_at(&rays[lane], index, t));
+                path.bounce(scene, hit);
+            }
         }
     }
 }

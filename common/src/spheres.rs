@@ -10,6 +10,8 @@
 
 use std::ops::Deref;
 
+use std::sync::OnceLock;
+
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use wide::f64x4;
@@ -23,7 +25,7 @@ const LANES: usize = 4;
 type Lanes = f64x4;
 
 /// The spheres of a scene, in the order they were given.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(from = "Vec<Sphere>", into = "Vec<Sphere>")]
 pub struct Spheres {
     list: Vec<Sphere>,
@@ -32,6 +34,12 @@ pub struct Spheres {
     /// `1 / radius` of each sphere, so that a normal costs a multiplication, not a division.
     #[serde(skip)]
     inverse_radius: Vec<f64>,
+    /// Each sphere's centre and squared radius, for the query of four rays at once.
+    #[serde(skip)]
+    scalars: Vec<[f64; 4]>,
+    /// The spheres as seen from the light, made at the first shadow query.
+    #[serde(skip)]
+    outlooks: OnceLock<Outlooks>,
 }
 
 /// Four spheres, coordinate by coordinate. Unused lanes hold a sphere no ray can hit.
@@ -83,6 +91,90 @@ impl Group {
             .simd_gt(Lanes::ZERO)
             .select(near, far.simd_gt(Lanes::ZERO).select(far, infinity));
         discriminant.simd_lt(Lanes::ZERO).select(infinity, nearest)
+    }
+}
+
+/// For each lane, whether the sphere meets a ray at a distance between 0 and `distance`, from
+/// `b = <d, o - c>` and `k = |o - c|^2 - r^2`: `Sphere::intersect`'s question, answered without
+/// its square root.
+///
+/// With `m = -b - distance`, the hit `-b -+ sqrt(disc)` lies before `distance` when `m < 0` or
+/// `m^2 < disc` for the near root, and when `m < 0` and `disc < m^2` for the far one. The near
+/// root is the hit when the ray starts outside the sphere (`k > 0`) and the sphere is ahead
+/// (`b < 0`); the far one when it starts inside (`k <= 0`).
+#[inline(always)]
+fn hit_before(b: Lanes, k: Lanes, distance: Lanes) -> Lanes {
+    let discriminant = b * b - k;
+    let m = -b - distance;
+    let m2 = m * m;
+    let zero = Lanes::ZERO;
+    let before = m.simd_lt(zero);
+    let ahead = b.simd_lt(zero);
+    let near_hit = ahead & discriminant.simd_ge(zero) & (before | m2.simd_lt(discriminant));
+    let far_hit = (ahead | k.simd_lt(zero)) & before & discriminant.simd_lt(m2);
+    k.simd_gt(zero).select(near_hit, far_hit)
+}
+
+impl Group {
+    /// For each sphere of the group, whether the ray meets it closer than `distance`.
+    #[inline(always)]
+    fn closer_than(&self, ray: &Spread, distance: Lanes) -> Lanes {
+        let [ox, oy, oz] = [
+            ray.origin[0] - self.x,
+            ray.origin[1] - self.y,
+            ray.origin[2] - self.z,
+        ];
+        let [dx, dy, dz] = ray.direction;
+        let b = dx * ox + dy * oy + dz * oz;
+        let k = (ox * ox + oy * oy + oz * oz) - self.radius2;
+        hit_before(b, k, distance)
+    }
+}
+
+/// Four spheres as seen from a fixed point (the light): the vector from each centre to the
+/// point, and its squared length minus the squared radius. Every shadow ray ends at the light,
+/// so these are the same for all of them and are computed once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Outlook {
+    x: Lanes,
+    y: Lanes,
+    z: Lanes,
+    k: Lanes,
+}
+
+/// The spheres as seen from one point.
+#[derive(Clone, Debug, PartialEq)]
+struct Outlooks {
+    from: DVec3,
+    groups: Vec<Outlook>,
+}
+
+impl Outlooks {
+    fn new(packed: &[Group], from: DVec3) -> Self {
+        let groups = packed
+            .iter()
+            .map(|group| {
+                let x = Lanes::splat(from.x) - group.x;
+                let y = Lanes::splat(from.y) - group.y;
+                let z = Lanes::splat(from.z) - group.z;
+                let k = (x * x + y * y + z * z) - group.radius2;
+                Outlook { x, y, z, k }
+            })
+            .collect();
+        Outlooks { from, groups }
+    }
+
+    /// Whether a sphere crosses the segment from `from` to `to`.
+    fn any_crossing_to(&self, to: DVec3) -> bool {
+        let along = to - self.from;
+        let length = along.length();
+        let d = along / length;
+        let (dx, dy, dz) = (Lanes::splat(d.x), Lanes::splat(d.y), Lanes::splat(d.z));
+        let length = Lanes::splat(length);
+        self.groups.iter().any(|group| {
+            let b = dx * group.x + dy * group.y + dz * group.z;
+            hit_before(b, group.k, length).any()
+        })
     }
 }
 
@@ -145,9 +237,70 @@ impl Spheres {
     }
     // ANCHOR_END: closest
 
+    // ANCHOR: closest_of_four
+    /// [`closest`](Self::closest) for four rays at once, one in each SIMD lane: every sphere is
+    /// tested against the four rays together. The same arithmetic, lane by lane, so the same
+    /// answers as four calls of `closest`.
+    pub fn closest_of_four(&self, rays: &[Ray; 4]) -> [Option<(usize, f64)>; 4] {
+        let lanes =
+            |f: fn(&Ray) -> f64| Lanes::from([f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3])]);
+        let (ox, oy, oz) = (
+            lanes(|r| r.origin.x),
+            lanes(|r| r.origin.y),
+            lanes(|r| r.origin.z),
+        );
+        let (dx, dy, dz) = (
+            lanes(|r| r.direction.x),
+            lanes(|r| r.direction.y),
+            lanes(|r| r.direction.z),
+        );
+        let mut best_t = Lanes::splat(f64::INFINITY);
+        let mut best_index = Lanes::ZERO;
+        for (index, &[cx, cy, cz, radius2]) in self.scalars.iter().enumerate() {
+            let (ocx, ocy, ocz) = (
+                ox - Lanes::splat(cx),
+                oy - Lanes::splat(cy),
+                oz - Lanes::splat(cz),
+            );
+            let b = dx * ocx + dy * ocy + dz * ocz;
+            let k = (ocx * ocx + ocy * ocy + ocz * ocz) - Lanes::splat(radius2);
+            let discriminant = b * b - k;
+            let root = discriminant.fast_max(Lanes::ZERO).sqrt();
+            let near = -b - root;
+            let t = near.simd_gt(Lanes::ZERO).select(near, -b + root);
+            // A hit if the discriminant is not negative and the chosen root is ahead; strictly
+            // nearer than the best so far, so that of two spheres at the same distance the first
+            // one stays.
+            let nearer =
+                discriminant.simd_ge(Lanes::ZERO) & t.simd_gt(Lanes::ZERO) & t.simd_lt(best_t);
+            best_t = nearer.select(t, best_t);
+            best_index = nearer.select(Lanes::splat(index as f64), best_index);
+        }
+        let (t, index) = (best_t.to_array(), best_index.to_array());
+        std::array::from_fn(|lane| {
+            (t[lane] < f64::INFINITY).then_some((index[lane] as usize, t[lane]))
+        })
+    }
+    // ANCHOR_END: closest_of_four
+
     /// Unit normal of sphere `index` at `point` (which must lie on it), pointing outwards.
     pub fn outward_normal(&self, index: usize, point: DVec3) -> DVec3 {
         (point - self.list[index].center) * self.inverse_radius[index]
+    }
+
+    /// Whether a sphere crosses the segment between `light` and `point`: the question a shadow
+    /// ray from `point` asks. It is answered from the light's end, which is the same for every
+    /// shadow ray, so that part of the work is done once (for the first light asked about; any
+    /// other is handled as an ordinary ray).
+    pub fn any_between(&self, light: DVec3, point: DVec3) -> bool {
+        let outlooks = self
+            .outlooks
+            .get_or_init(|| Outlooks::new(&self.packed, light));
+        if outlooks.from == light {
+            outlooks.any_crossing_to(point)
+        } else {
+            Outlooks::new(&self.packed, light).any_crossing_to(point)
+        }
     }
 
     /// Whether some sphere meets the ray at a distance less than `distance`. It stops at the
@@ -155,9 +308,17 @@ impl Spheres {
     pub fn any_closer_than(&self, ray: &Ray, distance: f64) -> bool {
         let spread = Spread::new(ray);
         let distance = Lanes::splat(distance);
-        self.packed
-            .iter()
-            .any(|group| group.distances(&spread).simd_lt(distance).any())
+        let mut closer = Lanes::ZERO.simd_lt(Lanes::ZERO);
+        for group in &self.packed {
+            closer |= group.closer_than(&spread, distance);
+        }
+        closer.any()
+    }
+}
+
+impl PartialEq for Spheres {
+    fn eq(&self, other: &Self) -> bool {
+        self.list == other.list // the rest is derived from the list
     }
 }
 
@@ -165,10 +326,16 @@ impl From<Vec<Sphere>> for Spheres {
     fn from(list: Vec<Sphere>) -> Self {
         let packed = pack(&list);
         let inverse_radius = list.iter().map(|sphere| 1.0 / sphere.radius).collect();
+        let scalars = list
+            .iter()
+            .map(|s| [s.center.x, s.center.y, s.center.z, s.radius * s.radius])
+            .collect();
         Spheres {
             list,
             packed,
             inverse_radius,
+            scalars,
+            outlooks: OnceLock::new(),
         }
     }
 }
@@ -240,6 +407,23 @@ mod tests {
                     .iter()
                     .any(|s| s.intersect(&ray).is_some_and(|t| t < distance));
                 assert_eq!(spheres.any_closer_than(&ray, distance), blocked);
+            }
+        }
+    }
+
+    #[test]
+    fn four_rays_at_once_get_the_answers_of_four_rays_one_by_one() {
+        let mut rng = PixelRng::new(6, 0, 0, 0);
+        for count in [0, 1, 4, 9, 13] {
+            let spheres = Spheres::from(random_spheres(&mut rng, count));
+            for _ in 0..500 {
+                let rays = [0; 4].map(|_| random_ray(&mut rng));
+                let one_by_one =
+                    rays.map(|ray| spheres.closest(&ray).map(|(i, t)| (i, t.to_bits())));
+                let at_once = spheres
+                    .closest_of_four(&rays)
+                    .map(|hit| hit.map(|(i, t)| (i, t.to_bits())));
+                assert_eq!(at_once, one_by_one);
             }
         }
     }

@@ -5,12 +5,10 @@ use std::f64::consts::PI;
 use common::{DVec3, Hit, Material, Ray, Scene};
 
 // ANCHOR: light_visible
-/// Whether the light is in sight from the hit: a shadow ray from `P + epsilon N`, along the unit
-/// direction `l` towards the light at `distance`, meets nothing before reaching it. (The ray goes
-/// from P to the light, along `L - P`.)
-pub fn light_visible(scene: &Scene, hit: &Hit, l: DVec3, distance: f64, epsilon: f64) -> bool {
-    let shadow_ray = Ray::new(hit.point + epsilon * hit.normal, l);
-    !scene.blocks(&shadow_ray, distance)
+/// Whether the light is in sight from the hit: nothing lies between the light and `P + epsilon N`,
+/// where a shadow ray would start. (The shadow ray goes from P to the light, along `L - P`.)
+pub fn light_visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {
+    !scene.shadowed(hit.point + epsilon * hit.normal)
 }
 // ANCHOR_END: light_visible
 
@@ -22,13 +20,11 @@ pub fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DV
     let light = &scene.light;
     let to_light = light.position - hit.point;
     let d2 = to_light.length_squared();
-    let distance = d2.sqrt();
-    let l = to_light / distance;
-    let cos = l.dot(hit.normal);
-    if cos <= 0.0 || !light_visible(scene, hit, l, distance, epsilon) {
+    let cos = to_light.dot(hit.normal) / d2.sqrt(); // <l, N>, l the unit vector to the light
+    if cos <= 0.0 || !light_visible(scene, hit, epsilon) {
         return DVec3::ZERO; // facing away from the light, or in the shadow of something
     }
-    albedo / PI * (light.intensity / (4.0 * PI * d2) * cos)
+    albedo * (light.intensity * cos / (4.0 * PI * PI * d2)) // albedo / pi * I / (4 pi d^2) * cos
 }
 // ANCHOR_END: direct_light
 
@@ -51,9 +47,7 @@ mod tests {
     use crate::EPSILON;
 
     fn visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {
-        let to_light = scene.light.position - hit.point;
-        let distance = to_light.length();
-        light_visible(scene, hit, to_light / distance, distance, epsilon)
+        light_visible(scene, hit, epsilon)
     }
 
     fn floor_hit_below_the_sphere(scene: &Scene) -> Hit<'_> {

@@ -1,9 +1,8 @@
 //! Random directions for diffuse bounces.
 
-use std::f64::consts::PI;
-
 use common::DVec3;
 use common::random::PixelRng;
+use common::turns::sin_cos_turns;
 
 // ANCHOR: tangent_frame
 /// Two unit vectors that make, with the unit normal `n`, an orthonormal frame.
@@ -24,8 +23,7 @@ pub fn tangent_frame(n: DVec3) -> (DVec3, DVec3) {
 /// of `n`: `(cos(2 pi r1) sqrt(1 - r2), sin(2 pi r1) sqrt(1 - r2), sqrt(r2))`.
 pub fn cosine_direction(n: DVec3, rng: &mut PixelRng) -> DVec3 {
     let (r1, r2) = (rng.uniform(), rng.uniform());
-    // libm, not the platform's sin and cos, so that every machine draws the same directions.
-    let (sin, cos) = libm::sincos(2.0 * PI * r1);
+    let (sin, cos) = sin_cos_turns(r1); // of the angle 2 pi r1, the same on every machine
     let across = (1.0 - r2).sqrt();
     let (t1, t2) = tangent_frame(n);
     (cos * across) * t1 + (sin * across) * t2 + r2.sqrt() * n

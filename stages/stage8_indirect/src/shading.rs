@@ -71,16 +71,16 @@ impl Path for LightPath {
                 if self.bounces_left == 0 {
                     return;
                 }
-                let mut survival = 1.0;
+                self.weight *= albedo;
                 if self.roulette {
                     // Go on with probability `survival`, and count the survivors 1 / survival
                     // times over: on average the same light, for fewer rays.
-                    survival = albedo.max_element();
+                    let survival = albedo.max_element();
                     if self.rng.uniform() >= survival {
                         return;
                     }
+                    self.weight /= survival;
                 }
-                self.weight *= albedo / survival;
                 let direction = cosine_direction(hit.normal, &mut self.rng);
                 self.go_on(Ray::new(hit.point + epsilon * hit.normal, direction));
             }
