@@ -72,12 +72,14 @@ mod tests {
         let ray = Ray::new(towards_light * 30.0, -towards_light);
         let hit = scene.hit(&ray).unwrap();
         assert!(visible(&scene, &hit, EPSILON));
-        let shadowed = radiance(&scene, &ray, EPSILON);
-        assert_eq!(
-            shadowed,
-            stage3_colors::radiance(&scene, &ray),
-            "lit points are as before"
+        let lit = radiance(&scene, &ray, EPSILON);
+        let before = stage3_colors::radiance(&scene, &ray);
+        // Lit points are as in chapter 3, to rounding (the constants are grouped differently).
+        assert!(
+            (lit - before).length() < 1e-12 * before.length(),
+            "{lit} vs {before}"
         );
+        assert!(before.length() > 0.1);
     }
 
     #[test]
