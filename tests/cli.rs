@@ -220,3 +220,41 @@ pub fn listing(folder: &Path) -> Vec<String> {
     names.sort();
     names
 }
+
+/// Runs the binary twice on a small image: once with its own scene, once with that scene as
+/// `--describe` printed it, read back with `--scene`. The two images must be the same file.
+pub fn check_describe_round_trip(binary: &str, extra: &[&str]) {
+    let folder = tempfile::tempdir().expect("temporary folder");
+    let scene = describe(binary);
+    std::fs::write(folder.path().join("scene.json"), &scene).expect("scene file");
+    let mut args: Vec<String> = ["--width", "24", "--height", "20"]
+        .iter()
+        .map(|a| a.to_string())
+        .collect();
+    args.extend(extra.iter().map(|a| a.to_string()));
+    let own = [args.clone(), vec!["-o".into(), "own.png".into()]].concat();
+    let read = [
+        args,
+        vec![
+            "--scene".into(),
+            "scene.json".into(),
+            "-o".into(),
+            "read.png".into(),
+        ],
+    ]
+    .concat();
+    for run in [own, read] {
+        let output = run_in(binary, folder.path(), &run);
+        assert!(
+            output.status.success(),
+            "{run:?}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
+    let own = std::fs::read(folder.path().join("own.png")).expect("own.png");
+    let read = std::fs::read(folder.path().join("read.png")).expect("read.png");
+    assert!(
+        own == read,
+        "{binary}: the described scene renders differently"
+    );
+}

@@ -76,3 +76,43 @@ fn figure_08_gamma() {
         snapshot(&stage7_gamma::Gamma::default(), "", SIZE, SIZE)
     );
 }
+
+fn indirect(samples: u32) -> stage8_indirect::Indirect {
+    stage8_indirect::Indirect {
+        samples,
+        ..stage8_indirect::Indirect::default()
+    }
+}
+
+#[test]
+fn figure_09_indirect_1_sample() {
+    assert_snapshot!(
+        "fig09_indirect_1",
+        snapshot(&indirect(1), "--samples 1", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_10_indirect_10_samples() {
+    assert_snapshot!(
+        "fig10_indirect_10",
+        snapshot(&indirect(10), "--samples 10", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_11_indirect_100_samples() {
+    assert_snapshot!(
+        "fig11_indirect_100",
+        snapshot(&indirect(100), "--samples 100", SIZE, SIZE)
+    );
+}
+
+#[test]
+fn figure_12_indirect_1000_samples() {
+    let options = "--samples 1000";
+    assert_snapshot!(
+        "fig12_indirect_1000",
+        snapshot(&indirect(1000), options, SIZE, SIZE)
+    );
+}

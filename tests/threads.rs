@@ -48,3 +48,16 @@ fn stage6_refraction() {
 fn stage7_gamma() {
     same_on_any_number_of_threads(&stage7_gamma::Gamma::default());
 }
+
+#[test]
+fn stage8_indirect() {
+    let stage = stage8_indirect::Indirect {
+        samples: 6,
+        ..stage8_indirect::Indirect::default()
+    };
+    same_on_any_number_of_threads(&stage);
+    same_on_any_number_of_threads(&stage8_indirect::Indirect {
+        roulette: true,
+        ..stage
+    });
+}

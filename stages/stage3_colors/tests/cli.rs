@@ -1,6 +1,9 @@
 //! The `stage3_colors` binary as a user runs it.
 
-use course_tests::cli::{check_default_run, check_failures, common_cases, describe, unshadable};
+use course_tests::cli::{
+    check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
+    unshadable,
+};
 use serde_json::json;
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage3_colors");
@@ -18,4 +21,9 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
     cases.push(unshadable(&scene, json!({ "type": "glass", "ior": 1.5 })));
 
     check_failures(BINARY, &cases);
+}
+
+#[test]
+fn the_described_scene_renders_the_same_image() {
+    check_describe_round_trip(BINARY, &[]);
 }

@@ -1,7 +1,8 @@
 //! The `stage4_shadows` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_default_run, check_failures, common_cases, describe, unshadable,
+    Case, check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
+    unshadable,
 };
 use serde_json::json;
 
@@ -23,4 +24,9 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
     cases.push(Case::new(&["--epsilon", "inf"], 2, "--epsilon"));
     cases.push(Case::new(&["--epsilon", "tiny"], 2, "--epsilon"));
     check_failures(BINARY, &cases);
+}
+
+#[test]
+fn the_described_scene_renders_the_same_image() {
+    check_describe_round_trip(BINARY, &[]);
 }

@@ -1,6 +1,8 @@
 //! The `stage7_gamma` binary as a user runs it.
 
-use course_tests::cli::{Case, check_default_run, check_failures, common_cases, describe};
+use course_tests::cli::{
+    Case, check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
+};
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage7_gamma");
 
@@ -17,4 +19,9 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
     cases.push(Case::new(&["--epsilon", "-0.1"], 2, "--epsilon"));
     cases.push(Case::new(&["--epsilon", "NaN"], 2, "--epsilon"));
     check_failures(BINARY, &cases);
+}
+
+#[test]
+fn the_described_scene_renders_the_same_image() {
+    check_describe_round_trip(BINARY, &[]);
 }

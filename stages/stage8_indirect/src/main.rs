@@ -23,7 +23,12 @@ struct Options {
     samples: u32,
 
     /// Seed of the random numbers: the same seed gives the same image, on any number of threads
-    #[arg(long, default_value_t = 0, value_name = "S")]
+    #[arg(
+        long,
+        default_value_t = 0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
     seed: u64,
 
     /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased, noisier
