@@ -1,19 +1,21 @@
 //! Following several paths side by side.
 //!
 //! A path is a chain: each ray starts where the last one hit, so a processor following one path
-//! spends most of its time waiting for the answer to the last scene query. Paths of the same
-//! pixel do not depend on each other, so following a few of them in turn, one bounce of each,
-//! gives the processor independent work to do while it waits: on the course's machine, four
-//! side by side run about as fast as one alone (the book's appendix on speed has the numbers).
-//! The light each path gathers is the same as if it were followed alone.
+//! spends much of its time waiting for the answer to the last scene query. Paths of the same
+//! pixel do not depend on each other, so following several of them in turn, one bounce of each,
+//! gives the processor independent work to do while it waits; and their rays, four at a time,
+//! fill the lanes of one SIMD query ([`Spheres::closest_of_four`](crate::Spheres::closest_of_four)).
+//! The light each path gathers is the same as if it were followed alone. The book's appendix on
+//! speed has the measurements.
 
 use crate::hit::Hit;
 use crate::ray::Ray;
 use crate::rays;
 use crate::scene::Scene;
 
-/// How many paths to follow side by side: more hide no more waiting.
-pub const SIDE_BY_SIDE: usize = 4;
+/// How many paths to follow side by side, a multiple of four. Measured on the course's machine
+/// (figure 12, 512 x 512): 4 give 0.054 s per sample, 8 give 0.050, 16 give 0.043, 32 no better.
+pub const SIDE_BY_SIDE: usize = 16;
 
 /// A path that [`follow`] can advance, one bounce at a time.
 pub trait Path {
@@ -26,8 +28,9 @@ pub trait Path {
 }
 
 // ANCHOR: follow
-/// Follows up to four paths to their ends, a bounce of each in turn: the scene query of their
-/// four rays at once (one per SIMD lane), then what each path does at its hit.
+/// Follows up to [`SIDE_BY_SIDE`] paths to their ends, a bounce of each in turn: the scene
+/// queries of all their rays, four at once (one per SIMD lane), then what each path does at its
+/// hit.
 ///
 /// # Panics
 ///
@@ -57,7 +60,14 @@ pub fn follow<P: Path>(scene: &Scene, paths: &mut [P]) {
             return;
         }
         rays::count_many(live);
-        let closest = scene.spheres.closest_of_four(&rays);
+        let mut closest = [None; SIDE_BY_SIDE];
+        for (chunk, answers) in closest.chunks_exact_mut(4).enumerate() {
+            let lanes = 4 * chunk..4 * chunk + 4;
+            if going[lanes.clone()].contains(&true) {
+                let four: &[Ray; 4] = rays[lanes].try_into().expect("four lanes");
+                answers.copy_from_slice(&scene.spheres.closest_of_four(four));
+            }
+        }
         for (lane, path) in paths.iter_mut().enumerate() {
             if going[lane] {
                 let hit = closest[lane].map(|(index, t)| scene.hit_at(&rays[lane], index, t));

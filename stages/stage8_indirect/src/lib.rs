@@ -64,15 +64,22 @@ impl Stage for Indirect {
 
     // ANCHOR: pixel
     /// The mean radiance of `samples` paths through the pixel's centre, each with its own random
-    /// numbers, followed four at a time side by side.
+    /// numbers, followed side by side, [`SIDE_BY_SIDE`] at a time.
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         let ray = camera.through_pixel(x, y);
+        let path = |sample| {
+            let rng = PixelRng::new(self.seed, x, y, sample);
+            LightPath::new(ray, scene.bounces, rng, self.epsilon, self.roulette)
+        };
         let mut sum = DVec3::ZERO;
         for first in (0..self.samples).step_by(SIDE_BY_SIDE) {
             let count = (self.samples - first).min(SIDE_BY_SIDE as u32) as usize;
-            let mut paths: [LightPath; SIDE_BY_SIDE] = std::array::from_fn(|i| {
-                let rng = PixelRng::new(self.seed, x, y, first + i as u32);
-                LightPath::new(ray, scene.bounces, rng, self.epsilon, self.roulette)
+            let leader = path(first);
+            // Places beyond `count` hold copies of the first path, which are not followed.
+            let mut paths: [LightPath; SIDE_BY_SIDE] = std::array::from_fn(|i| match i {
+                0 => leader.clone(),
+                i if i < count => path(first + i as u32),
+                _ => leader.clone(),
             });
             side_by_side::follow(scene, &mut paths[..count]);
             sum += paths[..count]
@@ -86,9 +93,8 @@ impl Stage for Indirect {
 
     fn summary(&self, elapsed: Duration) -> String {
         let per_sample = elapsed.as_secs_f64() / f64::from(self.samples);
-        format!(
-            " ({} samples per pixel, {per_sample:.4} s per sample)",
-            self.samples
-        )
+        let plural = if self.samples == 1 { "" } else { "s" };
+        let samples = self.samples;
+        format!(" ({samples} sample{plural} per pixel, {per_sample:.4} s per sample)")
     }
 }
