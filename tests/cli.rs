@@ -258,3 +258,56 @@ pub fn check_describe_round_trip(binary: &str, extra: &[&str]) {
         "{binary}: the described scene renders differently"
     );
 }
+
+/// Starts a long render over an existing `out.png`, sends it `signal` after half a second, and
+/// checks that it stops within two seconds, that `out.png` is untouched and that nothing else
+/// was left in the folder. Returns the exit code and stderr (`None` if killed by the signal).
+pub fn interrupt(binary: &str, long_render: &[&str], signal: &str) -> (Option<i32>, String) {
+    use std::time::{Duration, Instant};
+    let folder = tempfile::tempdir().expect("temporary folder");
+    let previous = b"the previous figure".to_vec();
+    std::fs::write(folder.path().join("out.png"), &previous).expect("previous file");
+    let mut child = Command::new(binary)
+        .args(long_render)
+        .args(["-o", "out.png"])
+        .current_dir(folder.path())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start the render");
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(
+        child.try_wait().expect("poll").is_none(),
+        "the render finished too soon to interrupt"
+    );
+    let sent = Instant::now();
+    let kill = Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(kill.success());
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("poll") {
+            break status;
+        }
+        assert!(
+            sent.elapsed() < Duration::from_secs(2),
+            "still running 2 s after {signal}"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
+        .expect("read stderr");
+    assert_eq!(
+        std::fs::read(folder.path().join("out.png")).expect("out.png"),
+        previous,
+        "out.png changed"
+    );
+    assert_eq!(
+        listing(folder.path()),
+        vec!["out.png".to_string()],
+        "files left behind"
+    );
+    (status.code(), stderr)
+}

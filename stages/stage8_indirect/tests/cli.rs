@@ -102,3 +102,24 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
 fn the_described_scene_renders_the_same_image() {
     check_describe_round_trip(BINARY, &["--samples", "2"]);
 }
+
+const LONG: &[&str] = &["--samples", "100000", "--width", "256", "--height", "256"];
+
+#[test]
+fn ctrl_c_stops_the_render_promptly_and_writes_nothing() {
+    let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-INT");
+    assert_eq!(code, Some(130), "{stderr}");
+    assert_eq!(stderr.trim_end(), "error: interrupted; no image written");
+}
+
+#[test]
+fn a_terminated_render_stops_the_same_way() {
+    let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-TERM");
+    assert_eq!(code, Some(130), "{stderr}");
+}
+
+#[test]
+fn a_killed_render_leaves_the_previous_file_intact() {
+    let (code, _) = course_tests::cli::interrupt(BINARY, LONG, "-KILL");
+    assert_eq!(code, None, "killed by the signal");
+}
