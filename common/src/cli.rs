@@ -8,6 +8,8 @@ use std::path::PathBuf;
 use clap::error::ErrorKind;
 use clap::{Args, Parser};
 
+use crate::stage::Stage;
+
 /// The largest width or height accepted.
 pub const MAX_DIMENSION: u32 = 65_536;
 
@@ -44,6 +46,20 @@ pub struct CommonArgs {
     /// Worker threads [default: one per core]. The image is the same for any number
     #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
+}
+
+/// A stage's whole command line: the options every stage shares, and the stage they set up.
+/// The binary of a stage is `common::run::main::<Options>()`; the figures of the book are made
+/// by parsing their arguments with the same `Options`.
+pub trait StageCommand: Parser {
+    /// The stage this command line runs.
+    type Stage: Stage;
+
+    /// The options every stage shares.
+    fn common(&self) -> &CommonArgs;
+
+    /// The stage, as its own options set it up.
+    fn stage(&self) -> Self::Stage;
 }
 
 /// Parses the command line into `P`. `--help` and `--version` print and exit 0; any other

@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use crate::cli::{CommonArgs, MAX_PIXELS};
+use crate::cli::{CommonArgs, MAX_PIXELS, StageCommand};
 use crate::output::{self, Format};
 use crate::render::{self, RenderError, Watch};
 use crate::scene::Scene;
@@ -47,6 +47,12 @@ impl fmt::Display for Failure {
             Failure::Render(why) => write!(f, "{why}"),
         }
     }
+}
+
+/// The whole of a stage's binary: parses the command line into `C`, then [`run`]s its stage.
+pub fn main<C: StageCommand>() -> ExitCode {
+    let command: C = crate::cli::parse();
+    run(command.common(), &command.stage())
 }
 
 /// Runs a stage as a command-line tool: reads or builds the scene, renders it and writes the

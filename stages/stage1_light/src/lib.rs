@@ -5,9 +5,11 @@
 //! white and diffuse, lit by one point light (Figure 1). With `--flat`, the pixel is simply white
 //! wherever the ray hits, which is the step before any lighting.
 
+mod options;
 mod scene;
 mod shading;
 
+pub use options::Options;
 pub use scene::{INTENSITY, scene};
 pub use shading::{flat, irradiance, radiance};
 

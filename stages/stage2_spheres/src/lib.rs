@@ -5,8 +5,10 @@
 //! nearly flat. A ray may pass through several spheres; the one it meets first is the one seen
 //! (the closest hit, `Scene::hit` in `common`). Shading is still chapter 1's (Figure 2).
 
+mod options;
 mod scene;
 
+pub use options::Options;
 pub use scene::{INTENSITY, room, scene};
 pub use stage1_light::radiance;
 

@@ -4,9 +4,11 @@
 //! white diffuse surface of chapter 1 had a BRDF of `1 / pi`; a coloured one has `albedo / pi`
 //! (Figure 3).
 
+mod options;
 mod scene;
 mod shading;
 
+pub use options::Options;
 pub use scene::{INTENSITY, albedo_of, scene};
 pub use shading::radiance;
 

@@ -8,8 +8,10 @@
 //! points then shadow themselves, which is the speckle of Figure 4 (`--epsilon 0`). Starting the
 //! shadow ray at `P + epsilon N`, a little above the surface, removes it.
 
+mod options;
 mod shading;
 
+pub use options::Options;
 pub use shading::{direct_light, light_visible, radiance};
 /// Chapter 3's scene: only the shading changes.
 pub use stage3_colors::scene;

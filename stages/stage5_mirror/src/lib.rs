@@ -5,10 +5,12 @@
 //! and the pixel takes the radiance that ray brings back. That ray may hit the mirror again, so
 //! shading becomes recursive, bounded by the scene's number of bounces (Figure 6).
 
+mod options;
 mod reflect;
 mod scene;
 mod shading;
 
+pub use options::Options;
 pub use reflect::reflect;
 pub use scene::{mirror_sphere, on_the_floor, scene};
 pub use shading::radiance;

@@ -9,10 +9,12 @@
 //! formula has a negative argument. The light is then reflected entirely, inside the glass (total
 //! internal reflection), and so is our ray.
 
+mod options;
 mod refract;
 mod scene;
 mod shading;
 
+pub use options::Options;
 pub use refract::refract;
 pub use scene::{IOR, glass_sphere, scene};
 pub use shading::radiance;

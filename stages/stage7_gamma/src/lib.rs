@@ -12,8 +12,10 @@
 //! nothing burns out, and the image is brighter and less contrasted (Figure 8). The shading is
 //! chapter 6's, unchanged.
 
+mod options;
 mod scene;
 
+pub use options::Options;
 pub use scene::{GAMMA, INTENSITY, scene};
 pub use stage6_refraction::radiance;
 

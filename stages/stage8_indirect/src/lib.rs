@@ -8,10 +8,12 @@
 //! albedo, is added. Averaged over many paths per pixel, the noise fades as `1 / sqrt(n)`
 //! (Figures 9 to 12: 1, 10, 100 and 1000 paths per pixel).
 
+mod options;
 mod sampling;
 mod scene;
 mod shading;
 
+pub use options::Options;
 pub use sampling::{cosine_direction, tangent_frame};
 pub use scene::{INTENSITY, scene};
 pub use shading::LightPath;

@@ -1,0 +1,34 @@
+//! The command line of `stage1_light`: the options every stage shares, and this chapter's own.
+
+use crate::Light;
+use clap::Parser;
+use common::cli::CommonArgs;
+use common::cli::StageCommand;
+
+/// Chapter 1, light: the centre sphere lit by a point light (Figure 1).
+///
+/// Run with no options to render Figure 1 to stage1_light.png; --flat draws the white disc
+/// before lighting.
+#[derive(Parser)]
+#[command(name = "stage1_light", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+
+    /// Draw every hit flat white, without lighting: the step before Figure 1
+    #[arg(long)]
+    pub flat: bool,
+}
+
+impl StageCommand for Options {
+    type Stage = Light;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Light {
+        Light { flat: self.flat }
+    }
+}

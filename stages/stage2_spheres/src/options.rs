@@ -1,0 +1,29 @@
+//! The command line of `stage2_spheres`: the options every stage shares, and this chapter's own.
+
+use crate::Spheres;
+use clap::Parser;
+use common::cli::CommonArgs;
+use common::cli::StageCommand;
+
+/// Chapter 2, several spheres: the centre sphere in a room of huge spheres (Figure 2).
+///
+/// Run with no options to render Figure 2 to stage2_spheres.png.
+#[derive(Parser)]
+#[command(name = "stage2_spheres", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+}
+
+impl StageCommand for Options {
+    type Stage = Spheres;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Spheres {
+        Spheres
+    }
+}

@@ -1,0 +1,29 @@
+//! The command line of `stage3_colors`: the options every stage shares, and this chapter's own.
+
+use crate::Colors;
+use clap::Parser;
+use common::cli::CommonArgs;
+use common::cli::StageCommand;
+
+/// Chapter 3, colours: every sphere with its albedo (Figure 3).
+///
+/// Run with no options to render Figure 3 to stage3_colors.png.
+#[derive(Parser)]
+#[command(name = "stage3_colors", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+}
+
+impl StageCommand for Options {
+    type Stage = Colors;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Colors {
+        Colors
+    }
+}

@@ -1,0 +1,58 @@
+//! The command line of `stage8_indirect`: the options every stage shares, and this chapter's own.
+
+use crate::{Indirect, SAMPLES};
+use clap::Parser;
+use common::cli::StageCommand;
+use common::cli::{self, CommonArgs};
+use stage4_shadows::EPSILON;
+
+/// Chapter 8, indirect light: Monte Carlo paths through the room (Figures 9 to 12).
+///
+/// Run with no options to render Figure 11 (100 samples per pixel) to stage8_indirect.png;
+/// --samples 1, 10 and 1000 give Figures 9, 10 and 12.
+#[derive(Parser)]
+#[command(name = "stage8_indirect", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+
+    /// Paths per pixel, averaged: 1, 10, 100 and 1000 give Figures 9 to 12
+    #[arg(long, default_value_t = SAMPLES, value_name = "N", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub samples: u32,
+
+    /// Seed of the random numbers: the same seed gives the same image, on any number of threads
+    #[arg(
+        long,
+        default_value_t = 0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
+    seed: u64,
+
+    /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased, noisier
+    #[arg(long)]
+    pub roulette: bool,
+
+    /// How far from the surface, along the normal, secondary rays start
+    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::non_negative)]
+    pub epsilon: f64,
+}
+
+impl StageCommand for Options {
+    type Stage = Indirect;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Indirect {
+        Indirect {
+            epsilon: self.epsilon,
+            samples: self.samples,
+            seed: self.seed,
+            roulette: self.roulette,
+        }
+    }
+}
