@@ -1,0 +1,161 @@
+//! `cargo run --release -p figures`: renders every figure of the book at 512 x 512 into
+//! `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`), the table of render
+//! times of chapter 8 (`times.md`) and its convergence plot (`convergence.svg`).
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::Parser;
+use common::output::{self, Format};
+use figures::convergence;
+use figures::manifest::{Entry, Manifest};
+use figures::{FIGURES, cores, render};
+
+/// Renders the figures of the book, their manifest, and the convergence plot of chapter 8.
+#[derive(Parser)]
+#[command(name = "figures", version)]
+struct Options {
+    /// Folder to write into
+    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../book/src/figures"))]
+    out: PathBuf,
+
+    /// Render only the figures with these file names (the others keep their manifest entries)
+    #[arg(long, value_name = "FILE")]
+    only: Vec<String>,
+
+    /// Do not measure the convergence of chapter 8 (it takes about a minute)
+    #[arg(long)]
+    no_convergence: bool,
+}
+
+fn main() -> ExitCode {
+    let options: Options = common::cli::parse();
+    match run(&options) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
+    let out = &options.out;
+    if !out.is_dir() {
+        return Err(format!("{} is not a folder", out.display()).into());
+    }
+    for name in &options.only {
+        if !FIGURES.iter().any(|f| f.file == *name) {
+            return Err(format!("--only {name}: no such figure").into());
+        }
+    }
+    let manifest_path = out.join("manifest.json");
+    let previous: Option<Manifest> = std::fs::read_to_string(&manifest_path)
+        .ok()
+        .and_then(|text| serde_json::from_str(&text).ok());
+    let threads = cores();
+    let mut entries = Vec::new();
+    for figure in &FIGURES {
+        let wanted = options.only.is_empty() || options.only.iter().any(|f| f == figure.file);
+        if !wanted {
+            if let Some(entry) = previous
+                .as_ref()
+                .and_then(|m| m.figures.iter().find(|e| e.file == figure.file))
+            {
+                entries.push(entry.clone());
+            }
+            continue;
+        }
+        let rendered = render(figure, threads)?;
+        let path = out.join(figure.file);
+        output::write(&path, &rendered.image, Format::Png, rendered.gamma)?;
+        println!(
+            "{}: {} in {:.3} s ({})",
+            figure.file,
+            figure.command(),
+            rendered.seconds,
+            rendered.hash
+        );
+        entries.push(Entry {
+            file: figure.file.to_string(),
+            figure: figure.number,
+            caption: figure.caption.to_string(),
+            stage: figure.stage.to_string(),
+            arguments: figure.arguments.to_string(),
+            command: figure.command(),
+            width: rendered.image.width(),
+            height: rendered.image.height(),
+            pixels: rendered.hash,
+            seconds: rendered.seconds,
+            rays: rendered.rays,
+        });
+    }
+    let manifest = Manifest {
+        machine: machine(threads),
+        figures: entries,
+    };
+    write_text(
+        &manifest_path,
+        &(serde_json::to_string_pretty(&manifest)? + "\n"),
+    )?;
+    write_text(&out.join("manifest.md"), &manifest.to_markdown())?;
+    write_text(&out.join("times.md"), &times(&manifest))?;
+    if !options.no_convergence {
+        let measured = convergence::measure(threads, |line| println!("{line}"));
+        write_text(
+            &out.join("convergence.json"),
+            &(serde_json::to_string_pretty(&measured)? + "\n"),
+        )?;
+        write_text(&out.join("convergence.md"), &measured.to_markdown())?;
+        convergence::plot(&measured, &out.join("convergence.svg"))?;
+        println!("convergence.svg written");
+    }
+    Ok(())
+}
+
+/// The table of chapter 8's render times beside the report's.
+fn times(manifest: &Manifest) -> String {
+    let report = [
+        (1, "19.3 s"),
+        (10, "201.7 s"),
+        (100, "1982.8 s"),
+        (1000, "not given"),
+    ];
+    let mut text = String::from(
+        "| samples per pixel, n | this course, 512 x 512 | seconds per sample | the report |\n|---|---|---|---|\n",
+    );
+    for (n, theirs) in report {
+        let arguments = format!("--samples {n}");
+        if let Some(e) = manifest
+            .figures
+            .iter()
+            .find(|e| e.stage == "stage8_indirect" && e.arguments == arguments)
+        {
+            text.push_str(&format!(
+                "| {n} | {:.2} s | {:.4} | {theirs} |\n",
+                e.seconds,
+                e.seconds / f64::from(n)
+            ));
+        }
+    }
+    text.push_str(&format!("\nThis course's times: {}.\n", manifest.machine));
+    text
+}
+
+/// A short description of this machine.
+fn machine(threads: usize) -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "an unknown processor".to_string());
+    format!("{model}, {threads} threads, release build")
+}
+
+fn write_text(path: &Path, text: &str) -> std::io::Result<()> {
+    std::fs::write(path, text)
+}
