@@ -94,18 +94,19 @@ impl Group {
     }
 }
 
-/// For each lane, whether the sphere meets a ray at a distance between 0 and `distance`, from
-/// `b = <d, o - c>` and `k = |o - c|^2 - r^2`: `Sphere::intersect`'s question, answered without
-/// its square root.
+/// For each lane, whether the sphere meets the segment `o + t a`, `0 < t < 1`, from
+/// `b = <a, o - c>`, `k = |o - c|^2 - r^2` and `a2 = |a|^2`: `Sphere::intersect`'s question for a
+/// segment, answered without square root or division.
 ///
-/// With `m = -b - distance`, the hit `-b -+ sqrt(disc)` lies before `distance` when `m < 0` or
-/// `m^2 < disc` for the near root, and when `m < 0` and `disc < m^2` for the far one. The near
-/// root is the hit when the ray starts outside the sphere (`k > 0`) and the sphere is ahead
-/// (`b < 0`); the far one when it starts inside (`k <= 0`).
+/// The roots are `t = (-b -+ sqrt(disc)) / a2` with `disc = b^2 - a2 k`. With `m = -b - a2`, a root
+/// lies before the end of the segment when `m < 0` or `m^2 < disc` for the near root, and when
+/// `m < 0` and `disc < m^2` for the far one. The near root is the hit when the segment starts
+/// outside the sphere (`k > 0`) and the sphere is ahead (`b < 0`); the far one when it starts
+/// inside (`k <= 0`).
 #[inline(always)]
-fn hit_before(b: Lanes, k: Lanes, distance: Lanes) -> Lanes {
-    let discriminant = b * b - k;
-    let m = -b - distance;
+fn crosses(b: Lanes, k: Lanes, a2: Lanes) -> Lanes {
+    let discriminant = b * b - a2 * k;
+    let m = -b - a2;
     let m2 = m * m;
     let zero = Lanes::ZERO;
     let before = m.simd_lt(zero);
@@ -116,7 +117,8 @@ fn hit_before(b: Lanes, k: Lanes, distance: Lanes) -> Lanes {
 }
 
 impl Group {
-    /// For each sphere of the group, whether the ray meets it closer than `distance`.
+    /// For each sphere of the group, whether the ray meets it closer than `distance` (the
+    /// segment from the origin to `distance` along the unit direction).
     #[inline(always)]
     fn closer_than(&self, ray: &Spread, distance: Lanes) -> Lanes {
         let [ox, oy, oz] = [
@@ -125,9 +127,10 @@ impl Group {
             ray.origin[2] - self.z,
         ];
         let [dx, dy, dz] = ray.direction;
-        let b = dx * ox + dy * oy + dz * oz;
+        let (ax, ay, az) = (dx * distance, dy * distance, dz * distance);
+        let b = ax * ox + ay * oy + az * oz;
         let k = (ox * ox + oy * oy + oz * oz) - self.radius2;
-        hit_before(b, k, distance)
+        crosses(b, k, ax * ax + ay * ay + az * az)
     }
 }
 
@@ -167,13 +170,15 @@ impl Outlooks {
     /// Whether a sphere crosses the segment from `from` to `to`.
     fn any_crossing_to(&self, to: DVec3) -> bool {
         let along = to - self.from;
-        let length = along.length();
-        let d = along / length;
-        let (dx, dy, dz) = (Lanes::splat(d.x), Lanes::splat(d.y), Lanes::splat(d.z));
-        let length = Lanes::splat(length);
+        let a2 = Lanes::splat(along.length_squared());
+        let (ax, ay, az) = (
+            Lanes::splat(along.x),
+            Lanes::splat(along.y),
+            Lanes::splat(along.z),
+        );
         self.groups.iter().any(|group| {
-            let b = dx * group.x + dy * group.y + dz * group.z;
-            hit_before(b, group.k, length).any()
+            let b = ax * group.x + ay * group.y + az * group.z;
+            crosses(b, group.k, a2).any()
         })
     }
 }

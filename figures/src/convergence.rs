@@ -151,10 +151,13 @@ pub fn plot(convergence: &Convergence, path: &Path) -> Result<(), Box<dyn std::e
         .map(|i| 10f64.powf(f64::from(i) / 10.0))
         .map(|n| (n, first / n.sqrt()))
         .collect();
+    // A wide pale band under the measured line, which follows it so closely that a thin one
+    // would be hidden.
+    let band = RGBColor(255, 150, 150).stroke_width(8);
     chart
-        .draw_series(LineSeries::new(line, RED.stroke_width(1)))?
+        .draw_series(LineSeries::new(line, band))?
         .label("1 / sqrt(n), through n = 1")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], band));
     chart
         .draw_series(LineSeries::new(points.clone(), BLUE.stroke_width(2)))?
         .label("measured")
