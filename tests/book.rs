@@ -151,3 +151,22 @@ fn every_listing_comes_from_an_anchor_in_the_code() {
     }
     assert!(listings >= 20, "only {listings} listings in the book");
 }
+
+#[test]
+fn the_example_snapshot_of_the_readme_and_the_book_is_the_real_one() {
+    let snapshot = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("snapshots/figures__fig05_shadows.snap"),
+    )
+    .expect("snapshot");
+    let body = snapshot.splitn(3, "---\n").nth(2).expect("insta header");
+    let head: Vec<&str> = body.lines().take(6).collect();
+    let example = head.join("\n");
+    for file in ["../README.md", "../book/src/introduction.md"] {
+        let text =
+            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).expect(file);
+        assert!(
+            text.contains(&example),
+            "{file} shows another snapshot than tests/snapshots/figures__fig05_shadows.snap:\n{example}"
+        );
+    }
+}

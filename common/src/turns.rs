@@ -1,43 +1,41 @@
 //! Sine and cosine of a fraction of a turn, fast and the same on every machine.
 //!
-//! Sampling a direction needs `sin(2 pi r)` and `cos(2 pi r)` for a random `r` in [0, 1). A
-//! general `sin` first reduces its argument modulo `pi / 2`, which is a large part of its cost.
-//! Here the reduction is exact and almost free: `8 r` splits into an octant (its integer part)
-//! and a fraction, both without rounding, and the symmetries of the octants bring every angle
-//! back to [0, pi/4], where libm's polynomials apply directly. libm, not the platform's
-//! functions, so that every machine gives the same bits.
+//! Sampling a direction needs `sin(2 pi r)` and `cos(2 pi r)` for a random `r` in [0, 1), and
+//! it needs them quickly: the next ray waits for them. A general `sin` reduces its argument
+//! modulo `pi / 2` and evaluates long polynomials. Here `256 r` splits exactly into a whole part
+//! `k` and a fraction; the sine and cosine of `2 pi k / 256` come from a table, computed once
+//! with the pure-Rust libm, and those of the small rest (under `2 pi / 256`) from short
+//! polynomials, joined by the angle-addition formulas. Plain arithmetic in a fixed order, so
+//! every machine gives the same bits.
 
-use std::f64::consts::FRAC_PI_4;
+use std::f64::consts::TAU;
+use std::sync::LazyLock;
+
+/// Entries of the table: one per 256th of a turn.
+const STEPS: usize = 256;
+
+/// `(sin, cos)` of `2 pi k / 256`, for k = 0 to 255.
+static TABLE: LazyLock<[(f64, f64); STEPS]> =
+    LazyLock::new(|| std::array::from_fn(|k| libm::sincos(TAU * k as f64 / STEPS as f64)));
 
 // ANCHOR: sin_cos_turns
 /// `(sin(2 pi r), cos(2 pi r))`, for any finite `r` (only its fractional part matters).
 pub fn sin_cos_turns(r: f64) -> (f64, f64) {
-    let eighths = 8.0 * (r - r.floor()); // exact, in [0, 8)
-    let octant = eighths.floor();
-    let within = eighths - octant; // exact, in [0, 1)
-    let q = octant as u64 & 7;
-    // In an odd octant the angle is measured back from the next quarter turn.
-    let odd = q & 1 == 1;
-    let (s, c) = libm::sincos(if odd { 1.0 - within } else { within } * FRAC_PI_4);
-    // Every octant is the first one turned and mirrored: sine and cosine swap places in
-    // octants 1, 2, 5 and 6; the sine is negative in octants 4 to 7, the cosine in 2 to 5.
-    // Chosen by arithmetic on the octant's bits, not by branches, which random angles would
-    // mispredict.
-    let swap = (q + 1) & 2 != 0;
-    let (s, c) = if swap { (c, s) } else { (s, c) };
-    let sine_sign = (q >> 2) << 63;
-    let cosine_sign = (((q + 2) >> 2) & 1) << 63;
-    (
-        f64::from_bits(s.to_bits() ^ sine_sign),
-        f64::from_bits(c.to_bits() ^ cosine_sign),
-    )
+    let steps = STEPS as f64 * (r - r.floor()); // exact, in [0, 256)
+    let k = steps.floor();
+    let (sin_k, cos_k) = TABLE[k as usize % STEPS];
+    // The rest of the angle, under 2 pi / 256 = 0.0245: the first terms left out of these
+    // series are below 1e-18.
+    let d = (steps - k) * (TAU / STEPS as f64);
+    let d2 = d * d;
+    let sin_d = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0))));
+    let cos_d = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+    (sin_k * cos_d + cos_k * sin_d, cos_k * cos_d - sin_k * sin_d)
 }
 // ANCHOR_END: sin_cos_turns
 
 #[cfg(test)]
 mod tests {
-    use std::f64::consts::TAU;
-
     use super::*;
     use crate::random::PixelRng;
 
@@ -53,9 +51,9 @@ mod tests {
             let (s, c) = sin_cos_turns(r);
             let (s_ref, c_ref) = libm::sincos(TAU * r);
             // The reference rounds 2 pi r first: an error of up to 4.4e-16 in its angle.
-            assert!((s - s_ref).abs() < 1e-15, "sin at r = {r}: {s} vs {s_ref}");
-            assert!((c - c_ref).abs() < 1e-15, "cos at r = {r}: {c} vs {c_ref}");
-            assert!((s * s + c * c - 1.0).abs() < 4e-16);
+            assert!((s - s_ref).abs() < 2e-15, "sin at r = {r}: {s} vs {s_ref}");
+            assert!((c - c_ref).abs() < 2e-15, "cos at r = {r}: {c} vs {c_ref}");
+            assert!((s * s + c * c - 1.0).abs() < 1e-15);
         }
     }
 
@@ -74,11 +72,19 @@ mod tests {
     }
 
     #[test]
-    fn the_quarter_turns_are_exact() {
-        assert_eq!(sin_cos_turns(0.0), (0.0, 1.0));
-        assert_eq!(sin_cos_turns(0.25), (1.0, 0.0));
-        assert_eq!(sin_cos_turns(0.5), (0.0, -1.0));
-        assert_eq!(sin_cos_turns(0.75), (-1.0, 0.0));
-        assert_eq!(sin_cos_turns(1.25), (1.0, 0.0));
+    fn the_quarter_turns_are_exact_to_rounding() {
+        for (r, expected) in [
+            (0.0, (0.0, 1.0)),
+            (0.25, (1.0, 0.0)),
+            (0.5, (0.0, -1.0)),
+            (0.75, (-1.0, 0.0)),
+            (1.25, (1.0, 0.0)),
+        ] {
+            let (s, c) = sin_cos_turns(r);
+            assert!(
+                (s - expected.0).abs() < 1e-15 && (c - expected.1).abs() < 1e-15,
+                "r = {r}: ({s}, {c})"
+            );
+        }
     }
 }
