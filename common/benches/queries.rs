@@ -65,8 +65,9 @@ fn closest_hit(bencher: Bencher) {
     });
 }
 
+/// A ray towards the light, tested for anything closer than the light: the general query.
 #[divan::bench]
-fn shadow_test(bencher: Bencher) {
+fn blocks(bencher: Bencher) {
     let scene = room();
     let rays = rays();
     let light = scene.light.position;
@@ -173,5 +174,18 @@ fn closest_of_four(bencher: Bencher) {
                     .count()
             })
             .sum::<usize>()
+    });
+}
+
+/// The shadow query the renderer asks: does anything lie between a point and the light?
+#[divan::bench]
+fn shadowed(bencher: Bencher) {
+    let scene = room();
+    let points: Vec<DVec3> = rays().iter().map(|ray| ray.origin).collect();
+    bencher.counter(ItemsCount::new(RAYS)).bench(|| {
+        points
+            .iter()
+            .filter(|&&point| scene.shadowed(divan::black_box(point)))
+            .count()
     });
 }
