@@ -17,7 +17,7 @@ mod shading;
 pub use options::Options;
 pub use refract::refract;
 pub use scene::{IOR, glass_sphere, scene};
-pub use shading::radiance;
+pub use shading::{radiance, through_glass};
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};
 use stage4_shadows::EPSILON;

@@ -1,10 +1,25 @@
 //! Shading of chapter 6: diffuse surfaces, mirrors and glass.
 
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Hit, Material, Ray, Scene};
 use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
 
 use crate::refract::refract;
+
+// ANCHOR: through_glass
+/// The ray that goes on from a hit on glass: refracted through the surface, or reflected when it
+/// meets the surface beyond the critical angle (total internal reflection). It starts on the
+/// side it goes on.
+pub fn through_glass(ray: &Ray, hit: &Hit, ior: f64, epsilon: f64) -> Ray {
+    // Entering, the ray goes from air (1) into glass (ior); leaving, the other way.
+    let eta = if hit.outside { 1.0 / ior } else { ior };
+    let (point, normal) = (hit.point, hit.normal);
+    match refract(ray.direction, normal, eta) {
+        Some(direction) => Ray::new(point - epsilon * normal, direction),
+        None => Ray::new(point + epsilon * normal, reflect(ray.direction, normal)),
+    }
+}
+// ANCHOR_END: through_glass
 
 // ANCHOR: radiance
 /// Radiance towards the ray's origin from what it meets: direct light on a diffuse surface; on a
@@ -22,15 +37,7 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DV
             radiance(scene, &reflected, epsilon, bounces_left - 1)
         }
         Material::Glass { ior } => {
-            // Entering, the ray goes from air (1) into glass (ior); leaving, the other way.
-            let eta = if hit.outside { 1.0 / ior } else { ior };
-            let (point, normal) = (hit.point, hit.normal);
-            let next = match refract(ray.direction, normal, eta) {
-                // The refracted ray continues on the far side of the surface: start it there.
-                Some(direction) => Ray::new(point - epsilon * normal, direction),
-                // Total internal reflection: the ray stays on this side.
-                None => Ray::new(point + epsilon * normal, reflect(ray.direction, normal)),
-            };
+            let next = through_glass(ray, &hit, ior, epsilon);
             radiance(scene, &next, epsilon, bounces_left - 1)
         }
     }
@@ -76,6 +83,48 @@ mod tests {
             let grazing = Ray::new(near_wall, direction);
             assert!(radiance(&scene, &grazing, EPSILON, 5).is_finite());
         }
+    }
+
+    #[test]
+    fn total_internal_reflection_follows_the_mirror_direction() {
+        // Inside the glass, a ray that meets the surface 80 degrees from the normal (beyond the
+        // critical angle, 50.3 degrees) goes on as its mirror reflection, on the inner side.
+        // (Inside a sphere it then meets the surface at 80 degrees again, and again: the light
+        // stays in the glass until the bounces run out.)
+        let scene = scene();
+        let glass = glass_sphere();
+        let angle = 80f64.to_radians();
+        let direction = DVec3::new(angle.sin(), angle.cos(), 0.0);
+        let ray = Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
+        let hit = scene.hit(&ray).unwrap();
+        assert!(!hit.outside && hit.sphere.name == "glass");
+        let next = through_glass(&ray, &hit, crate::IOR, EPSILON);
+        assert_eq!(
+            next.direction,
+            stage5_mirror::reflect(ray.direction, hit.normal)
+        );
+        assert_eq!(next.origin, hit.point + EPSILON * hit.normal);
+        assert!((next.direction.dot(hit.normal) + ray.direction.dot(hit.normal)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn below_the_critical_angle_the_ray_crosses_into_the_air() {
+        let scene = scene();
+        let glass = glass_sphere();
+        let angle = 30f64.to_radians();
+        let direction = DVec3::new(angle.sin(), angle.cos(), 0.0);
+        let ray = Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
+        let hit = scene.hit(&ray).unwrap();
+        let next = through_glass(&ray, &hit, crate::IOR, EPSILON);
+        assert_eq!(
+            Some(next.direction),
+            refract(ray.direction, hit.normal, crate::IOR)
+        );
+        assert_eq!(next.origin, hit.point - EPSILON * hit.normal);
+        assert!(
+            next.direction.dot(hit.normal) < 0.0,
+            "it leaves through the surface"
+        );
     }
 
     #[test]

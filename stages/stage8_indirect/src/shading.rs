@@ -5,7 +5,7 @@ use common::side_by_side::Path;
 use common::{DVec3, Hit, Material, Ray, Scene};
 use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
-use stage6_refraction::refract;
+use stage6_refraction::through_glass;
 
 use crate::sampling::cosine_direction;
 
@@ -89,14 +89,7 @@ impl Path for LightPath {
                 let direction = reflect(incoming, hit.normal);
                 self.go_on(Ray::new(hit.point + epsilon * hit.normal, direction));
             }
-            Material::Glass { ior } => {
-                let eta = if hit.outside { 1.0 / ior } else { ior };
-                let (point, normal) = (hit.point, hit.normal);
-                self.go_on(match refract(incoming, normal, eta) {
-                    Some(direction) => Ray::new(point - epsilon * normal, direction),
-                    None => Ray::new(point + epsilon * normal, reflect(incoming, normal)),
-                });
-            }
+            Material::Glass { ior } => self.go_on(through_glass(&ray, &hit, ior, epsilon)),
         }
     }
     // ANCHOR_END: bounce
