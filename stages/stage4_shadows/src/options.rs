@@ -1,7 +1,7 @@
 //! The command line of `stage4_shadows`: the options every stage shares, and this chapter's own.
 
 use crate::{EPSILON, Shadows};
-use clap::Parser;
+use clap::{Args, Parser};
 use common::cli::StageCommand;
 use common::cli::{self, CommonArgs};
 
@@ -16,9 +16,9 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How far above the surface, along the normal, the shadow ray starts; 0 gives Figure 4
-    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::non_negative)]
-    pub epsilon: f64,
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
 }
 
 impl StageCommand for Options {
@@ -30,7 +30,16 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Shadows {
         Shadows {
-            epsilon: self.epsilon,
+            epsilon: self.offset.epsilon,
         }
     }
+}
+
+/// The offset of the rays that leave a surface: an option of chapters 4 to 8.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct Offset {
+    /// How far from a surface, along its normal, the rays that leave it start (shadow rays, then
+    /// reflected and refracted ones); 0 gives the speckle of Figure 4
+    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::non_negative)]
+    pub epsilon: f64,
 }

@@ -2,9 +2,9 @@
 
 use crate::Mirror;
 use clap::Parser;
+use common::cli::CommonArgs;
 use common::cli::StageCommand;
-use common::cli::{self, CommonArgs};
-use stage4_shadows::EPSILON;
+use stage4_shadows::Offset;
 
 /// Chapter 5, a mirror: the room reflected in a mirror sphere (Figure 6).
 ///
@@ -16,9 +16,9 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How far above the surface, along the normal, shadow and reflected rays start
-    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::non_negative)]
-    pub epsilon: f64,
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
 }
 
 impl StageCommand for Options {
@@ -30,7 +30,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Mirror {
         Mirror {
-            epsilon: self.epsilon,
+            epsilon: self.offset.epsilon,
         }
     }
 }

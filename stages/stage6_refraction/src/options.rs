@@ -2,9 +2,9 @@
 
 use crate::Refraction;
 use clap::Parser;
+use common::cli::CommonArgs;
 use common::cli::StageCommand;
-use common::cli::{self, CommonArgs};
-use stage4_shadows::EPSILON;
+use stage4_shadows::Offset;
 
 /// Chapter 6, a glass sphere: the room upside down through refracting glass (Figure 7).
 ///
@@ -16,9 +16,9 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How far from the surface, along the normal, shadow, reflected and refracted rays start
-    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::non_negative)]
-    pub epsilon: f64,
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
 }
 
 impl StageCommand for Options {
@@ -30,7 +30,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Refraction {
         Refraction {
-            epsilon: self.epsilon,
+            epsilon: self.offset.epsilon,
         }
     }
 }

@@ -2,9 +2,9 @@
 
 use crate::{Indirect, SAMPLES};
 use clap::Parser;
+use common::cli::CommonArgs;
 use common::cli::StageCommand;
-use common::cli::{self, CommonArgs};
-use stage4_shadows::EPSILON;
+use stage4_shadows::Offset;
 
 /// Chapter 8, indirect light: Monte Carlo paths through the room (Figures 9 to 12).
 ///
@@ -35,9 +35,9 @@ pub struct Options {
     #[arg(long)]
     pub roulette: bool,
 
-    /// How far from the surface, along the normal, secondary rays start
-    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::non_negative)]
-    pub epsilon: f64,
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
 }
 
 impl StageCommand for Options {
@@ -49,7 +49,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Indirect {
         Indirect {
-            epsilon: self.epsilon,
+            epsilon: self.offset.epsilon,
             samples: self.samples,
             seed: self.seed,
             roulette: self.roulette,
