@@ -369,10 +369,10 @@ mod tests {
     fn closest_one_by_one(list: &[Sphere], ray: &Ray) -> Option<(usize, f64)> {
         let mut closest: Option<(usize, f64)> = None;
         for (index, sphere) in list.iter().enumerate() {
-            if let Some(t) = sphere.intersect(ray) {
-                if closest.is_none_or(|(_, best)| t < best) {
-                    closest = Some((index, t));
-                }
+            if let Some(t) = sphere.intersect(ray)
+                && closest.is_none_or(|(_, best)| t < best)
+            {
+                closest = Some((index, t));
             }
         }
         closest

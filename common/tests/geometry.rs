@@ -93,9 +93,8 @@ proptest! {
         let one_by_one = |ray: &Ray| {
             let mut best: Option<(usize, f64)> = None;
             for (i, sphere) in spheres.iter().enumerate() {
-                if let Some(t) = sphere.intersect(ray) {
-                    if best.is_none_or(|(_, b)| t < b) { best = Some((i, t)); }
-                }
+                if let Some(t) = sphere.intersect(ray)
+                    && best.is_none_or(|(_, b)| t < b) { best = Some((i, t)); }
             }
             best
         };

@@ -90,10 +90,10 @@ fn html_loads(text: &str) -> Vec<String> {
         if let Some(src) = attribute(tag, "src") {
             loads.push(src);
         }
-        if name.eq_ignore_ascii_case("link") {
-            if let Some(href) = attribute(tag, "href") {
-                loads.push(href);
-            }
+        if name.eq_ignore_ascii_case("link")
+            && let Some(href) = attribute(tag, "href")
+        {
+            loads.push(href);
         }
     }
     loads.extend(css_loads(text));
@@ -114,10 +114,10 @@ fn css_loads(text: &str) -> Vec<String> {
     }
     for (start, _) in text.match_indices("@import") {
         let rest = text[start + 7..].trim_start();
-        if let Some(quote) = rest.chars().next().filter(|c| *c == '"' || *c == '\'') {
-            if let Some(end) = rest[1..].find(quote) {
-                loads.push(rest[1..=end].to_string());
-            }
+        if let Some(quote) = rest.chars().next().filter(|c| *c == '"' || *c == '\'')
+            && let Some(end) = rest[1..].find(quote)
+        {
+            loads.push(rest[1..=end].to_string());
         }
     }
     loads
