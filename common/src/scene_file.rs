@@ -67,14 +67,14 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
         return fail(
             "camera.look_at",
             "must differ from camera.position",
-            camera.look_at,
+            camera.look_at.to_array(),
         );
     }
     if view.cross(camera.up).length() <= 1e-12 * view.length() * camera.up.length() {
         return fail(
             "camera.up",
             "must not be zero or parallel to the view direction",
-            camera.up,
+            camera.up.to_array(),
         );
     }
     open_range("camera.fov_degrees", camera.fov_degrees, 0.0, 180.0)?;
@@ -93,7 +93,7 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
                         return fail(
                             &field("material.albedo"),
                             &format!("must have every channel from 0 to 1 ({channel} is {value})"),
-                            albedo,
+                            albedo.to_array(),
                         );
                     }
                 }
@@ -122,7 +122,7 @@ fn vector(field: &str, value: DVec3) -> Result<(), SceneError> {
     if value.is_finite() {
         Ok(())
     } else {
-        fail(field, "must be finite", value)
+        fail(field, "must be finite", value.to_array())
     }
 }
 
