@@ -56,11 +56,6 @@ impl Sphere {
         (far > 0.0).then_some(far) // inside the sphere, or the sphere is behind the ray
     }
     // ANCHOR_END: intersect
-
-    /// Unit normal of the sphere at `point` (which must lie on it), pointing outwards.
-    pub fn outward_normal(&self, point: DVec3) -> DVec3 {
-        (point - self.center) / self.radius
-    }
 }
 
 #[cfg(test)]
@@ -116,12 +111,5 @@ mod tests {
     fn a_sphere_behind_the_origin_is_not_hit() {
         let sphere = unit_sphere_at(DVec3::new(0.0, 0.0, 5.0));
         assert_eq!(sphere.intersect(&ray(DVec3::ZERO, DVec3::NEG_Z)), None);
-    }
-
-    #[test]
-    fn the_outward_normal_is_a_unit_vector_away_from_the_centre() {
-        let sphere = Sphere::new("big", DVec3::new(1.0, 2.0, 3.0), 4.0, Material::Mirror);
-        let n = sphere.outward_normal(DVec3::new(1.0, 2.0, 7.0));
-        assert_eq!(n, DVec3::Z);
     }
 }

@@ -434,6 +434,24 @@ mod tests {
     }
 
     #[test]
+    fn the_outward_normal_is_a_unit_vector_away_from_the_centre() {
+        let spheres = Spheres::from(vec![Sphere::new(
+            "big",
+            DVec3::new(1.0, 2.0, 3.0),
+            4.0,
+            Material::Mirror,
+        )]);
+        assert_eq!(
+            spheres.outward_normal(0, DVec3::new(1.0, 2.0, 7.0)),
+            DVec3::Z
+        );
+        assert_eq!(
+            spheres.outward_normal(0, DVec3::new(-3.0, 2.0, 3.0)),
+            DVec3::NEG_X
+        );
+    }
+
+    #[test]
     fn of_two_spheres_at_the_same_distance_the_first_wins() {
         let sphere = Sphere::new("", DVec3::new(0.0, 0.0, -10.0), 1.0, Material::Mirror);
         for count in [2, 5, 8] {
