@@ -120,9 +120,7 @@ pub fn common_cases(scene: &str) -> Vec<Case> {
         bad_scene("camera.fov_degrees", |j| {
             j["camera"]["fov_degrees"] = (-60.0).into()
         }),
-        bad_scene("light.intensity", |j| {
-            j["light"]["intensity"] = (-1.0).into()
-        }),
+        bad_scene("light.power", |j| j["light"]["power"] = (-1.0).into()),
         bad_scene("camera.position", |j| {
             j["camera"]["position"] = serde_json::json!([0.0, 0.0])
         }),

@@ -20,7 +20,7 @@ fn room() -> Scene {
         camera: Camera::course(),
         light: PointLight {
             position: DVec3::new(-10.0, 20.0, 40.0),
-            intensity: 1e4,
+            power: 1e4,
         },
         spheres: vec![
             sphere(0.0, 0.0, 0.0, 10.0),

@@ -83,7 +83,7 @@ mod tests {
             camera: Camera::course(),
             light: PointLight {
                 position: DVec3::ZERO,
-                intensity: 1.0,
+                power: 1.0,
             },
             spheres: spheres.into(),
             bounces: 0,

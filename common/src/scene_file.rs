@@ -80,7 +80,7 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
     open_range("camera.fov_degrees", camera.fov_degrees, 0.0, 180.0)?;
 
     vector("light.position", scene.light.position)?;
-    at_least("light.intensity", scene.light.intensity, 0.0)?;
+    at_least("light.power", scene.light.power, 0.0)?;
 
     for (index, sphere) in scene.spheres.iter().enumerate() {
         let field = |name: &str| format!("spheres[{index}].{name}");
@@ -195,7 +195,7 @@ mod tests {
             camera: Camera::course(),
             light: PointLight {
                 position: DVec3::new(-10.0, 20.0, 40.0),
-                intensity: 1e5,
+                power: 1e5,
             },
             spheres: vec![
                 Sphere::new(
@@ -256,10 +256,7 @@ mod tests {
                 |j| j["camera"]["look_at"] = serde_json::json!([0.0, 0.0, 55.0]),
                 "camera.look_at",
             ),
-            (
-                |j| j["light"]["intensity"] = (-5.0).into(),
-                "light.intensity",
-            ),
+            (|j| j["light"]["power"] = (-5.0).into(), "light.power"),
             (|j| j["bounces"] = 1000.into(), "bounces"),
             (|j| j["gamma"] = 0.0.into(), "gamma"),
             (

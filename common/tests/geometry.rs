@@ -42,7 +42,7 @@ fn scene(spheres: Vec<Sphere>) -> Scene {
         camera: Camera::course(),
         light: PointLight {
             position: DVec3::ZERO,
-            intensity: 1.0,
+            power: 1.0,
         },
         spheres: spheres.into(),
         bounces: 0,

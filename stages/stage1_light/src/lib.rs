@@ -10,7 +10,7 @@ mod scene;
 mod shading;
 
 pub use options::Options;
-pub use scene::{INTENSITY, scene};
+pub use scene::{POWER, scene};
 pub use shading::{flat, irradiance, radiance};
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};

@@ -4,7 +4,7 @@ use common::{Camera, DVec3, Material, PointLight, Scene, Sphere};
 
 /// The light's power. It sets the exposure: the point of the sphere that faces the light comes
 /// out just below white.
-pub const INTENSITY: f64 = 5.0e4;
+pub const POWER: f64 = 5.0e4;
 
 // ANCHOR: scene
 /// The centre sphere alone on black, lit from the upper left, in front.
@@ -13,7 +13,7 @@ pub fn scene() -> Scene {
         camera: Camera::course(),
         light: PointLight {
             position: DVec3::new(-10.0, 20.0, 40.0),
-            intensity: INTENSITY,
+            power: POWER,
         },
         spheres: vec![Sphere::new(
             "centre",

@@ -22,7 +22,7 @@ pub fn irradiance(light: &PointLight, point: DVec3, normal: DVec3) -> f64 {
     let to_light = light.position - point;
     let d2 = to_light.length_squared();
     let l = to_light / d2.sqrt();
-    light.intensity / (4.0 * PI * d2) * l.dot(normal).max(0.0)
+    light.power / (4.0 * PI * d2) * l.dot(normal).max(0.0)
 }
 // ANCHOR_END: irradiance
 
@@ -45,7 +45,7 @@ mod tests {
     fn light_at(position: DVec3) -> PointLight {
         PointLight {
             position,
-            intensity: 4.0 * PI,
+            power: 4.0 * PI,
         }
     }
 

@@ -9,7 +9,7 @@ mod options;
 mod scene;
 
 pub use options::Options;
-pub use scene::{INTENSITY, room, scene};
+pub use scene::{POWER, room, scene};
 pub use stage1_light::radiance;
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};

@@ -3,7 +3,7 @@
 use common::{DVec3, Material, PointLight, Scene, Sphere};
 
 /// The light's power, lower than chapter 1's: the white floor comes close to the light.
-pub const INTENSITY: f64 = 3.0e4;
+pub const POWER: f64 = 3.0e4;
 
 // ANCHOR: room
 /// The six walls of the room, white. Each is a sphere of radius 940 (990 for the floor) whose
@@ -31,7 +31,7 @@ pub fn scene() -> Scene {
     Scene {
         spheres: spheres.into(),
         light: PointLight {
-            intensity: INTENSITY,
+            power: POWER,
             ..alone.light
         },
         ..alone

@@ -9,7 +9,7 @@ mod scene;
 mod shading;
 
 pub use options::Options;
-pub use scene::{INTENSITY, albedo_of, scene};
+pub use scene::{POWER, albedo_of, scene};
 pub use shading::radiance;
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};

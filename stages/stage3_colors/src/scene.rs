@@ -3,7 +3,7 @@
 use common::{DVec3, Material, PointLight, Scene, Sphere};
 
 /// The light's power: brighter than chapter 2's, because coloured surfaces send back less.
-pub const INTENSITY: f64 = 5.0e4;
+pub const POWER: f64 = 5.0e4;
 
 // ANCHOR: albedo
 /// The albedo of each sphere of the course, by name.
@@ -36,7 +36,7 @@ pub fn scene() -> Scene {
     Scene {
         spheres: painted.into(),
         light: PointLight {
-            intensity: INTENSITY,
+            power: POWER,
             ..white.light
         },
         ..white

@@ -24,7 +24,7 @@ pub fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DV
     if cos <= 0.0 || !light_visible(scene, hit, epsilon) {
         return DVec3::ZERO; // facing away from the light, or in the shadow of something
     }
-    albedo * (light.intensity * cos / (4.0 * PI * PI * d2)) // albedo / pi * I / (4 pi d^2) * cos
+    albedo * (light.power * cos / (4.0 * PI * PI * d2)) // albedo / pi * I / (4 pi d^2) * cos
 }
 // ANCHOR_END: direct_light
 

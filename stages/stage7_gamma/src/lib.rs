@@ -16,7 +16,7 @@ mod options;
 mod scene;
 
 pub use options::Options;
-pub use scene::{GAMMA, INTENSITY, scene};
+pub use scene::{GAMMA, POWER, scene};
 pub use stage6_refraction::radiance;
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};

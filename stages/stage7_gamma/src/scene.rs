@@ -7,7 +7,7 @@ pub const GAMMA: f64 = 2.2;
 
 /// The light's power with gamma: half of chapter 6's. The encoding now brightens the dark parts
 /// of the image by itself; at chapter 6's power the image would look washed out.
-pub const INTENSITY: f64 = 2.5e4;
+pub const POWER: f64 = 2.5e4;
 
 // ANCHOR: scene
 /// Chapter 6's scene, written for a display of gamma 2.2, with the light dimmed to suit it.
@@ -16,7 +16,7 @@ pub fn scene() -> Scene {
     Scene {
         gamma: GAMMA,
         light: PointLight {
-            intensity: INTENSITY,
+            power: POWER,
             ..linear.light
         },
         ..linear

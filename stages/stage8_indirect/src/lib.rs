@@ -15,7 +15,7 @@ mod shading;
 
 pub use options::Options;
 pub use sampling::{cosine_direction, tangent_frame};
-pub use scene::{INTENSITY, scene};
+pub use scene::{POWER, scene};
 pub use shading::LightPath;
 
 use std::time::Duration;

@@ -4,7 +4,7 @@ use common::{PointLight, Scene};
 
 /// The light's power: below chapter 7's, since every surface now also receives the light sent
 /// back by all the others.
-pub const INTENSITY: f64 = 1.5e4;
+pub const POWER: f64 = 1.5e4;
 
 // ANCHOR: scene
 /// Chapter 7's scene (gamma 2.2, five bounces), with the light dimmed.
@@ -12,7 +12,7 @@ pub fn scene() -> Scene {
     let direct_only = stage7_gamma::scene();
     Scene {
         light: PointLight {
-            intensity: INTENSITY,
+            power: POWER,
             ..direct_only.light
         },
         ..direct_only

@@ -23,7 +23,7 @@ use stage8_indirect::Indirect;
 
 const RADIUS: f64 = 10.0;
 const ALBEDO: f64 = 0.5;
-const INTENSITY: f64 = 4000.0;
+const POWER: f64 = 4000.0;
 const SIZE: u32 = 16;
 
 fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
@@ -36,7 +36,7 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
         },
         light: PointLight {
             position: light,
-            intensity: INTENSITY,
+            power: POWER,
         },
         spheres: vec![Sphere::new(
             "inside",
@@ -61,10 +61,9 @@ fn expected(scene: &Scene, x: u32, y: u32) -> f64 {
         .point;
     let to_light = scene.light.position - point;
     let inward = -point / RADIUS;
-    let direct =
-        INTENSITY * to_light.normalize().dot(inward) / (4.0 * PI * to_light.length_squared());
+    let direct = POWER * to_light.normalize().dot(inward) / (4.0 * PI * to_light.length_squared());
     let bounced: f64 = (1..=scene.bounces).map(|k| ALBEDO.powi(k as i32)).sum();
-    ALBEDO / PI * (direct + INTENSITY / (4.0 * PI * RADIUS * RADIUS) * bounced)
+    ALBEDO / PI * (direct + POWER / (4.0 * PI * RADIUS * RADIUS) * bounced)
 }
 
 /// The mean difference between the image (its red channel) and the closed form over the
@@ -135,7 +134,7 @@ fn light_at_the_centre_five_bounces() {
 fn the_closed_form_has_the_terms_it_should() {
     // (a/pi) I/(4 pi R^2) (1 + a + ... + a^D): with a = 1/2, 1, 1.5 and 1.96875 times the
     // direct light for D = 0, 1 and 5.
-    let direct = ALBEDO / PI * INTENSITY / (4.0 * PI * RADIUS * RADIUS);
+    let direct = ALBEDO / PI * POWER / (4.0 * PI * RADIUS * RADIUS);
     for (bounces, factor) in [(0, 1.0), (1, 1.5), (5, 1.96875)] {
         let value = expected(&closed_sphere(DVec3::ZERO, bounces), 3, 5);
         assert!(
