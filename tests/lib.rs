@@ -29,21 +29,17 @@ pub fn render_scene<S: Stage>(
 
 /// What a snapshot holds: the stage, its options, the size, the hash of the 8-bit pixels, and a
 /// grid of block-average colours, so that a changed snapshot can be read in review.
-pub fn snapshot<S: Stage>(stage: &S, options: &str, width: u32, height: u32) -> String {
-    let scene = stage.scene();
-    let image = render_scene(stage, &scene, width, height, 2);
-    let rgb8 = image.to_rgb8(scene.gamma);
+pub fn snapshot(stage: &str, options: &str, image: &Image, gamma: f64) -> String {
+    let (width, height) = (image.width(), image.height());
+    let rgb8 = image.to_rgb8(gamma);
     let mut text = String::new();
-    let _ = writeln!(text, "stage: {}", S::NAME);
-    let _ = writeln!(
-        text,
-        "options: {}",
-        if options.is_empty() {
-            "(defaults)"
-        } else {
-            options
-        }
-    );
+    let _ = writeln!(text, "stage: {stage}");
+    let options = if options.is_empty() {
+        "(defaults)"
+    } else {
+        options
+    };
+    let _ = writeln!(text, "options: {options}");
     let _ = writeln!(text, "size: {width} x {height}");
     let _ = writeln!(text, "pixels: {}", pixel_hash(width, height, &rgb8));
     let _ = writeln!(

@@ -1,8 +1,9 @@
 //! The two scene queries on their own: closest hit and shadow test, over rays like those of a
-//! path tracer in the course's room (nine spheres). Run with `cargo bench -p common`.
+//! path tracer in the course's room (nine spheres), the chapters' plain way and the packed way
+//! of the fast engine (Appendix A). Run with `cargo bench -p common`.
 
 use common::random::PixelRng;
-use common::{Camera, DVec3, Material, PointLight, Ray, Scene, Sphere};
+use common::{Camera, DVec3, Hit, Material, PointLight, Ray, Scene, Sphere};
 use divan::Bencher;
 use divan::counter::ItemsCount;
 
@@ -16,13 +17,14 @@ fn room() -> Scene {
         albedo: DVec3::splat(0.5),
     };
     let sphere = |x: f64, y: f64, z: f64, r: f64| Sphere::new("", DVec3::new(x, y, z), r, diffuse);
-    Scene {
-        camera: Camera::course(),
-        light: PointLight {
-            position: DVec3::new(-10.0, 20.0, 40.0),
-            power: 1e4,
-        },
-        spheres: vec![
+    let light = PointLight {
+        position: DVec3::new(-10.0, 20.0, 40.0),
+        power: 1e4,
+    };
+    Scene::new(
+        Camera::course(),
+        light,
+        vec![
             sphere(0.0, 0.0, 0.0, 10.0),
             sphere(-21.0, -0.25, -8.0, 10.0),
             sphere(21.0, -0.25, -8.0, 10.0),
@@ -32,11 +34,15 @@ fn room() -> Scene {
             sphere(0.0, 0.0, 1000.0, 940.0),
             sphere(0.0, 1000.0, 0.0, 940.0),
             sphere(0.0, -1000.0, 0.0, 990.0),
-        ]
-        .into(),
-        bounces: 5,
-        gamma: 2.2,
-    }
+        ],
+    )
+}
+
+/// The closest hit as the fast engine finds it: the packed query, then the hit point and
+/// normal.
+fn packed_hit<'a>(scene: &'a Scene, ray: &Ray) -> Option<Hit<'a>> {
+    let (index, t) = scene.spheres.closest(ray)?;
+    Some(Hit::on_sphere(ray, t, index, &scene.spheres[index]))
 }
 
 const RAYS: usize = 4096;
@@ -54,8 +60,9 @@ fn rays() -> Vec<Ray> {
         .collect()
 }
 
+/// The closest hit, chapter 2's loop over the spheres.
 #[divan::bench]
-fn closest_hit(bencher: Bencher) {
+fn closest_hit_plain(bencher: Bencher) {
     let scene = room();
     let rays = rays();
     bencher.counter(ItemsCount::new(RAYS)).bench(|| {
@@ -65,24 +72,61 @@ fn closest_hit(bencher: Bencher) {
     });
 }
 
-/// A ray towards the light, tested for anything closer than the light: the general query.
+/// The closest hit, the spheres packed four to a SIMD group.
 #[divan::bench]
-fn blocks(bencher: Bencher) {
+fn closest_hit(bencher: Bencher) {
     let scene = room();
     let rays = rays();
+    bencher.counter(ItemsCount::new(RAYS)).bench(|| {
+        rays.iter()
+            .filter(|ray| packed_hit(&scene, divan::black_box(ray)).is_some())
+            .count()
+    });
+}
+
+/// Rays from the points of [`rays`] towards the light, with the distance to it.
+fn shadow_rays(scene: &Scene) -> Vec<(Ray, f64)> {
     let light = scene.light.position;
-    let shadow_rays: Vec<(Ray, f64)> = rays
+    rays()
         .iter()
         .map(|ray| {
             let to_light = light - ray.origin;
             let distance = to_light.length();
             (Ray::new(ray.origin, to_light / distance), distance)
         })
-        .collect();
+        .collect()
+}
+
+/// Chapter 4's shadow ray: the closest hit along the ray to the light, closer than the light?
+#[divan::bench]
+fn shadow_ray_plain(bencher: Bencher) {
+    let scene = room();
+    let shadow_rays = shadow_rays(&scene);
     bencher.counter(ItemsCount::new(RAYS)).bench(|| {
         shadow_rays
             .iter()
-            .filter(|(ray, distance)| scene.blocks(divan::black_box(ray), *distance))
+            .filter(|(ray, distance)| {
+                scene
+                    .hit(divan::black_box(ray))
+                    .is_some_and(|hit| hit.t < *distance)
+            })
+            .count()
+    });
+}
+
+/// A ray towards the light, tested for anything closer than the light, packed.
+#[divan::bench]
+fn blocks(bencher: Bencher) {
+    let scene = room();
+    let shadow_rays = shadow_rays(&scene);
+    bencher.counter(ItemsCount::new(RAYS)).bench(|| {
+        shadow_rays
+            .iter()
+            .filter(|(ray, distance)| {
+                scene
+                    .spheres
+                    .any_closer_than(divan::black_box(ray), *distance)
+            })
             .count()
     });
 }
@@ -96,7 +140,7 @@ fn closest_hit_chained(bencher: Bencher) {
     bencher.counter(ItemsCount::new(RAYS)).bench(|| {
         let mut ray = Ray::new(DVec3::new(0.0, 5.0, 30.0), DVec3::NEG_Z);
         for &direction in &directions {
-            let Some(hit) = scene.hit(divan::black_box(&ray)) else {
+            let Some(hit) = packed_hit(&scene, divan::black_box(&ray)) else {
                 break;
             };
             let d = if direction.dot(hit.normal) < 0.0 {
@@ -142,7 +186,7 @@ fn closest_hit_four_chains(bencher: Bencher) {
         let mut rays = [start(-3.0), start(-1.0), start(1.0), start(3.0)];
         for four in directions.chunks_exact(4) {
             for (ray, &direction) in rays.iter_mut().zip(four) {
-                let Some(hit) = scene.hit(divan::black_box(ray)) else {
+                let Some(hit) = packed_hit(&scene, divan::black_box(ray)) else {
                     break;
                 };
                 let d = if direction.dot(hit.normal) < 0.0 {
@@ -177,15 +221,17 @@ fn closest_of_four(bencher: Bencher) {
     });
 }
 
-/// The shadow query the renderer asks: does anything lie between a point and the light?
+/// The fast engine's shadow query: does anything lie between a point and the light, asked
+/// from the light's end?
 #[divan::bench]
 fn shadowed(bencher: Bencher) {
     let scene = room();
+    let light = scene.light.position;
     let points: Vec<DVec3> = rays().iter().map(|ray| ray.origin).collect();
     bencher.counter(ItemsCount::new(RAYS)).bench(|| {
         points
             .iter()
-            .filter(|&&point| scene.shadowed(divan::black_box(point)))
+            .filter(|&&point| scene.spheres.any_between(light, divan::black_box(point)))
             .count()
     });
 }

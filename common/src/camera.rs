@@ -114,7 +114,7 @@ mod tests {
         let rays = Camera::course().rays(4, 4);
         let top_left = rays.through_pixel(0, 0);
         assert!(top_left.direction.x < 0.0 && top_left.direction.y > 0.0);
-        let expected = DVec3::new(-1.5, 1.5, -2.0 / (30f64).to_radians().tan()).normalize();
+        let expected = DVec3::new(-1.5, 1.5, -2.0 / libm::tan(30f64.to_radians())).normalize();
         assert!((top_left.direction - expected).length() < 1e-12);
     }
 

@@ -2,9 +2,12 @@
 
 use glam::DVec3;
 
+use crate::material::Material;
+use crate::ray::Ray;
 use crate::sphere::Sphere;
 
-/// The first surface a ray meets.
+// ANCHOR: hit
+/// The first surface a ray meets: where, which way the surface faces there, and what it is.
 #[derive(Clone, Copy, Debug)]
 pub struct Hit<'a> {
     /// Distance along the ray.
@@ -12,10 +15,46 @@ pub struct Hit<'a> {
     /// The point hit.
     pub point: DVec3,
     /// Unit normal of the surface on the side the ray came from, so `<ray direction, normal> < 0`.
-    /// For a ray arriving from outside the sphere this is the outward normal.
     pub normal: DVec3,
-    /// True when the ray arrived from outside the sphere, false when it hit the sphere from within.
+    /// True when the ray arrived from outside the object (the normal is then its outward
+    /// normal), false when it hit the surface from within.
     pub outside: bool,
-    /// The sphere hit, with its material.
-    pub sphere: &'a Sphere,
+    /// What the surface does with light.
+    pub material: &'a Material,
+    /// The object's name in the scene ("floor", "mirror").
+    pub name: &'a str,
+    /// Which surface of the scene this is.
+    pub surface: Surface,
+}
+// ANCHOR_END: hit
+
+/// Which surface of the scene a hit is on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Surface {
+    /// The sphere of that index in the scene's list.
+    Sphere {
+        /// Its index in `Scene::spheres`.
+        index: usize,
+    },
+}
+
+impl<'a> Hit<'a> {
+    // ANCHOR: on_sphere
+    /// The hit of `ray` on `sphere` (number `index` of the scene) at distance `t`.
+    pub fn on_sphere(ray: &Ray, t: f64, index: usize, sphere: &'a Sphere) -> Self {
+        let point = ray.at(t);
+        let outward = sphere.normal(point);
+        // Arriving from outside, the ray goes against the outward normal.
+        let outside = outward.dot(ray.direction) < 0.0;
+        Hit {
+            t,
+            point,
+            normal: if outside { outward } else { -outward },
+            outside,
+            material: &sphere.material,
+            name: &sphere.name,
+            surface: Surface::Sphere { index },
+        }
+    }
+    // ANCHOR_END: on_sphere
 }

@@ -31,7 +31,7 @@ pub use glam;
 pub use glam::DVec3;
 
 pub use camera::{Camera, CameraRays};
-pub use hit::Hit;
+pub use hit::{Hit, Surface};
 pub use image::Image;
 pub use light::PointLight;
 pub use material::Material;

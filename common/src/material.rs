@@ -4,7 +4,11 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 /// A sphere's material. Each chapter adds one; a stage refuses the ones it cannot shade yet.
+///
+/// The list grows with the course, so a `match` on it outside `common` needs a `_` arm: the
+/// stages use it for what they do not shade (their `Stage::shades` refuses such scenes first).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
 pub enum Material {
     /// Scatters light equally in every direction (Lambert): BRDF `albedo / pi`.

@@ -1,6 +1,5 @@
 //! A scene: a camera, a light, spheres, and how the image is made of them.
 
-use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::camera::Camera;
@@ -8,6 +7,7 @@ use crate::hit::Hit;
 use crate::light::PointLight;
 use crate::ray::Ray;
 use crate::rays;
+use crate::sphere::Sphere;
 use crate::spheres::Spheres;
 
 /// Everything a stage renders. The built-in scene of each chapter is one of these, and so is a
@@ -30,65 +30,58 @@ pub struct Scene {
 }
 
 impl Scene {
-    // ANCHOR: hit
-    /// The first surface the ray meets, if any: of all the spheres it hits, the closest wins.
-    pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
-        rays::count();
-        let (index, t) = self.spheres.closest(ray)?;
-        Some(self.hit_at(ray, index, t))
-    }
-    // ANCHOR_END: hit
-
-    /// The hit of `ray` on sphere `index` at distance `t`, as [`Spheres::closest`] or
-    /// [`Spheres::closest_of_four`] found them.
-    pub fn hit_at(&self, ray: &Ray, index: usize, t: f64) -> Hit<'_> {
-        let sphere = &self.spheres[index];
-        let point = ray.at(t);
-        let outward = self.spheres.outward_normal(index, point);
-        let outside = outward.dot(ray.direction) < 0.0;
-        let normal = if outside { outward } else { -outward };
-        Hit {
-            t,
-            point,
-            normal,
-            outside,
-            sphere,
+    // ANCHOR: new
+    /// A scene of spheres seen by `camera` and lit by `light`, with no bounces and no display
+    /// encoding (gamma 1): what chapters 1 to 4 render. Later chapters change the rest.
+    pub fn new(camera: Camera, light: PointLight, spheres: Vec<Sphere>) -> Self {
+        Scene {
+            camera,
+            light,
+            spheres: spheres.into(),
+            bounces: 0,
+            gamma: 1.0,
         }
     }
+    // ANCHOR_END: new
 
-    /// Whether something lies on the ray closer than `distance`.
-    pub fn blocks(&self, ray: &Ray, distance: f64) -> bool {
+    /// The first surface the ray meets, if any ([`closest_hit`](Self::closest_hit)). Each call
+    /// is counted, for the rays per second a stage prints.
+    pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         rays::count();
-        self.spheres.any_closer_than(ray, distance)
+        self.closest_hit(ray)
     }
 
-    // ANCHOR: shadowed
-    /// Whether something lies between `point` and the light: the question a shadow ray from
-    /// `point` asks.
-    pub fn shadowed(&self, point: DVec3) -> bool {
-        rays::count();
-        self.spheres.any_between(self.light.position, point)
+    // ANCHOR: closest_hit
+    /// The first surface the ray meets: of all the spheres it hits, the closest wins. Of two
+    /// spheres hit at exactly the same distance, the first in the list wins.
+    pub fn closest_hit(&self, ray: &Ray) -> Option<Hit<'_>> {
+        let mut closest: Option<(usize, f64)> = None;
+        for (index, sphere) in self.spheres.iter().enumerate() {
+            let Some(t) = sphere.intersect(ray) else {
+                continue; // this sphere is not on the ray's way
+            };
+            if closest.is_none_or(|(_, nearest)| t < nearest) {
+                closest = Some((index, t));
+            }
+        }
+        let (index, t) = closest?;
+        Some(Hit::on_sphere(ray, t, index, &self.spheres[index]))
     }
-    // ANCHOR_END: shadowed
+    // ANCHOR_END: closest_hit
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::material::Material;
-    use crate::sphere::Sphere;
+    use glam::DVec3;
 
     fn scene(spheres: Vec<Sphere>) -> Scene {
-        Scene {
-            camera: Camera::course(),
-            light: PointLight {
-                position: DVec3::ZERO,
-                power: 1.0,
-            },
-            spheres: spheres.into(),
-            bounces: 0,
-            gamma: 1.0,
-        }
+        let light = PointLight {
+            position: DVec3::ZERO,
+            power: 1.0,
+        };
+        Scene::new(Camera::course(), light, spheres)
     }
 
     fn ball(name: &str, z: f64, radius: f64) -> Sphere {
@@ -108,7 +101,7 @@ mod tests {
             order.rotate_left(rotation);
             let scene = scene(order);
             let hit = scene.hit(&ray).unwrap();
-            assert_eq!(hit.sphere.name, "near");
+            assert_eq!(hit.name, "near");
             assert!((hit.t - 8.0).abs() < 1e-12);
             assert_eq!(hit.normal, DVec3::Z);
             assert!(hit.outside);
@@ -128,13 +121,5 @@ mod tests {
         assert!(!hit.outside);
         assert_eq!(hit.normal, DVec3::Z);
         assert!((hit.point - DVec3::new(0.0, 0.0, -100.0)).length() < 1e-12);
-    }
-
-    #[test]
-    fn only_what_lies_before_the_distance_blocks() {
-        let scene = scene(vec![ball("wall", -10.0, 1.0)]);
-        let ray = Ray::new(DVec3::ZERO, DVec3::NEG_Z);
-        assert!(scene.blocks(&ray, 20.0));
-        assert!(!scene.blocks(&ray, 8.5));
     }
 }

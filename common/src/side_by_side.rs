@@ -70,7 +70,8 @@ pub fn follow<P: Path>(scene: &Scene, paths: &mut [P]) {
         }
         for (lane, path) in paths.iter_mut().enumerate() {
             if going[lane] {
-                let hit = closest[lane].map(|(index, t)| scene.hit_at(&rays[lane], index, t));
+                let hit = closest[lane]
+                    .map(|(index, t)| Hit::on_sphere(&rays[lane], t, index, &scene.spheres[index]));
                 path.bounce(scene, hit);
             }
         }

@@ -56,6 +56,14 @@ impl Sphere {
         (far > 0.0).then_some(far) // inside the sphere, or the sphere is behind the ray
     }
     // ANCHOR_END: intersect
+
+    // ANCHOR: normal
+    /// The unit normal at `point` of the sphere, pointing outwards: the direction from the
+    /// centre to the point, `N = (P - C) / r`.
+    pub fn normal(&self, point: DVec3) -> DVec3 {
+        (point - self.center) / self.radius
+    }
+    // ANCHOR_END: normal
 }
 
 #[cfg(test)]
@@ -105,6 +113,13 @@ mod tests {
             .intersect(&ray(DVec3::new(0.0, 0.0, 0.5), DVec3::NEG_Z))
             .unwrap();
         assert!((t - 1.5).abs() < 1e-12, "t = {t}");
+    }
+
+    #[test]
+    fn the_normal_is_a_unit_vector_away_from_the_centre() {
+        let sphere = Sphere::new("", DVec3::new(1.0, 2.0, 3.0), 4.0, Material::Mirror);
+        assert_eq!(sphere.normal(DVec3::new(1.0, 2.0, 7.0)), DVec3::Z);
+        assert_eq!(sphere.normal(DVec3::new(-3.0, 2.0, 3.0)), DVec3::NEG_X);
     }
 
     #[test]

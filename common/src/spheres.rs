@@ -31,9 +31,6 @@ pub struct Spheres {
     list: Vec<Sphere>,
     #[serde(skip)]
     packed: Vec<Group>,
-    /// `1 / radius` of each sphere, so that a normal costs a multiplication, not a division.
-    #[serde(skip)]
-    inverse_radius: Vec<f64>,
     /// Each sphere's centre and squared radius, for the query of four rays at once.
     #[serde(skip)]
     scalars: Vec<[f64; 4]>,
@@ -145,42 +142,42 @@ struct Outlook {
     k: Lanes,
 }
 
-/// The spheres as seen from one point.
+impl Outlook {
+    /// The group of spheres as seen from `from`.
+    #[inline(always)]
+    fn of(group: &Group, from: DVec3) -> Self {
+        let x = Lanes::splat(from.x) - group.x;
+        let y = Lanes::splat(from.y) - group.y;
+        let z = Lanes::splat(from.z) - group.z;
+        let k = (x * x + y * y + z * z) - group.radius2;
+        Outlook { x, y, z, k }
+    }
+
+    /// Whether a sphere of the group crosses the segment from the point it is seen from to
+    /// that point plus `along` (`a2` the squared length of `along`, every value in each lane).
+    #[inline(always)]
+    fn crossed_by(&self, along: [Lanes; 3], a2: Lanes) -> bool {
+        let b = along[0] * self.x + along[1] * self.y + along[2] * self.z;
+        crosses(b, self.k, a2).any()
+    }
+}
+
+/// The spheres as seen from one point, kept for the shadow rays towards it.
 #[derive(Clone, Debug, PartialEq)]
 struct Outlooks {
     from: DVec3,
     groups: Vec<Outlook>,
 }
 
-impl Outlooks {
-    fn new(packed: &[Group], from: DVec3) -> Self {
-        let groups = packed
-            .iter()
-            .map(|group| {
-                let x = Lanes::splat(from.x) - group.x;
-                let y = Lanes::splat(from.y) - group.y;
-                let z = Lanes::splat(from.z) - group.z;
-                let k = (x * x + y * y + z * z) - group.radius2;
-                Outlook { x, y, z, k }
-            })
-            .collect();
-        Outlooks { from, groups }
-    }
-
-    /// Whether a sphere crosses the segment from `from` to `to`.
-    fn any_crossing_to(&self, to: DVec3) -> bool {
-        let along = to - self.from;
-        let a2 = Lanes::splat(along.length_squared());
-        let (ax, ay, az) = (
-            Lanes::splat(along.x),
-            Lanes::splat(along.y),
-            Lanes::splat(along.z),
-        );
-        self.groups.iter().any(|group| {
-            let b = ax * group.x + ay * group.y + az * group.z;
-            crosses(b, group.k, a2).any()
-        })
-    }
+/// The segment from `from` to `to`, as [`Outlook::crossed_by`] takes it.
+fn segment(from: DVec3, to: DVec3) -> ([Lanes; 3], Lanes) {
+    let along = to - from;
+    let lanes = [
+        Lanes::splat(along.x),
+        Lanes::splat(along.y),
+        Lanes::splat(along.z),
+    ];
+    (lanes, Lanes::splat(along.length_squared()))
 }
 
 fn pack(list: &[Sphere]) -> Vec<Group> {
@@ -288,25 +285,26 @@ impl Spheres {
     }
     // ANCHOR_END: closest_of_four
 
-    /// Unit normal of sphere `index` at `point` (which must lie on it), pointing outwards.
-    pub fn outward_normal(&self, index: usize, point: DVec3) -> DVec3 {
-        (point - self.list[index].center) * self.inverse_radius[index]
-    }
-
+    // ANCHOR: any_between
     /// Whether a sphere crosses the segment between `light` and `point`: the question a shadow
-    /// ray from `point` asks. It is answered from the light's end, which is the same for every
-    /// shadow ray, so that part of the work is done once (for the first light asked about; any
-    /// other is handled as an ordinary ray).
+    /// ray from `point` asks, answered from the light's end. That end is the same for every
+    /// shadow ray, so its part of the work is done once, for the first light asked about, and
+    /// kept; any other light is seen afresh, group by group, without allocating.
     pub fn any_between(&self, light: DVec3, point: DVec3) -> bool {
-        let outlooks = self
-            .outlooks
-            .get_or_init(|| Outlooks::new(&self.packed, light));
-        if outlooks.from == light {
-            outlooks.any_crossing_to(point)
+        let (along, a2) = segment(light, point);
+        let kept = self.outlooks.get_or_init(|| Outlooks {
+            from: light,
+            groups: self.packed.iter().map(|g| Outlook::of(g, light)).collect(),
+        });
+        if kept.from == light {
+            kept.groups.iter().any(|o| o.crossed_by(along, a2))
         } else {
-            Outlooks::new(&self.packed, light).any_crossing_to(point)
+            self.packed
+                .iter()
+                .any(|g| Outlook::of(g, light).crossed_by(along, a2))
         }
     }
+    // ANCHOR_END: any_between
 
     /// Whether some sphere meets the ray at a distance less than `distance`. It stops at the
     /// first group of spheres with such a hit.
@@ -330,7 +328,6 @@ impl PartialEq for Spheres {
 impl From<Vec<Sphere>> for Spheres {
     fn from(list: Vec<Sphere>) -> Self {
         let packed = pack(&list);
-        let inverse_radius = list.iter().map(|sphere| 1.0 / sphere.radius).collect();
         let scalars = list
             .iter()
             .map(|s| [s.center.x, s.center.y, s.center.z, s.radius * s.radius])
@@ -338,7 +335,6 @@ impl From<Vec<Sphere>> for Spheres {
         Spheres {
             list,
             packed,
-            inverse_radius,
             scalars,
             outlooks: OnceLock::new(),
         }
@@ -434,21 +430,26 @@ mod tests {
     }
 
     #[test]
-    fn the_outward_normal_is_a_unit_vector_away_from_the_centre() {
-        let spheres = Spheres::from(vec![Sphere::new(
-            "big",
-            DVec3::new(1.0, 2.0, 3.0),
-            4.0,
-            Material::Mirror,
-        )]);
-        assert_eq!(
-            spheres.outward_normal(0, DVec3::new(1.0, 2.0, 7.0)),
-            DVec3::Z
-        );
-        assert_eq!(
-            spheres.outward_normal(0, DVec3::new(-3.0, 2.0, 3.0)),
-            DVec3::NEG_X
-        );
+    fn a_second_light_gets_the_answers_it_would_get_as_the_first() {
+        let mut rng = PixelRng::new(7, 0, 0, 0);
+        let list = random_spheres(&mut rng, 9);
+        let spheres = Spheres::from(list.clone());
+        let first = DVec3::new(0.0, 25.0, 0.0);
+        for _ in 0..500 {
+            let point = random_ray(&mut rng).origin;
+            let light = random_ray(&mut rng).origin;
+            let fresh = Spheres::from(list.clone());
+            assert_eq!(
+                spheres.any_between(first, point),
+                fresh.any_between(first, point)
+            );
+            let fresh = Spheres::from(list.clone());
+            assert_eq!(
+                spheres.any_between(light, point),
+                fresh.any_between(light, point),
+                "light {light}, point {point}"
+            );
+        }
     }
 
     #[test]

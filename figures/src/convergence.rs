@@ -8,7 +8,7 @@ use common::render::{Watch, render};
 use common::{Image, Stage};
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
-use stage8_indirect::Indirect;
+use stage8_indirect::Stage8;
 
 /// Width and height of the images compared (smaller than the figures, so that the reference,
 /// with its many samples, takes under a minute).
@@ -71,10 +71,10 @@ impl Convergence {
 }
 
 fn image(samples: u32, seed: u64, threads: usize) -> (Image, f64) {
-    let stage = Indirect {
+    let stage = Stage8 {
         samples,
         seed,
-        ..Indirect::default()
+        ..Stage8::default()
     };
     let scene = stage.scene();
     let start = Instant::now();
@@ -88,7 +88,10 @@ fn rms_difference(a: &Image, b: &Image) -> f64 {
         .iter()
         .flatten()
         .zip(b.pixels().iter().flatten())
-        .map(|(&x, &y)| (f64::from(x) - f64::from(y)).powi(2))
+        .map(|(&x, &y)| {
+            let d = f64::from(x) - f64::from(y);
+            d * d
+        })
         .sum();
     (squares / (a.pixels().len() * 3) as f64).sqrt()
 }
@@ -148,7 +151,7 @@ pub fn plot(convergence: &Convergence, path: &Path) -> Result<(), Box<dyn std::e
         .y_desc("RMS error (linear radiance)")
         .draw()?;
     let line: Vec<(f64, f64)> = (0..=30)
-        .map(|i| 10f64.powf(f64::from(i) / 10.0))
+        .map(|i| libm::pow(10.0, f64::from(i) / 10.0))
         .map(|n| (n, first / n.sqrt()))
         .collect();
     // A wide pale band under the measured line, which follows it so closely that a thin one

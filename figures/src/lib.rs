@@ -4,13 +4,9 @@
 
 pub mod convergence;
 pub mod manifest;
+pub mod stages;
 
-use std::time::Instant;
-
-use common::cli::StageCommand;
-use common::hash::pixel_hash;
-use common::render::{self, Watch};
-use common::{Image, Stage};
+use common::Image;
 
 /// One figure of the book.
 #[derive(Clone, Copy, Debug)]
@@ -189,51 +185,9 @@ impl std::error::Error for FigureError {}
 
 /// Renders the figure on `threads` threads, as its stage's binary would with its arguments.
 pub fn render(figure: &Figure, threads: usize) -> Result<Rendered, FigureError> {
-    match figure.stage {
-        "stage1_light" => render_with::<stage1_light::Options>(figure, threads),
-        "stage2_spheres" => render_with::<stage2_spheres::Options>(figure, threads),
-        "stage3_colors" => render_with::<stage3_colors::Options>(figure, threads),
-        "stage4_shadows" => render_with::<stage4_shadows::Options>(figure, threads),
-        "stage5_mirror" => render_with::<stage5_mirror::Options>(figure, threads),
-        "stage6_refraction" => render_with::<stage6_refraction::Options>(figure, threads),
-        "stage7_gamma" => render_with::<stage7_gamma::Options>(figure, threads),
-        "stage8_indirect" => render_with::<stage8_indirect::Options>(figure, threads),
-        other => Err(FigureError(format!(
-            "{}: no stage called {other}",
-            figure.file
-        ))),
-    }
-}
-
-fn render_with<C: StageCommand>(figure: &Figure, threads: usize) -> Result<Rendered, FigureError> {
-    let args = std::iter::once(figure.stage).chain(figure.arguments.split_whitespace());
-    let command =
-        C::try_parse_from(args).map_err(|e| FigureError(format!("{}: {e}", figure.file)))?;
-    let (stage, common) = (command.stage(), command.common());
-    let scene = stage.scene();
-    let start = Instant::now();
-    let rendered = render::render(
-        &stage,
-        &scene,
-        common.width,
-        common.height,
-        threads,
-        &Watch::default(),
-    )
-    .map_err(|e| FigureError(format!("{}: {e}", figure.file)))?;
-    let seconds = start.elapsed().as_secs_f64();
-    let hash = pixel_hash(
-        common.width,
-        common.height,
-        &rendered.image.to_rgb8(scene.gamma),
-    );
-    Ok(Rendered {
-        image: rendered.image,
-        gamma: scene.gamma,
-        hash,
-        seconds,
-        rays: rendered.rays,
-    })
+    let arguments: Vec<&str> = figure.arguments.split_whitespace().collect();
+    stages::render(figure.stage, &arguments, threads)
+        .map_err(|FigureError(why)| FigureError(format!("{}: {why}", figure.file)))
 }
 
 /// The number of cores, the figures' number of threads.

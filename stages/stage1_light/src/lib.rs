@@ -17,12 +17,12 @@ use common::{CameraRays, DVec3, Material, Scene, Stage};
 
 /// The stage: Figure 1, or the flat disc before it.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Light {
+pub struct Stage1 {
     /// Draw every hit white, without lighting.
     pub flat: bool,
 }
 
-impl Stage for Light {
+impl Stage for Stage1 {
     const NAME: &'static str = "stage1_light";
 
     fn scene(&self) -> Scene {

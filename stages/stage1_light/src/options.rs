@@ -1,6 +1,6 @@
 //! The command line of `stage1_light`: the options every stage shares, and this chapter's own.
 
-use crate::Light;
+use crate::Stage1;
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -22,13 +22,13 @@ pub struct Options {
 }
 
 impl StageCommand for Options {
-    type Stage = Light;
+    type Stage = Stage1;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Light {
-        Light { flat: self.flat }
+    fn stage(&self) -> Stage1 {
+        Stage1 { flat: self.flat }
     }
 }

@@ -9,21 +9,12 @@ pub const POWER: f64 = 5.0e4;
 // ANCHOR: scene
 /// The centre sphere alone on black, lit from the upper left, in front.
 pub fn scene() -> Scene {
-    Scene {
-        camera: Camera::course(),
-        light: PointLight {
-            position: DVec3::new(-10.0, 20.0, 40.0),
-            power: POWER,
-        },
-        spheres: vec![Sphere::new(
-            "centre",
-            DVec3::ZERO,
-            10.0,
-            Material::Diffuse { albedo: DVec3::ONE }, // white: this chapter has no colours yet
-        )]
-        .into(),
-        bounces: 0,
-        gamma: 1.0,
-    }
+    let light = PointLight {
+        position: DVec3::new(-10.0, 20.0, 40.0),
+        power: POWER,
+    };
+    let white = Material::Diffuse { albedo: DVec3::ONE }; // this chapter has no colours yet
+    let sphere = Sphere::new("centre", DVec3::ZERO, 10.0, white);
+    Scene::new(Camera::course(), light, vec![sphere])
 }
 // ANCHOR_END: scene

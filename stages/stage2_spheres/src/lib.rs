@@ -3,7 +3,7 @@
 //! The centre sphere now stands in a room. There are no planes in this course, only spheres: the
 //! walls, floor and ceiling are six huge spheres, of which the camera sees only the near caps,
 //! nearly flat. A ray may pass through several spheres; the one it meets first is the one seen
-//! (the closest hit, `Scene::hit` in `common`). Shading is still chapter 1's (Figure 2).
+//! (the closest hit, `Scene::closest_hit` in `common`). Shading is still chapter 1's (Figure 2).
 
 mod options;
 mod scene;
@@ -16,9 +16,9 @@ use common::{CameraRays, DVec3, Material, Scene, Stage};
 
 /// The stage: Figure 2.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Spheres;
+pub struct Stage2;
 
-impl Stage for Spheres {
+impl Stage for Stage2 {
     const NAME: &'static str = "stage2_spheres";
 
     fn scene(&self) -> Scene {

@@ -1,6 +1,6 @@
 //! The command line of `stage2_spheres`: the options every stage shares, and this chapter's own.
 
-use crate::Spheres;
+use crate::Stage2;
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -17,13 +17,13 @@ pub struct Options {
 }
 
 impl StageCommand for Options {
-    type Stage = Spheres;
+    type Stage = Stage2;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Spheres {
-        Spheres
+    fn stage(&self) -> Stage2 {
+        Stage2
     }
 }

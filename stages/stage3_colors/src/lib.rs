@@ -16,9 +16,9 @@ use common::{CameraRays, DVec3, Material, Scene, Stage};
 
 /// The stage: Figure 3.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Colors;
+pub struct Stage3;
 
-impl Stage for Colors {
+impl Stage for Stage3 {
     const NAME: &'static str = "stage3_colors";
 
     fn scene(&self) -> Scene {

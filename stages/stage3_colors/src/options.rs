@@ -1,6 +1,6 @@
 //! The command line of `stage3_colors`: the options every stage shares, and this chapter's own.
 
-use crate::Colors;
+use crate::Stage3;
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -17,13 +17,13 @@ pub struct Options {
 }
 
 impl StageCommand for Options {
-    type Stage = Colors;
+    type Stage = Stage3;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Colors {
-        Colors
+    fn stage(&self) -> Stage3 {
+        Stage3
     }
 }

@@ -12,7 +12,7 @@ pub fn radiance(scene: &Scene, ray: &Ray) -> DVec3 {
     let Some(hit) = scene.hit(ray) else {
         return DVec3::ZERO;
     };
-    let Material::Diffuse { albedo } = hit.sphere.material else {
+    let Material::Diffuse { albedo } = *hit.material else {
         return DVec3::ZERO; // not shaded here: `Stage::shades` refuses such scenes up front
     };
     albedo / PI * irradiance(&scene.light, hit.point, hit.normal)

@@ -24,18 +24,18 @@ pub const EPSILON: f64 = 1e-4;
 
 /// The stage: Figure 5, or Figure 4 with `epsilon` 0.
 #[derive(Clone, Copy, Debug)]
-pub struct Shadows {
+pub struct Stage4 {
     /// How far above the surface the shadow ray starts.
     pub epsilon: f64,
 }
 
-impl Default for Shadows {
+impl Default for Stage4 {
     fn default() -> Self {
-        Shadows { epsilon: EPSILON }
+        Stage4 { epsilon: EPSILON }
     }
 }
 
-impl Stage for Shadows {
+impl Stage for Stage4 {
     const NAME: &'static str = "stage4_shadows";
 
     fn scene(&self) -> Scene {

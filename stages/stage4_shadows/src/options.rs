@@ -1,6 +1,6 @@
 //! The command line of `stage4_shadows`: the options every stage shares, and this chapter's own.
 
-use crate::{EPSILON, Shadows};
+use crate::{EPSILON, Stage4};
 use clap::{Args, Parser};
 use common::cli::StageCommand;
 use common::cli::{self, CommonArgs};
@@ -22,14 +22,14 @@ pub struct Options {
 }
 
 impl StageCommand for Options {
-    type Stage = Shadows;
+    type Stage = Stage4;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Shadows {
-        Shadows {
+    fn stage(&self) -> Stage4 {
+        Stage4 {
             epsilon: self.offset.epsilon,
         }
     }

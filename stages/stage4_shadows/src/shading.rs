@@ -5,10 +5,18 @@ use std::f64::consts::PI;
 use common::{DVec3, Hit, Material, Ray, Scene};
 
 // ANCHOR: light_visible
-/// Whether the light is in sight from the hit: nothing lies between the light and `P + epsilon N`,
-/// where a shadow ray would start. (The shadow ray goes from P to the light, along `L - P`.)
+/// Whether the light is in sight from the hit. A shadow ray leaves the point towards the light
+/// (along `L - P`), starting a little above the surface, at `P + epsilon N`; the light is in
+/// sight unless the ray meets something before reaching it.
 pub fn light_visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {
-    !scene.shadowed(hit.point + epsilon * hit.normal)
+    let origin = hit.point + epsilon * hit.normal;
+    let to_light = scene.light.position - origin;
+    let distance = to_light.length();
+    let shadow_ray = Ray::new(origin, to_light / distance);
+    match scene.hit(&shadow_ray) {
+        Some(blocker) => blocker.t >= distance, // what it meets lies beyond the light
+        None => true,
+    }
 }
 // ANCHOR_END: light_visible
 
@@ -34,7 +42,7 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64) -> DVec3 {
     let Some(hit) = scene.hit(ray) else {
         return DVec3::ZERO;
     };
-    let Material::Diffuse { albedo } = hit.sphere.material else {
+    let Material::Diffuse { albedo } = *hit.material else {
         return DVec3::ZERO; // not shaded here: `Stage::shades` refuses such scenes up front
     };
     direct_light(scene, &hit, albedo, epsilon)
@@ -60,7 +68,7 @@ mod tests {
     fn the_floor_under_the_sphere_is_in_its_shadow() {
         let scene = stage3_colors::scene();
         let hit = floor_hit_below_the_sphere(&scene);
-        assert_eq!(hit.sphere.name, "floor");
+        assert_eq!(hit.name, "floor");
         assert!(!visible(&scene, &hit, EPSILON));
         assert_eq!(direct_light(&scene, &hit, DVec3::ONE, EPSILON), DVec3::ZERO);
     }
@@ -94,7 +102,7 @@ mod tests {
             let ray = Ray::new(DVec3::new(x, y, 30.0), DVec3::NEG_Z);
             let Some(hit) = scene.hit(&ray) else { continue };
             let facing = (scene.light.position - hit.point).dot(hit.normal) > 0.0;
-            if hit.sphere.name != "centre" || !facing {
+            if hit.name != "centre" || !facing {
                 continue;
             }
             lit += 1;

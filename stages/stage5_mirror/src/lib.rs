@@ -20,18 +20,18 @@ use stage4_shadows::EPSILON;
 
 /// The stage: Figure 6.
 #[derive(Clone, Copy, Debug)]
-pub struct Mirror {
+pub struct Stage5 {
     /// How far above the surface secondary rays (shadow, reflected) start.
     pub epsilon: f64,
 }
 
-impl Default for Mirror {
+impl Default for Stage5 {
     fn default() -> Self {
-        Mirror { epsilon: EPSILON }
+        Stage5 { epsilon: EPSILON }
     }
 }
 
-impl Stage for Mirror {
+impl Stage for Stage5 {
     const NAME: &'static str = "stage5_mirror";
 
     fn scene(&self) -> Scene {

@@ -1,6 +1,6 @@
 //! The command line of `stage5_mirror`: the options every stage shares, and this chapter's own.
 
-use crate::Mirror;
+use crate::Stage5;
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -22,14 +22,14 @@ pub struct Options {
 }
 
 impl StageCommand for Options {
-    type Stage = Mirror;
+    type Stage = Stage5;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Mirror {
-        Mirror {
+    fn stage(&self) -> Stage5 {
+        Stage5 {
             epsilon: self.offset.epsilon,
         }
     }

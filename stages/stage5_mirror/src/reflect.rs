@@ -22,7 +22,7 @@ mod tests {
             for j in 1..6 {
                 let azimuth = f64::from(i) * 0.5;
                 let down = f64::from(j) * 0.3;
-                all.push(DVec3::new(azimuth.cos(), -down, azimuth.sin()).normalize());
+                all.push(DVec3::new(libm::cos(azimuth), -down, libm::sin(azimuth)).normalize());
             }
         }
         all

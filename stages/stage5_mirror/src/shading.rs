@@ -12,7 +12,7 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DV
     let Some(hit) = scene.hit(ray) else {
         return DVec3::ZERO;
     };
-    match hit.sphere.material {
+    match *hit.material {
         Material::Diffuse { albedo } => direct_light(scene, &hit, albedo, epsilon),
         _ if bounces_left == 0 => DVec3::ZERO, // no bounce left: the path brings back no light
         Material::Mirror => {
@@ -20,7 +20,7 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DV
             let reflected = Ray::new(hit.point + epsilon * hit.normal, direction);
             radiance(scene, &reflected, epsilon, bounces_left - 1)
         }
-        Material::Glass { .. } => DVec3::ZERO, // not shaded here: refused up front
+        _ => DVec3::ZERO, // not shaded here: `Stage::shades` refuses such scenes up front
     }
 }
 // ANCHOR_END: radiance

@@ -24,26 +24,29 @@ use stage4_shadows::EPSILON;
 
 /// The stage: Figure 7.
 #[derive(Clone, Copy, Debug)]
-pub struct Refraction {
+pub struct Stage6 {
     /// How far from the surface secondary rays (shadow, reflected, refracted) start.
     pub epsilon: f64,
 }
 
-impl Default for Refraction {
+impl Default for Stage6 {
     fn default() -> Self {
-        Refraction { epsilon: EPSILON }
+        Stage6 { epsilon: EPSILON }
     }
 }
 
-impl Stage for Refraction {
+impl Stage for Stage6 {
     const NAME: &'static str = "stage6_refraction";
 
     fn scene(&self) -> Scene {
         scene()
     }
 
-    fn shades(&self, _material: &Material) -> bool {
-        true // diffuse, mirror and glass: every material of the course
+    fn shades(&self, material: &Material) -> bool {
+        matches!(
+            material,
+            Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
+        )
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {

@@ -1,6 +1,6 @@
 //! The command line of `stage6_refraction`: the options every stage shares, and this chapter's own.
 
-use crate::Refraction;
+use crate::Stage6;
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -22,14 +22,14 @@ pub struct Options {
 }
 
 impl StageCommand for Options {
-    type Stage = Refraction;
+    type Stage = Stage6;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Refraction {
-        Refraction {
+    fn stage(&self) -> Stage6 {
+        Stage6 {
             epsilon: self.offset.epsilon,
         }
     }

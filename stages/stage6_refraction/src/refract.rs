@@ -33,7 +33,7 @@ mod tests {
         // A unit direction heading into the surface at the given angle from -n.
         let tangent = n.any_orthonormal_vector();
         let a = angle_degrees.to_radians();
-        (-a.cos() * n + a.sin() * tangent).normalize()
+        (-libm::cos(a) * n + libm::sin(a) * tangent).normalize()
     }
 
     #[test]
@@ -68,7 +68,7 @@ mod tests {
     #[test]
     fn total_internal_reflection_starts_at_the_critical_angle() {
         let n = DVec3::Y;
-        let critical = (1.0f64 / 1.3).asin().to_degrees(); // 50.28 degrees
+        let critical = libm::asin(1.0 / 1.3).to_degrees(); // 50.28 degrees
         assert!(refract(incoming(n, critical - 0.01), n, 1.3).is_some());
         assert!(refract(incoming(n, critical + 0.01), n, 1.3).is_none());
     }

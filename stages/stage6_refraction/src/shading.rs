@@ -28,7 +28,7 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DV
     let Some(hit) = scene.hit(ray) else {
         return DVec3::ZERO;
     };
-    match hit.sphere.material {
+    match *hit.material {
         Material::Diffuse { albedo } => direct_light(scene, &hit, albedo, epsilon),
         _ if bounces_left == 0 => DVec3::ZERO, // no bounce left: the path brings back no light
         Material::Mirror => {
@@ -40,6 +40,7 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DV
             let next = through_glass(ray, &hit, ior, epsilon);
             radiance(scene, &next, epsilon, bounces_left - 1)
         }
+        _ => DVec3::ZERO, // not shaded here: `Stage::shades` refuses such scenes up front
     }
 }
 // ANCHOR_END: radiance
@@ -76,7 +77,7 @@ mod tests {
         let glass = glass_sphere();
         for i in 0..200 {
             let a = f64::from(i) * 0.0314;
-            let direction = DVec3::new(a.cos(), a.sin() * 0.3, a.sin()).normalize();
+            let direction = DVec3::new(libm::cos(a), libm::sin(a) * 0.3, libm::sin(a)).normalize();
             let from_centre = Ray::new(glass.center, direction);
             assert!(radiance(&scene, &from_centre, EPSILON, 5).is_finite());
             let near_wall = glass.center + direction.any_orthonormal_vector() * 9.999;
@@ -94,10 +95,10 @@ mod tests {
         let scene = scene();
         let glass = glass_sphere();
         let angle = 80f64.to_radians();
-        let direction = DVec3::new(angle.sin(), angle.cos(), 0.0);
+        let direction = DVec3::new(libm::sin(angle), libm::cos(angle), 0.0);
         let ray = Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
         let hit = scene.hit(&ray).unwrap();
-        assert!(!hit.outside && hit.sphere.name == "glass");
+        assert!(!hit.outside && hit.name == "glass");
         let next = through_glass(&ray, &hit, crate::IOR, EPSILON);
         assert_eq!(
             next.direction,
@@ -112,7 +113,7 @@ mod tests {
         let scene = scene();
         let glass = glass_sphere();
         let angle = 30f64.to_radians();
-        let direction = DVec3::new(angle.sin(), angle.cos(), 0.0);
+        let direction = DVec3::new(libm::sin(angle), libm::cos(angle), 0.0);
         let ray = Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
         let hit = scene.hit(&ray).unwrap();
         let next = through_glass(&ray, &hit, crate::IOR, EPSILON);
@@ -131,7 +132,11 @@ mod tests {
     fn a_grazing_ray_inside_is_reflected_totally() {
         // From inside, at 80 degrees to the normal, far beyond the critical angle of 50 degrees.
         let n = DVec3::Y; // facing the ray, inside the glass
-        let i = DVec3::new(80f64.to_radians().sin(), -80f64.to_radians().cos(), 0.0);
+        let i = DVec3::new(
+            libm::sin(80f64.to_radians()),
+            -libm::cos(80f64.to_radians()),
+            0.0,
+        );
         assert_eq!(refract(i, n, crate::IOR), None);
     }
 }

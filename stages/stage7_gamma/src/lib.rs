@@ -24,26 +24,29 @@ use stage4_shadows::EPSILON;
 
 /// The stage: Figure 8.
 #[derive(Clone, Copy, Debug)]
-pub struct Gamma {
+pub struct Stage7 {
     /// How far from the surface secondary rays start.
     pub epsilon: f64,
 }
 
-impl Default for Gamma {
+impl Default for Stage7 {
     fn default() -> Self {
-        Gamma { epsilon: EPSILON }
+        Stage7 { epsilon: EPSILON }
     }
 }
 
-impl Stage for Gamma {
+impl Stage for Stage7 {
     const NAME: &'static str = "stage7_gamma";
 
     fn scene(&self) -> Scene {
         scene()
     }
 
-    fn shades(&self, _material: &Material) -> bool {
-        true
+    fn shades(&self, material: &Material) -> bool {
+        matches!(
+            material,
+            Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
+        )
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {

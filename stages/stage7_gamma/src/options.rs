@@ -1,6 +1,6 @@
 //! The command line of `stage7_gamma`: the options every stage shares, and this chapter's own.
 
-use crate::Gamma;
+use crate::Stage7;
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -22,14 +22,14 @@ pub struct Options {
 }
 
 impl StageCommand for Options {
-    type Stage = Gamma;
+    type Stage = Stage7;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Gamma {
-        Gamma {
+    fn stage(&self) -> Stage7 {
+        Stage7 {
             epsilon: self.offset.epsilon,
         }
     }

@@ -9,7 +9,7 @@ use common::Stage;
 use common::render::{Watch, render};
 use divan::Bencher;
 use divan::counter::ItemsCount;
-use stage8_indirect::Indirect;
+use stage8_indirect::Stage8;
 
 const SAMPLES: u32 = 16;
 
@@ -23,9 +23,9 @@ fn cores() -> usize {
 
 #[divan::bench(sample_count = 5, sample_size = 1)]
 fn figure_12_passes(bencher: Bencher) {
-    let stage = Indirect {
+    let stage = Stage8 {
         samples: SAMPLES,
-        ..Indirect::default()
+        ..Stage8::default()
     };
     let scene = stage.scene();
     bencher
@@ -35,9 +35,9 @@ fn figure_12_passes(bencher: Bencher) {
 
 #[divan::bench(sample_count = 5, sample_size = 1)]
 fn figure_12_passes_one_thread(bencher: Bencher) {
-    let stage = Indirect {
+    let stage = Stage8 {
         samples: SAMPLES,
-        ..Indirect::default()
+        ..Stage8::default()
     };
     let scene = stage.scene();
     bencher

@@ -8,20 +8,21 @@
 //! albedo, is added. Averaged over many paths per pixel, the noise fades as `1 / sqrt(n)`
 //! (Figures 9 to 12: 1, 10, 100 and 1000 paths per pixel).
 
+mod fast;
 mod options;
+mod path;
+mod roulette;
 mod sampling;
 mod scene;
-mod shading;
 
 pub use options::Options;
+pub use path::radiance;
+pub use roulette::survives;
 pub use sampling::{cosine_direction, tangent_frame};
 pub use scene::{POWER, scene};
-pub use shading::LightPath;
 
 use std::time::Duration;
 
-use common::random::PixelRng;
-use common::side_by_side::{self, SIDE_BY_SIDE};
 use common::{CameraRays, DVec3, Material, Scene, Stage};
 use stage4_shadows::EPSILON;
 
@@ -30,7 +31,7 @@ pub const SAMPLES: u32 = 100;
 
 /// The stage: Figures 9 to 12, by the number of samples.
 #[derive(Clone, Copy, Debug)]
-pub struct Indirect {
+pub struct Stage8 {
     /// How far from the surface secondary rays start.
     pub epsilon: f64,
     /// Paths traced per pixel and averaged.
@@ -40,58 +41,46 @@ pub struct Indirect {
     /// End paths at random at diffuse bounces (Russian roulette), weighting the survivors so the
     /// estimate stays unbiased. Off for the figures.
     pub roulette: bool,
+    /// Run the chapter's own code, one path at a time ([`Stage8::mean_radiance`]), instead of
+    /// the fast engine of Appendix A ([`Stage8::mean_radiance_fast`]). The pixels are the same.
+    pub plain: bool,
 }
 
-impl Default for Indirect {
+impl Default for Stage8 {
     fn default() -> Self {
-        Indirect {
+        Stage8 {
             epsilon: EPSILON,
             samples: SAMPLES,
             seed: 0,
             roulette: false,
+            plain: false,
         }
     }
 }
 
-impl Stage for Indirect {
+impl Stage for Stage8 {
     const NAME: &'static str = "stage8_indirect";
 
     fn scene(&self) -> Scene {
         scene()
     }
 
-    fn shades(&self, _material: &Material) -> bool {
-        true
+    fn shades(&self, material: &Material) -> bool {
+        matches!(
+            material,
+            Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
+        )
     }
 
-    // ANCHOR: pixel
-    /// The mean radiance of `samples` paths through the pixel's centre, each with its own random
-    /// numbers, followed side by side, [`SIDE_BY_SIDE`] at a time.
+    /// The mean radiance of `samples` paths through the pixel's centre.
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         let ray = camera.through_pixel(x, y);
-        let path = |sample| {
-            let rng = PixelRng::new(self.seed, x, y, sample);
-            LightPath::new(ray, scene.bounces, rng, self.epsilon, self.roulette)
-        };
-        let mut sum = DVec3::ZERO;
-        for first in (0..self.samples).step_by(SIDE_BY_SIDE) {
-            let count = (self.samples - first).min(SIDE_BY_SIDE as u32) as usize;
-            let leader = path(first);
-            // Places beyond `count` hold copies of the first path, which are not followed.
-            let mut paths: [LightPath; SIDE_BY_SIDE] = std::array::from_fn(|i| match i {
-                0 => leader.clone(),
-                i if i < count => path(first + i as u32),
-                _ => leader.clone(),
-            });
-            side_by_side::follow(scene, &mut paths[..count]);
-            sum += paths[..count]
-                .iter()
-                .map(|path| path.radiance)
-                .sum::<DVec3>();
+        if self.plain {
+            self.mean_radiance(scene, ray, x, y)
+        } else {
+            self.mean_radiance_fast(scene, ray, x, y)
         }
-        sum / f64::from(self.samples)
     }
-    // ANCHOR_END: pixel
 
     fn summary(&self, elapsed: Duration) -> String {
         let per_sample = elapsed.as_secs_f64() / f64::from(self.samples);

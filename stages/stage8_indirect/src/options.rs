@@ -1,6 +1,6 @@
 //! The command line of `stage8_indirect`: the options every stage shares, and this chapter's own.
 
-use crate::{Indirect, SAMPLES};
+use crate::{SAMPLES, Stage8};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -35,24 +35,30 @@ pub struct Options {
     #[arg(long)]
     pub roulette: bool,
 
+    /// Run the chapter's own code (the book's listings), one path at a time, instead of the
+    /// fast engine of the book's Appendix A: slower, and the same pixels
+    #[arg(long)]
+    pub plain: bool,
+
     /// Where rays leaving a surface start.
     #[command(flatten)]
     pub offset: Offset,
 }
 
 impl StageCommand for Options {
-    type Stage = Indirect;
+    type Stage = Stage8;
 
     fn common(&self) -> &CommonArgs {
         &self.common
     }
 
-    fn stage(&self) -> Indirect {
-        Indirect {
+    fn stage(&self) -> Stage8 {
+        Stage8 {
             epsilon: self.offset.epsilon,
             samples: self.samples,
             seed: self.seed,
             roulette: self.roulette,
+            plain: self.plain,
         }
     }
 }

@@ -38,7 +38,9 @@ mod tests {
         let mut all = vec![DVec3::X, DVec3::NEG_Y, DVec3::Z, DVec3::NEG_Z];
         for i in 0..40 {
             let a = f64::from(i) * 0.7;
-            all.push(DVec3::new(a.cos(), (a * 1.3).sin(), (a * 0.4).cos() - 0.5).normalize());
+            all.push(
+                DVec3::new(libm::cos(a), libm::sin(a * 1.3), libm::cos(a * 0.4) - 0.5).normalize(),
+            );
         }
         all
     }

@@ -19,7 +19,7 @@ use std::ops::Range;
 
 use common::{Camera, DVec3, Image, Material, PointLight, Scene, Sphere};
 use course_tests::render_scene;
-use stage8_indirect::Indirect;
+use stage8_indirect::Stage8;
 
 const RADIUS: f64 = 10.0;
 const ALBEDO: f64 = 0.5;
@@ -62,7 +62,9 @@ fn expected(scene: &Scene, x: u32, y: u32) -> f64 {
     let to_light = scene.light.position - point;
     let inward = -point / RADIUS;
     let direct = POWER * to_light.normalize().dot(inward) / (4.0 * PI * to_light.length_squared());
-    let bounced: f64 = (1..=scene.bounces).map(|k| ALBEDO.powi(k as i32)).sum();
+    let bounced: f64 = (1..=scene.bounces)
+        .map(|k| libm::pow(ALBEDO, f64::from(k)))
+        .sum();
     ALBEDO / PI * (direct + POWER / (4.0 * PI * RADIUS * RADIUS) * bounced)
 }
 
@@ -75,7 +77,11 @@ fn residual_over(image: &Image, scene: &Scene, xs: Range<u32>, ys: Range<u32>) -
         .collect();
     let n = residuals.len() as f64;
     let mean = residuals.iter().sum::<f64>() / n;
-    let variance = residuals.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0);
+    let variance = residuals
+        .iter()
+        .map(|r| (r - mean) * (r - mean))
+        .sum::<f64>()
+        / (n - 1.0);
     (mean, (variance / n).sqrt())
 }
 
@@ -89,9 +95,9 @@ fn residual(image: &Image, scene: &Scene) -> (f64, f64) {
 /// error of the whole image's mean.
 fn check(light: DVec3, bounces: u32, samples: u32) -> f64 {
     let scene = closed_sphere(light, bounces);
-    let stage = Indirect {
+    let stage = Stage8 {
         samples,
-        ..Indirect::default()
+        ..Stage8::default()
     };
     let image = render_scene(&stage, &scene, SIZE, SIZE, 2);
     let level = expected(&scene, SIZE / 2, SIZE / 2);
@@ -169,10 +175,10 @@ fn the_error_falls_as_one_over_the_square_root_of_the_samples() {
 #[test]
 fn russian_roulette_changes_the_noise_not_the_mean() {
     let scene = closed_sphere(DVec3::new(6.0, 4.0, -3.0), 5);
-    let stage = Indirect {
+    let stage = Stage8 {
         samples: 64,
         roulette: true,
-        ..Indirect::default()
+        ..Stage8::default()
     };
     let image = render_scene(&stage, &scene, SIZE, SIZE, 2);
     let (mean, standard_error) = residual(&image, &scene);
@@ -185,10 +191,10 @@ fn russian_roulette_changes_the_noise_not_the_mean() {
 #[test]
 fn no_pixel_is_nan_or_infinite_at_one_sample_for_any_seed() {
     for seed in [0, 1, 2, 3, 42, u64::MAX] {
-        let stage = Indirect {
+        let stage = Stage8 {
             samples: 1,
             seed,
-            ..Indirect::default()
+            ..Stage8::default()
         };
         let image = course_tests::render(&stage, 64, 64, 2);
         let bad = image
@@ -206,10 +212,10 @@ fn no_pixel_is_nan_or_infinite_at_one_sample_for_any_seed() {
 fn seeds_change_the_noise_and_the_same_seed_gives_the_same_image() {
     let render = |seed| {
         course_tests::render(
-            &Indirect {
+            &Stage8 {
                 samples: 2,
                 seed,
-                ..Indirect::default()
+                ..Stage8::default()
             },
             24,
             24,

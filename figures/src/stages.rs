@@ -1,0 +1,116 @@
+//! The one list of the course's stages. The figures, the snapshot tests, the thread tests and
+//! the tests of the fast engines all go through it, so a new stage is one line here (and its
+//! figures in [`FIGURES`](crate::FIGURES)).
+
+use std::time::Instant;
+
+use common::cli::StageCommand;
+use common::hash::pixel_hash;
+use common::render::{self, Watch};
+use common::scene_file;
+use common::{Scene, Stage};
+
+use crate::{FigureError, Rendered};
+
+/// A stage of the course, as the figures and the tests use it.
+#[derive(Clone, Copy, Debug)]
+pub struct StageEntry {
+    /// The crate's name, which is also its binary's.
+    pub name: &'static str,
+    /// Whether the stage runs a faster engine than its chapter's code by default, in which case
+    /// `--plain` runs the chapter's code and must give the same pixels.
+    pub fast_engine: bool,
+    render: fn(&[&str], usize) -> Result<Rendered, FigureError>,
+    describe: fn() -> Result<Scene, FigureError>,
+}
+
+impl StageEntry {
+    /// Renders the stage with `arguments` (as after `cargo run -p <stage> --`) on `threads`
+    /// threads.
+    pub fn render(&self, arguments: &[&str], threads: usize) -> Result<Rendered, FigureError> {
+        (self.render)(arguments, threads)
+    }
+
+    /// The stage's own scene, as `--describe` prints it.
+    pub fn scene(&self) -> Result<Scene, FigureError> {
+        (self.describe)()
+    }
+}
+
+const fn entry<C: StageCommand>(fast_engine: bool) -> StageEntry {
+    StageEntry {
+        name: <C::Stage as Stage>::NAME,
+        fast_engine,
+        render: render_with::<C>,
+        describe: scene_of::<C>,
+    }
+}
+
+/// Every stage, in the book's order.
+pub const STAGES: &[StageEntry] = &[
+    entry::<stage1_light::Options>(false),
+    entry::<stage2_spheres::Options>(false),
+    entry::<stage3_colors::Options>(false),
+    entry::<stage4_shadows::Options>(false),
+    entry::<stage5_mirror::Options>(false),
+    entry::<stage6_refraction::Options>(false),
+    entry::<stage7_gamma::Options>(false),
+    entry::<stage8_indirect::Options>(true),
+];
+
+/// The stage called `name`.
+pub fn find(name: &str) -> Result<&'static StageEntry, FigureError> {
+    STAGES
+        .iter()
+        .find(|stage| stage.name == name)
+        .ok_or_else(|| FigureError(format!("no stage called {name}")))
+}
+
+/// Renders stage `name` with `arguments` on `threads` threads.
+pub fn render(name: &str, arguments: &[&str], threads: usize) -> Result<Rendered, FigureError> {
+    find(name)?.render(arguments, threads)
+}
+
+fn scene_of<C: StageCommand>() -> Result<Scene, FigureError> {
+    let command = C::try_parse_from([<C::Stage as Stage>::NAME]);
+    Ok(command
+        .map_err(|e| FigureError(e.to_string()))?
+        .stage()
+        .scene())
+}
+
+fn render_with<C: StageCommand>(
+    arguments: &[&str],
+    threads: usize,
+) -> Result<Rendered, FigureError> {
+    let args = std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
+    let command = C::try_parse_from(args).map_err(|e| FigureError(e.to_string()))?;
+    let (stage, common) = (command.stage(), command.common());
+    let scene = match &common.scene {
+        Some(path) => scene_file::load(path).map_err(|e| FigureError(e.to_string()))?,
+        None => stage.scene(),
+    };
+    let start = Instant::now();
+    let rendered = render::render(
+        &stage,
+        &scene,
+        common.width,
+        common.height,
+        threads,
+        &Watch::default(),
+    )
+    .map_err(|e| FigureError(e.to_string()))?;
+    let seconds = start.elapsed().as_secs_f64();
+    let hash = pixel_hash(
+        common.width,
+        common.height,
+        &rendered.image.to_rgb8(scene.gamma),
+    );
+    Ok(Rendered {
+        image: rendered.image,
+        gamma: scene.gamma,
+        hash,
+        seconds,
+        rays: rendered.rays,
+    })
+}
