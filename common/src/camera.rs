@@ -70,7 +70,6 @@ impl CameraRays {
     pub fn through_pixel(&self, x: u32, y: u32) -> Ray {
         self.through(f64::from(x) + 0.5, f64::from(y) + 0.5)
     }
-    // ANCHOR_END: through_pixel
 
     /// The ray through the point `(u, v)` of the image, in pixels from its top-left corner.
     pub fn through(&self, u: f64, v: f64) -> Ray {
@@ -79,6 +78,7 @@ impl CameraRays {
             + self.depth * self.forward;
         Ray::new(self.origin, direction.normalize())
     }
+    // ANCHOR_END: through_pixel
 }
 
 #[cfg(test)]
