@@ -5,15 +5,16 @@
 
 use figures::FIGURES;
 
-/// The snapshot's name for a figure file: `fig04-shadow-acne.png` is `fig04_shadow_acne`.
+/// The snapshot's name for a figure file: `fig04-shadow-acne.png` is `fig04_shadow_acne`,
+/// `mistakes/ch2-first-hit.png` is `mistakes_ch2_first_hit`.
 fn snapshot_name(file: &str) -> String {
-    file.trim_end_matches(".png").replace('-', "_")
+    file.trim_end_matches(".png").replace(['-', '/'], "_")
 }
 
 #[test]
 fn every_figure_matches_its_snapshot() {
     let mut failed = Vec::new();
-    for figure in &FIGURES {
+    for figure in FIGURES {
         let mut arguments: Vec<&str> = figure.arguments.split_whitespace().collect();
         arguments.extend(["--width", "64", "--height", "64"]);
         let rendered = figures::stages::render(figure.stage, &arguments, 2).expect("render");

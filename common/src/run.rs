@@ -115,7 +115,7 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<Option<String>, Fai
         path.display(),
         args.width,
         args.height,
-        stage.summary(elapsed),
+        stage.summary(&scene, args.width, args.height, elapsed),
         rendered.rays as f64 / seconds.max(1e-9) / 1e6,
     )))
 }

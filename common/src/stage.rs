@@ -25,9 +25,9 @@ pub trait Stage: Sync {
     /// The linear radiance of pixel (x, y), row 0 at the top.
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3;
 
-    /// Words to add to the line printed after a render that took `elapsed` (stage 8: the time
-    /// per sample). Empty by default.
-    fn summary(&self, _elapsed: Duration) -> String {
+    /// Words to add to the line printed after a render of `scene` at `width` x `height` that
+    /// took `elapsed` (stage 8: the time per sample). Empty by default.
+    fn summary(&self, _scene: &Scene, _width: u32, _height: u32, _elapsed: Duration) -> String {
         String::new()
     }
 }

@@ -13,15 +13,15 @@ use common::Image;
 pub struct Figure {
     /// File name in `book/src/figures/`.
     pub file: &'static str,
-    /// The report's figure number ("0" for the flat disc before Figure 1).
-    pub number: u32,
-    /// The report's caption.
+    /// The report's figure number, for the figures the report has.
+    pub report: Option<u32>,
+    /// The caption: the report's, for its figures.
     pub caption: &'static str,
     /// The stage that renders it.
     pub stage: &'static str,
     /// Its arguments, after `cargo run --release -p <stage> --`.
     pub arguments: &'static str,
-    /// Quick enough (well under a second) for the tests to render again.
+    /// Quick enough (well under a second) for the tests to render again at full size.
     pub quick: bool,
 }
 
@@ -35,110 +35,15 @@ impl Figure {
             format!("{base} -- {}", self.arguments)
         }
     }
+
+    /// Whether it is the picture of a mistake, for a chapter's "What goes wrong".
+    pub fn is_mistake(&self) -> bool {
+        self.arguments.contains("--mistake")
+    }
 }
 
-/// Every figure, in the book's order.
-pub const FIGURES: [Figure; 13] = [
-    figure(
-        "fig00-flat.png",
-        0,
-        "The step before lighting: a flat disc",
-        "stage1_light",
-        "--flat",
-        true,
-    ),
-    figure("fig01-light.png", 1, "Light", "stage1_light", "", true),
-    figure(
-        "fig02-spheres.png",
-        2,
-        "Light with multiple spheres",
-        "stage2_spheres",
-        "",
-        true,
-    ),
-    figure(
-        "fig03-colors.png",
-        3,
-        "Light with multiple spheres with different colors",
-        "stage3_colors",
-        "",
-        true,
-    ),
-    figure(
-        "fig04-shadow-acne.png",
-        4,
-        "Cast shadows (the noisy one)",
-        "stage4_shadows",
-        "--epsilon 0",
-        true,
-    ),
-    figure(
-        "fig05-shadows.png",
-        5,
-        "Cast shadows without noise",
-        "stage4_shadows",
-        "",
-        true,
-    ),
-    figure(
-        "fig06-mirror.png",
-        6,
-        "Specular surface",
-        "stage5_mirror",
-        "",
-        true,
-    ),
-    figure(
-        "fig07-refraction.png",
-        7,
-        "Transparent surface",
-        "stage6_refraction",
-        "",
-        true,
-    ),
-    figure(
-        "fig08-gamma.png",
-        8,
-        "Transparent surface with gamma correction",
-        "stage7_gamma",
-        "",
-        true,
-    ),
-    figure(
-        "fig09-indirect-1.png",
-        9,
-        "Indirect lighting, n = 1",
-        "stage8_indirect",
-        "--samples 1",
-        false,
-    ),
-    figure(
-        "fig10-indirect-10.png",
-        10,
-        "Indirect lighting, n = 10",
-        "stage8_indirect",
-        "--samples 10",
-        false,
-    ),
-    figure(
-        "fig11-indirect-100.png",
-        11,
-        "Indirect lighting, n = 100",
-        "stage8_indirect",
-        "--samples 100",
-        false,
-    ),
-    figure(
-        "fig12-indirect-1000.png",
-        12,
-        "Indirect lighting, n = 1000",
-        "stage8_indirect",
-        "--samples 1000",
-        false,
-    ),
-];
-
-const fn figure(
+/// A figure of the report, number `number`.
+const fn report(
     file: &'static str,
     number: u32,
     caption: &'static str,
@@ -148,13 +53,87 @@ const fn figure(
 ) -> Figure {
     Figure {
         file,
-        number,
+        report: Some(number),
         caption,
         stage,
         arguments,
         quick,
     }
 }
+
+/// A figure of this course's own.
+const fn extra(
+    file: &'static str,
+    caption: &'static str,
+    stage: &'static str,
+    arguments: &'static str,
+    quick: bool,
+) -> Figure {
+    Figure {
+        file,
+        report: None,
+        caption,
+        stage,
+        arguments,
+        quick,
+    }
+}
+
+/// Every figure, in the book's order: the report's, this course's own, and the pictures of the
+/// chapters' classic mistakes.
+#[rustfmt::skip]
+pub const FIGURES: &[Figure] = &[
+    extra("fig00-flat.png", "The step before lighting: a flat disc", "stage1_light", "--flat", true),
+    report("fig01-light.png", 1, "Light", "stage1_light", "", true),
+    report("fig02-spheres.png", 2, "Light with multiple spheres", "stage2_spheres", "", true),
+    report("fig03-colors.png", 3, "Light with multiple spheres with different colors",
+        "stage3_colors", "", true),
+    report("fig04-shadow-acne.png", 4, "Cast shadows (the noisy one)", "stage4_shadows",
+        "--epsilon 0", true),
+    report("fig05-shadows.png", 5, "Cast shadows without noise", "stage4_shadows", "", true),
+    report("fig06-mirror.png", 6, "Specular surface", "stage5_mirror", "", true),
+    report("fig07-refraction.png", 7, "Transparent surface", "stage6_refraction", "", true),
+    extra("ch6-bubble.png", "An air bubble in the glass: total internal reflection",
+        "stage6_refraction", "--bubble", true),
+    extra("ch7-gamma-alone.png", "Gamma correction alone, with chapter 6's light",
+        "stage7_gamma", "--power 5e4", true),
+    report("fig08-gamma.png", 8, "Transparent surface with gamma correction", "stage7_gamma",
+        "", true),
+    report("fig09-indirect-1.png", 9, "Indirect lighting, n = 1", "stage8_indirect",
+        "--samples 1", false),
+    report("fig10-indirect-10.png", 10, "Indirect lighting, n = 10", "stage8_indirect",
+        "--samples 10", false),
+    report("fig11-indirect-100.png", 11, "Indirect lighting, n = 100", "stage8_indirect",
+        "--samples 100", false),
+    report("fig12-indirect-1000.png", 12, "Indirect lighting, n = 1000", "stage8_indirect",
+        "--samples 1000", false),
+    extra("mistakes/ch1-no-cosine.png", "Irradiance without the cosine", "stage1_light",
+        "--mistake no-cosine", true),
+    extra("mistakes/ch1-no-pi.png", "The pixel without the BRDF's 1/pi", "stage1_light",
+        "--mistake no-pi", true),
+    extra("mistakes/ch1-unnormalised-ray.png", "A camera ray 443 units long", "stage1_light",
+        "--mistake unnormalised-ray", true),
+    extra("mistakes/ch2-first-hit.png", "The first sphere of the list, not the closest",
+        "stage2_spheres", "--mistake first-hit", true),
+    extra("mistakes/ch3-albedo255.png", "Colours from 0 to 255", "stage3_colors",
+        "--mistake albedo255", true),
+    extra("mistakes/ch4-reversed-shadow-ray.png", "The shadow ray along P - L",
+        "stage4_shadows", "--mistake reversed-shadow-ray", true),
+    extra("mistakes/ch5-mirror-no-offset.png", "The reflected ray without the offset",
+        "stage5_mirror", "--mistake mirror-no-offset", true),
+    extra("mistakes/ch6-offset-wrong-side.png", "The refracted ray started outside the glass",
+        "stage6_refraction", "--mistake offset-wrong-side", true),
+    extra("mistakes/ch6-no-total-reflection.png",
+        "Refraction without total internal reflection: NaN, drawn magenta",
+        "stage6_refraction", "--bubble --mistake no-total-reflection", true),
+    extra("mistakes/ch7-gamma-twice.png", "Gamma encoding applied twice", "stage7_gamma",
+        "--mistake gamma-twice", true),
+    extra("mistakes/ch8-uniform-density.png",
+        "Cosine-distributed directions divided by the uniform density", "stage8_indirect",
+        "--samples 100 --mistake uniform-density", false),
+    extra("mistakes/ch8-no-albedo-weight.png", "The path's weight without the albedo",
+        "stage8_indirect", "--samples 100 --mistake no-albedo-weight", false),
+];
 
 /// A rendered figure.
 #[derive(Debug)]

@@ -55,7 +55,7 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         .and_then(|text| serde_json::from_str(&text).ok());
     let threads = cores();
     let mut entries = Vec::new();
-    for figure in &FIGURES {
+    for figure in FIGURES {
         let wanted = options.only.is_empty() || options.only.iter().any(|f| f == figure.file);
         if !wanted {
             if let Some(entry) = previous
@@ -68,6 +68,9 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         }
         let rendered = render(figure, threads)?;
         let path = out.join(figure.file);
+        if let Some(folder) = path.parent() {
+            std::fs::create_dir_all(folder)?;
+        }
         output::write(&path, &rendered.image, Format::Png, rendered.gamma)?;
         println!(
             "{}: {} in {:.3} s ({})",
@@ -78,7 +81,7 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         );
         entries.push(Entry {
             file: figure.file.to_string(),
-            figure: figure.number,
+            report: figure.report,
             caption: figure.caption.to_string(),
             stage: figure.stage.to_string(),
             arguments: figure.arguments.to_string(),

@@ -17,8 +17,8 @@ pub struct Manifest {
 pub struct Entry {
     /// File name in `book/src/figures/`.
     pub file: String,
-    /// The report's figure number.
-    pub figure: u32,
+    /// The report's figure number, for the figures the report has.
+    pub report: Option<u32>,
     /// The report's caption.
     pub caption: String,
     /// The stage that renders it.
@@ -43,12 +43,12 @@ impl Manifest {
     /// The manifest as Markdown: a table for the book.
     pub fn to_markdown(&self) -> String {
         let mut text = String::from(
-            "| figure | file | command | render time | rays | pixel hash |\n|---|---|---|---|---|---|\n",
+            "| report's figure | file | command | render time | rays | pixel hash |\n|---|---|---|---|---|---|\n",
         );
         for e in &self.figures {
             text.push_str(&format!(
                 "| {} | `{}` | `{}` | {:.3} s | {:.1} M | `{}` |\n",
-                e.figure,
+                e.report.map_or_else(|| "-".to_string(), |n| n.to_string()),
                 e.file,
                 e.command,
                 e.seconds,

@@ -5,10 +5,12 @@
 //! white and diffuse, lit by one point light (Figure 1). With `--flat`, the pixel is simply white
 //! wherever the ray hits, which is the step before any lighting.
 
+mod mistakes;
 mod options;
 mod scene;
 mod shading;
 
+pub use mistakes::Mistake;
 pub use options::Options;
 pub use scene::{POWER, scene};
 pub use shading::{flat, irradiance, radiance};
@@ -20,6 +22,8 @@ use common::{CameraRays, DVec3, Material, Scene, Stage};
 pub struct Stage1 {
     /// Draw every hit white, without lighting.
     pub flat: bool,
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
 }
 
 impl Stage for Stage1 {
@@ -35,10 +39,10 @@ impl Stage for Stage1 {
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         let ray = camera.through_pixel(x, y);
-        if self.flat {
-            flat(scene, &ray)
-        } else {
-            radiance(scene, &ray)
+        match self.mistake {
+            Some(mistake) => mistake.radiance(scene, &ray),
+            None if self.flat => flat(scene, &ray),
+            None => radiance(scene, &ray),
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The command line of `stage1_light`: the options every stage shares, and this chapter's own.
 
-use crate::Stage1;
+use crate::{Mistake, Stage1};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -19,6 +19,10 @@ pub struct Options {
     /// Draw every hit flat white, without lighting: the step before Figure 1
     #[arg(long)]
     pub flat: bool,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
 }
 
 impl StageCommand for Options {
@@ -29,6 +33,9 @@ impl StageCommand for Options {
     }
 
     fn stage(&self) -> Stage1 {
-        Stage1 { flat: self.flat }
+        Stage1 {
+            flat: self.flat,
+            mistake: self.mistake,
+        }
     }
 }

@@ -5,9 +5,11 @@
 //! nearly flat. A ray may pass through several spheres; the one it meets first is the one seen
 //! (the closest hit, `Scene::closest_hit` in `common`). Shading is still chapter 1's (Figure 2).
 
+mod mistakes;
 mod options;
 mod scene;
 
+pub use mistakes::Mistake;
 pub use options::Options;
 pub use scene::{POWER, room, scene};
 pub use stage1_light::radiance;
@@ -16,7 +18,10 @@ use common::{CameraRays, DVec3, Material, Scene, Stage};
 
 /// The stage: Figure 2.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Stage2;
+pub struct Stage2 {
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
+}
 
 impl Stage for Stage2 {
     const NAME: &'static str = "stage2_spheres";
@@ -30,6 +35,10 @@ impl Stage for Stage2 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        radiance(scene, &camera.through_pixel(x, y))
+        let ray = camera.through_pixel(x, y);
+        match self.mistake {
+            Some(mistake) => mistake.radiance(scene, &ray),
+            None => radiance(scene, &ray),
+        }
     }
 }

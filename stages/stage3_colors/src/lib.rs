@@ -4,10 +4,12 @@
 //! white diffuse surface of chapter 1 had a BRDF of `1 / pi`; a coloured one has `albedo / pi`
 //! (Figure 3).
 
+mod mistakes;
 mod options;
 mod scene;
 mod shading;
 
+pub use mistakes::Mistake;
 pub use options::Options;
 pub use scene::{POWER, albedo_of, scene};
 pub use shading::radiance;
@@ -16,7 +18,10 @@ use common::{CameraRays, DVec3, Material, Scene, Stage};
 
 /// The stage: Figure 3.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Stage3;
+pub struct Stage3 {
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
+}
 
 impl Stage for Stage3 {
     const NAME: &'static str = "stage3_colors";
@@ -30,6 +35,10 @@ impl Stage for Stage3 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        radiance(scene, &camera.through_pixel(x, y))
+        let ray = camera.through_pixel(x, y);
+        match self.mistake {
+            Some(mistake) => mistake.radiance(scene, &ray),
+            None => radiance(scene, &ray),
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! The command line of `stage3_colors`: the options every stage shares, and this chapter's own.
 
-use crate::Stage3;
+use crate::{Mistake, Stage3};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -14,6 +14,10 @@ pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
     pub common: CommonArgs,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
 }
 
 impl StageCommand for Options {
@@ -24,6 +28,8 @@ impl StageCommand for Options {
     }
 
     fn stage(&self) -> Stage3 {
-        Stage3
+        Stage3 {
+            mistake: self.mistake,
+        }
     }
 }

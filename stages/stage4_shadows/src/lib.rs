@@ -8,9 +8,11 @@
 //! points then shadow themselves, which is the speckle of Figure 4 (`--epsilon 0`). Starting the
 //! shadow ray at `P + epsilon N`, a little above the surface, removes it.
 
+mod mistakes;
 mod options;
 mod shading;
 
+pub use mistakes::Mistake;
 pub use options::{Offset, Options};
 pub use shading::{direct_light, light_visible, radiance};
 /// Chapter 3's scene: only the shading changes.
@@ -27,11 +29,16 @@ pub const EPSILON: f64 = 1e-4;
 pub struct Stage4 {
     /// How far above the surface the shadow ray starts.
     pub epsilon: f64,
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
 }
 
 impl Default for Stage4 {
     fn default() -> Self {
-        Stage4 { epsilon: EPSILON }
+        Stage4 {
+            epsilon: EPSILON,
+            mistake: None,
+        }
     }
 }
 
@@ -47,6 +54,10 @@ impl Stage for Stage4 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        radiance(scene, &camera.through_pixel(x, y), self.epsilon)
+        let ray = camera.through_pixel(x, y);
+        match self.mistake {
+            Some(mistake) => mistake.radiance(scene, &ray, self.epsilon),
+            None => radiance(scene, &ray, self.epsilon),
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! The command line of `stage4_shadows`: the options every stage shares, and this chapter's own.
 
-use crate::{EPSILON, Stage4};
+use crate::{EPSILON, Mistake, Stage4};
 use clap::{Args, Parser};
 use common::cli::StageCommand;
 use common::cli::{self, CommonArgs};
@@ -19,6 +19,10 @@ pub struct Options {
     /// Where rays leaving a surface start.
     #[command(flatten)]
     pub offset: Offset,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
 }
 
 impl StageCommand for Options {
@@ -31,6 +35,7 @@ impl StageCommand for Options {
     fn stage(&self) -> Stage4 {
         Stage4 {
             epsilon: self.offset.epsilon,
+            mistake: self.mistake,
         }
     }
 }

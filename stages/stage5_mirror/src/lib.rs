@@ -5,11 +5,13 @@
 //! and the pixel takes the radiance that ray brings back. That ray may hit the mirror again, so
 //! shading becomes recursive, bounded by the scene's number of bounces (Figure 6).
 
+mod mistakes;
 mod options;
 mod reflect;
 mod scene;
 mod shading;
 
+pub use mistakes::Mistake;
 pub use options::Options;
 pub use reflect::reflect;
 pub use scene::{mirror_sphere, on_the_floor, scene};
@@ -23,11 +25,16 @@ use stage4_shadows::EPSILON;
 pub struct Stage5 {
     /// How far above the surface secondary rays (shadow, reflected) start.
     pub epsilon: f64,
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
 }
 
 impl Default for Stage5 {
     fn default() -> Self {
-        Stage5 { epsilon: EPSILON }
+        Stage5 {
+            epsilon: EPSILON,
+            mistake: None,
+        }
     }
 }
 
@@ -43,11 +50,10 @@ impl Stage for Stage5 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        radiance(
-            scene,
-            &camera.through_pixel(x, y),
-            self.epsilon,
-            scene.bounces,
-        )
+        let ray = camera.through_pixel(x, y);
+        match self.mistake {
+            Some(mistake) => mistake.radiance(scene, &ray, self.epsilon, scene.bounces),
+            None => radiance(scene, &ray, self.epsilon, scene.bounces),
+        }
     }
 }

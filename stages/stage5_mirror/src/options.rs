@@ -1,6 +1,6 @@
 //! The command line of `stage5_mirror`: the options every stage shares, and this chapter's own.
 
-use crate::Stage5;
+use crate::{Mistake, Stage5};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -19,6 +19,10 @@ pub struct Options {
     /// Where rays leaving a surface start.
     #[command(flatten)]
     pub offset: Offset,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
 }
 
 impl StageCommand for Options {
@@ -31,6 +35,7 @@ impl StageCommand for Options {
     fn stage(&self) -> Stage5 {
         Stage5 {
             epsilon: self.offset.epsilon,
+            mistake: self.mistake,
         }
     }
 }

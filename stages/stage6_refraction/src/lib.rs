@@ -9,15 +9,21 @@
 //! formula has a negative argument. The light is then reflected entirely, inside the glass (total
 //! internal reflection), and so is our ray.
 
+mod mistakes;
 mod options;
+mod reflections;
 mod refract;
 mod scene;
 mod shading;
 
+pub use mistakes::{Mistake, NAN_COLOUR};
 pub use options::Options;
+pub use reflections::{Reflections, count_reflections};
 pub use refract::refract;
-pub use scene::{IOR, glass_sphere, scene};
+pub use scene::{IOR, air_bubble, glass_sphere, scene, scene_with_bubble};
 pub use shading::{radiance, through_glass};
+
+use std::time::Duration;
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};
 use stage4_shadows::EPSILON;
@@ -27,11 +33,19 @@ use stage4_shadows::EPSILON;
 pub struct Stage6 {
     /// How far from the surface secondary rays (shadow, reflected, refracted) start.
     pub epsilon: f64,
+    /// Put an air bubble inside the glass sphere, where light is totally reflected.
+    pub bubble: bool,
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
 }
 
 impl Default for Stage6 {
     fn default() -> Self {
-        Stage6 { epsilon: EPSILON }
+        Stage6 {
+            epsilon: EPSILON,
+            bubble: false,
+            mistake: None,
+        }
     }
 }
 
@@ -39,7 +53,11 @@ impl Stage for Stage6 {
     const NAME: &'static str = "stage6_refraction";
 
     fn scene(&self) -> Scene {
-        scene()
+        if self.bubble {
+            scene_with_bubble()
+        } else {
+            scene()
+        }
     }
 
     fn shades(&self, material: &Material) -> bool {
@@ -50,11 +68,19 @@ impl Stage for Stage6 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        radiance(
-            scene,
-            &camera.through_pixel(x, y),
-            self.epsilon,
-            scene.bounces,
+        let ray = camera.through_pixel(x, y);
+        match self.mistake {
+            Some(mistake) => mistake.radiance(scene, &ray, self.epsilon, scene.bounces),
+            None => radiance(scene, &ray, self.epsilon, scene.bounces),
+        }
+    }
+
+    /// How many camera rays reach the glass, and how many are totally reflected in it.
+    fn summary(&self, scene: &Scene, width: u32, height: u32, _elapsed: Duration) -> String {
+        let counts = count_reflections(scene, width, height, self.epsilon);
+        format!(
+            " ({} camera rays reach glass, {} of them totally reflected inside it)",
+            counts.into_glass, counts.totally_reflected
         )
     }
 }

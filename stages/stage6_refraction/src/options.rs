@@ -1,6 +1,6 @@
 //! The command line of `stage6_refraction`: the options every stage shares, and this chapter's own.
 
-use crate::Stage6;
+use crate::{Mistake, Stage6};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -19,6 +19,15 @@ pub struct Options {
     /// Where rays leaving a surface start.
     #[command(flatten)]
     pub offset: Offset,
+
+    /// Put an air bubble (radius 6) inside the glass sphere: light inside the glass that meets
+    /// the bubble beyond the critical angle is totally reflected
+    #[arg(long)]
+    pub bubble: bool,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
 }
 
 impl StageCommand for Options {
@@ -31,6 +40,8 @@ impl StageCommand for Options {
     fn stage(&self) -> Stage6 {
         Stage6 {
             epsilon: self.offset.epsilon,
+            bubble: self.bubble,
+            mistake: self.mistake,
         }
     }
 }

@@ -28,3 +28,27 @@ pub fn scene() -> Scene {
     }
 }
 // ANCHOR_END: scene
+
+// ANCHOR: bubble
+/// An air bubble inside the glass sphere, at its centre. Seen from the glass around it, its
+/// surface has glass outside (1.3) and air inside (1): a relative index of 1 / 1.3.
+pub fn air_bubble() -> Sphere {
+    Sphere::new(
+        "bubble",
+        glass_sphere().center,
+        6.0,
+        Material::Glass { ior: 1.0 / IOR },
+    )
+}
+
+/// The chapter's scene with the air bubble in its glass sphere.
+pub fn scene_with_bubble() -> Scene {
+    let before = scene();
+    let mut spheres = Vec::from(before.spheres);
+    spheres.push(air_bubble());
+    Scene {
+        spheres: spheres.into(),
+        ..before
+    }
+}
+// ANCHOR_END: bubble

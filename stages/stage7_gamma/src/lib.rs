@@ -12,9 +12,11 @@
 //! nothing burns out, and the image is brighter and less contrasted (Figure 8). The shading is
 //! chapter 6's, unchanged.
 
+mod mistakes;
 mod options;
 mod scene;
 
+pub use mistakes::Mistake;
 pub use options::Options;
 pub use scene::{GAMMA, POWER, scene};
 pub use stage6_refraction::radiance;
@@ -27,11 +29,19 @@ use stage4_shadows::EPSILON;
 pub struct Stage7 {
     /// How far from the surface secondary rays start.
     pub epsilon: f64,
+    /// The light's power: [`POWER`] for Figure 8; chapter 6's 5e4 shows gamma's effect alone.
+    pub power: f64,
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
 }
 
 impl Default for Stage7 {
     fn default() -> Self {
-        Stage7 { epsilon: EPSILON }
+        Stage7 {
+            epsilon: EPSILON,
+            power: POWER,
+            mistake: None,
+        }
     }
 }
 
@@ -39,7 +49,12 @@ impl Stage for Stage7 {
     const NAME: &'static str = "stage7_gamma";
 
     fn scene(&self) -> Scene {
-        scene()
+        let mut scene = scene();
+        scene.light.power = self.power;
+        match self.mistake {
+            Some(mistake) => mistake.scene(scene),
+            None => scene,
+        }
     }
 
     fn shades(&self, material: &Material) -> bool {

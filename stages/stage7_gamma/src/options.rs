@@ -1,9 +1,9 @@
 //! The command line of `stage7_gamma`: the options every stage shares, and this chapter's own.
 
-use crate::Stage7;
+use crate::{Mistake, POWER, Stage7};
 use clap::Parser;
 use common::cli::CommonArgs;
-use common::cli::StageCommand;
+use common::cli::{self, StageCommand};
 use stage4_shadows::Offset;
 
 /// Chapter 7, gamma correction: chapter 6's scene encoded for the display (Figure 8).
@@ -19,6 +19,14 @@ pub struct Options {
     /// Where rays leaving a surface start.
     #[command(flatten)]
     pub offset: Offset,
+
+    /// The light's power; 5e4, chapter 6's, shows what gamma does alone
+    #[arg(long, value_name = "WATTS", default_value_t = POWER, allow_negative_numbers = true, value_parser = cli::non_negative)]
+    pub power: f64,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
 }
 
 impl StageCommand for Options {
@@ -31,6 +39,8 @@ impl StageCommand for Options {
     fn stage(&self) -> Stage7 {
         Stage7 {
             epsilon: self.offset.epsilon,
+            power: self.power,
+            mistake: self.mistake,
         }
     }
 }

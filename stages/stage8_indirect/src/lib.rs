@@ -9,12 +9,14 @@
 //! (Figures 9 to 12: 1, 10, 100 and 1000 paths per pixel).
 
 mod fast;
+mod mistakes;
 mod options;
 mod path;
 mod roulette;
 mod sampling;
 mod scene;
 
+pub use mistakes::Mistake;
 pub use options::Options;
 pub use path::radiance;
 pub use roulette::survives;
@@ -44,6 +46,8 @@ pub struct Stage8 {
     /// Run the chapter's own code, one path at a time ([`Stage8::mean_radiance`]), instead of
     /// the fast engine of Appendix A ([`Stage8::mean_radiance_fast`]). The pixels are the same.
     pub plain: bool,
+    /// Draw one of the chapter's classic mistakes instead (with the chapter's code).
+    pub mistake: Option<Mistake>,
 }
 
 impl Default for Stage8 {
@@ -54,6 +58,7 @@ impl Default for Stage8 {
             seed: 0,
             roulette: false,
             plain: false,
+            mistake: None,
         }
     }
 }
@@ -75,6 +80,9 @@ impl Stage for Stage8 {
     /// The mean radiance of `samples` paths through the pixel's centre.
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         let ray = camera.through_pixel(x, y);
+        if let Some(mistake) = self.mistake {
+            return self.mean_radiance_with(mistake, scene, ray, x, y);
+        }
         if self.plain {
             self.mean_radiance(scene, ray, x, y)
         } else {
@@ -82,7 +90,7 @@ impl Stage for Stage8 {
         }
     }
 
-    fn summary(&self, elapsed: Duration) -> String {
+    fn summary(&self, _scene: &Scene, _width: u32, _height: u32, elapsed: Duration) -> String {
         let per_sample = elapsed.as_secs_f64() / f64::from(self.samples);
         let plural = if self.samples == 1 { "" } else { "s" };
         let samples = self.samples;

@@ -1,6 +1,6 @@
 //! The command line of `stage8_indirect`: the options every stage shares, and this chapter's own.
 
-use crate::{SAMPLES, Stage8};
+use crate::{Mistake, SAMPLES, Stage8};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
@@ -43,6 +43,10 @@ pub struct Options {
     /// Where rays leaving a surface start.
     #[command(flatten)]
     pub offset: Offset,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
 }
 
 impl StageCommand for Options {
@@ -59,6 +63,7 @@ impl StageCommand for Options {
             seed: self.seed,
             roulette: self.roulette,
             plain: self.plain,
+            mistake: self.mistake,
         }
     }
 }
