@@ -170,3 +170,133 @@ fn the_example_snapshot_of_the_readme_and_the_book_is_the_real_one() {
         );
     }
 }
+
+/// The text of an anchored region (`ANCHOR: name` to `ANCHOR_END: name`) of a file, without the
+/// lines of other anchors, as mdBook's `{{#include file:name}}` takes it.
+fn anchored(source: &str, anchor: &str) -> Option<String> {
+    let start = format!("ANCHOR: {anchor}");
+    let end = format!("ANCHOR_END: {anchor}");
+    let mut inside = false;
+    let mut lines = Vec::new();
+    for line in source.lines() {
+        if line.contains(&end) {
+            return Some(lines.join("\n"));
+        }
+        if inside && !line.contains("ANCHOR") {
+            lines.push(line);
+        }
+        inside |= line.trim_end().ends_with(&start);
+    }
+    None
+}
+
+/// Every listing a chapter includes from the code, dedented as the book shows it, with the
+/// file and anchor it comes from.
+fn listings(chapter: &Path, text: &str) -> Vec<(String, String)> {
+    let folder = chapter.parent().expect("folder");
+    let mut found = Vec::new();
+    for (start, _) in text.match_indices("{{#include ") {
+        let rest = &text[start + "{{#include ".len()..];
+        let target = &rest[..rest.find("}}").expect("closed include")];
+        let Some((file, anchor)) = target.rsplit_once(':') else {
+            continue;
+        };
+        let source = std::fs::read_to_string(folder.join(file)).expect("source");
+        let body = anchored(&source, anchor).unwrap_or_else(|| panic!("{target}"));
+        let lines: Vec<String> = body.lines().map(|l| format!("{l}\n")).collect();
+        let lines: Vec<&str> = lines.iter().map(String::as_str).collect();
+        found.push((target.to_string(), figures::listings::dedent(&lines)));
+    }
+    found
+}
+
+/// Chapters 1 to 8, the report's part.
+fn part_one() -> Vec<(PathBuf, String)> {
+    let mut part: Vec<(PathBuf, String)> = chapters()
+        .into_iter()
+        .filter(|(path, _)| {
+            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            (1..=8).any(|n| name.starts_with(&format!("chapter{n}-")))
+        })
+        .collect();
+    part.sort();
+    assert_eq!(part.len(), 8, "chapters 1 to 8");
+    part
+}
+
+#[test]
+fn the_report_chapters_show_the_idea_not_the_speed_work() {
+    let machinery = [
+        "closest_of_four",
+        "f64x4",
+        "SIDE_BY_SIDE",
+        "side_by_side",
+        "any_between",
+        "TABLE[",
+        "rays::count",
+        "count_many",
+    ];
+    for (chapter, text) in part_one() {
+        for (target, listing) in listings(&chapter, &text) {
+            for word in machinery {
+                assert!(
+                    !listing.contains(word),
+                    "{}: the listing {target} shows {word}",
+                    chapter.display()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_figure_has_the_command_that_makes_it_under_it() {
+    let manifest = manifest();
+    let mut checked = 0;
+    for (chapter, text) in chapters() {
+        for (start, _) in text.match_indices("<img src=\"figures/") {
+            let rest = &text[start + "<img src=\"figures/".len()..];
+            let file = &rest[..rest.find('"').expect("closed src")];
+            let Some(entry) = manifest.figures.iter().find(|e| e.file == file) else {
+                continue; // a diagram or a plot, which no command under it makes
+            };
+            let caption = &rest[..rest.find("</figcaption>").expect("a caption")];
+            assert!(
+                caption.contains(&format!("<code>{}</code>", entry.command)),
+                "{}: {file} is not captioned with {}",
+                chapter.display(),
+                entry.command
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "only {checked} figures");
+}
+
+#[test]
+fn every_report_chapter_has_its_mistakes_a_summary_and_exercises_with_answers() {
+    for (chapter, text) in part_one() {
+        let shown = chapter.display();
+        let section = |title: &str| {
+            let start = text
+                .find(&format!("\n## {title}\n"))
+                .unwrap_or_else(|| panic!("{shown}: no section {title}"));
+            let rest = &text[start + 4..];
+            rest[..rest.find("\n## ").unwrap_or(rest.len())].to_string()
+        };
+        assert!(
+            section("What goes wrong").contains("figures/mistakes/"),
+            "{shown}: no picture of a mistake"
+        );
+        section("Summary");
+        let exercises = section("Exercises");
+        let answers = exercises
+            .matches("<details><summary>Answer</summary>")
+            .count();
+        assert!(answers >= 2, "{shown}: {answers} exercises with answers");
+        assert!(
+            exercises.contains("```sh") || exercises.contains("`cargo "),
+            "{shown}: no exercise checked by a command"
+        );
+    }
+}

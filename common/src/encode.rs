@@ -32,8 +32,9 @@ mod tests {
     fn gamma_lifts_the_dark_values_and_keeps_black_and_white() {
         assert_eq!(channel(0.0, 2.2), 0);
         assert_eq!(channel(1.0, 2.2), 255);
-        // 0.2 ^ (1 / 2.2) = 0.4812...
+        // 0.2 ^ (1 / 2.2) = 0.4812..., 0.5 ^ (1 / 2.2) = 0.7297...
         assert_eq!(channel(0.2, 2.2), 123);
+        assert_eq!(channel(0.5, 2.2), 186);
         assert!(channel(0.2, 2.2) > channel(0.2, 1.0));
     }
 

@@ -3,6 +3,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+// ANCHOR: material
 /// A sphere's material. Each chapter adds one; a stage refuses the ones it cannot shade yet.
 ///
 /// The list grows with the course, so a `match` on it outside `common` needs a `_` arm: the
@@ -24,6 +25,7 @@ pub enum Material {
         ior: f64,
     },
 }
+// ANCHOR_END: material
 
 impl Material {
     /// The material's name as the scene files spell it.

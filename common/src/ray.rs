@@ -2,6 +2,7 @@
 
 use glam::DVec3;
 
+// ANCHOR: ray
 /// A half-line `origin + t * direction`, `t > 0`. The direction is a unit vector.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
@@ -26,3 +27,4 @@ impl Ray {
         self.origin + t * self.direction
     }
 }
+// ANCHOR_END: ray

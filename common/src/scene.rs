@@ -10,6 +10,7 @@ use crate::rays;
 use crate::sphere::Sphere;
 use crate::spheres::Spheres;
 
+// ANCHOR: scene
 /// Everything a stage renders. The built-in scene of each chapter is one of these, and so is a
 /// scene read from a JSON file (`--scene`); `--describe` prints it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -19,7 +20,8 @@ pub struct Scene {
     pub camera: Camera,
     /// The one light.
     pub light: PointLight,
-    /// Every object of the scene.
+    /// Every object of the scene, in order. It reads as a slice of spheres, `&[Sphere]`; it also
+    /// keeps the packed copy that the fast engine of Appendix A queries.
     pub spheres: Spheres,
     /// How many times a path may bounce off a mirror, through glass or (chapter 8) off a diffuse
     /// surface after the camera ray. Stages 1 to 4 trace no bounces and ignore it.
@@ -28,6 +30,7 @@ pub struct Scene {
     /// linear values are written as they are (stages 1 to 6); chapter 7 sets 2.2.
     pub gamma: f64,
 }
+// ANCHOR_END: scene
 
 impl Scene {
     // ANCHOR: new
@@ -44,12 +47,14 @@ impl Scene {
     }
     // ANCHOR_END: new
 
+    // ANCHOR: hit
     /// The first surface the ray meets, if any ([`closest_hit`](Self::closest_hit)). Each call
     /// is counted, for the rays per second a stage prints.
     pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         rays::count();
         self.closest_hit(ray)
     }
+    // ANCHOR_END: hit
 
     // ANCHOR: closest_hit
     /// The first surface the ray meets: of all the spheres it hits, the closest wins. Of two

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 use crate::material::Material;
 use crate::ray::Ray;
 
+// ANCHOR: sphere
 /// A sphere: a centre, a radius and what its surface is made of.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -20,6 +21,7 @@ pub struct Sphere {
     /// What the surface does with light.
     pub material: Material,
 }
+// ANCHOR_END: sphere
 
 impl Sphere {
     /// A sphere with a name, a centre, a radius and a material.

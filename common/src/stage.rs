@@ -9,8 +9,10 @@ use crate::camera::CameraRays;
 use crate::material::Material;
 use crate::scene::Scene;
 
+// ANCHOR: stage
 /// One chapter's renderer. Each stage crate implements it once; `common::run` turns it into a
-/// command-line tool, and the tests render it directly.
+/// command-line tool, and the tests render it directly. (`Sync`: the render loop calls `pixel`
+/// from every core at once.)
 pub trait Stage: Sync {
     /// The stage's crate name, which is also the default output file's (`<NAME>.png`).
     const NAME: &'static str;
@@ -31,3 +33,4 @@ pub trait Stage: Sync {
         String::new()
     }
 }
+// ANCHOR_END: stage

@@ -3,6 +3,7 @@
 //! figure is exactly what `cargo run --release -p <stage> -- <arguments>` writes.
 
 pub mod convergence;
+pub mod listings;
 pub mod manifest;
 pub mod stages;
 
@@ -167,6 +168,20 @@ pub fn render(figure: &Figure, threads: usize) -> Result<Rendered, FigureError> 
     let arguments: Vec<&str> = figure.arguments.split_whitespace().collect();
     stages::render(figure.stage, &arguments, threads)
         .map_err(|FigureError(why)| FigureError(format!("{}: {why}", figure.file)))
+}
+
+/// A short description of this machine: its processor, the threads used, the build.
+pub fn machine() -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|info| {
+            info.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "an unknown processor".to_string());
+    format!("{model}, {} threads, release build", cores())
 }
 
 /// The number of cores, the figures' number of threads.

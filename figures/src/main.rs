@@ -94,7 +94,7 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         });
     }
     let manifest = Manifest {
-        machine: machine(threads),
+        machine: figures::machine(),
         figures: entries,
     };
     write_text(
@@ -143,20 +143,6 @@ fn times(manifest: &Manifest) -> String {
     }
     text.push_str(&format!("\nThis course's times: {}.\n", manifest.machine));
     text
-}
-
-/// A short description of this machine.
-fn machine(threads: usize) -> String {
-    let model = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|info| {
-            info.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|m| m.trim().to_string())
-        })
-        .unwrap_or_else(|| "an unknown processor".to_string());
-    format!("{model}, {threads} threads, release build")
 }
 
 fn write_text(path: &Path, text: &str) -> std::io::Result<()> {

@@ -22,6 +22,7 @@ pub struct StageEntry {
     pub fast_engine: bool,
     render: fn(&[&str], usize) -> Result<Rendered, FigureError>,
     describe: fn() -> Result<Scene, FigureError>,
+    accepts: fn(&[&str]) -> bool,
 }
 
 impl StageEntry {
@@ -29,6 +30,11 @@ impl StageEntry {
     /// threads.
     pub fn render(&self, arguments: &[&str], threads: usize) -> Result<Rendered, FigureError> {
         (self.render)(arguments, threads)
+    }
+
+    /// Whether the stage's command line accepts `arguments`.
+    pub fn accepts(&self, arguments: &[&str]) -> bool {
+        (self.accepts)(arguments)
     }
 
     /// The stage's own scene, as `--describe` prints it.
@@ -43,6 +49,7 @@ const fn entry<C: StageCommand>(fast_engine: bool) -> StageEntry {
         fast_engine,
         render: render_with::<C>,
         describe: scene_of::<C>,
+        accepts: accepts::<C>,
     }
 }
 
@@ -69,6 +76,11 @@ pub fn find(name: &str) -> Result<&'static StageEntry, FigureError> {
 /// Renders stage `name` with `arguments` on `threads` threads.
 pub fn render(name: &str, arguments: &[&str], threads: usize) -> Result<Rendered, FigureError> {
     find(name)?.render(arguments, threads)
+}
+
+fn accepts<C: StageCommand>(arguments: &[&str]) -> bool {
+    let args = std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
+    C::try_parse_from(args).is_ok()
 }
 
 fn scene_of<C: StageCommand>() -> Result<Scene, FigureError> {

@@ -26,6 +26,7 @@ pub struct Stage1 {
     pub mistake: Option<Mistake>,
 }
 
+// ANCHOR: stage
 impl Stage for Stage1 {
     const NAME: &'static str = "stage1_light";
 
@@ -46,3 +47,4 @@ impl Stage for Stage1 {
         }
     }
 }
+// ANCHOR_END: stage
