@@ -2,6 +2,7 @@
 //! and run a stage's binary with bad arguments.
 
 pub mod cli;
+pub mod picture;
 
 use std::fmt::Write;
 
