@@ -3,17 +3,25 @@
 //! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, the scene's closest
 //! hit, the course camera, the linear-RGB image and its output, the parallel render loop, the
 //! command line every stage shares, and a stable pixel hash. The shading, which is what each
-//! chapter teaches, lives in the stage crates.
+//! chapter teaches, lives in the stage crates. The geometry of Part II is here too, since every
+//! later stage shares it: triangles and meshes with their models (chapter 13), bounding volume
+//! hierarchies (chapter 14), textures (chapter 15).
 
+pub mod aabb;
+pub mod bvh;
 pub mod camera;
 pub mod cli;
 pub mod encode;
 pub mod hash;
 pub mod hit;
+pub mod icosphere;
 pub mod image;
 pub mod light;
 pub mod material;
+pub mod mesh;
+pub mod obj;
 pub mod output;
+pub mod picture;
 pub mod random;
 pub mod ray;
 pub mod rays;
@@ -25,6 +33,10 @@ pub mod side_by_side;
 pub mod sphere;
 pub mod spheres;
 pub mod stage;
+pub mod teapot;
+pub mod texture;
+pub mod triangle;
+pub mod triangle_mesh;
 pub mod turns;
 
 pub use glam;
@@ -35,9 +47,12 @@ pub use hit::{Hit, Surface};
 pub use image::Image;
 pub use light::PointLight;
 pub use material::Material;
+pub use mesh::{Mesh, Model};
 pub use ray::Ray;
 pub use run::run;
 pub use scene::Scene;
 pub use sphere::Sphere;
 pub use spheres::Spheres;
 pub use stage::Stage;
+pub use texture::Texture;
+pub use triangle_mesh::TriangleMesh;

@@ -24,6 +24,12 @@ pub enum Material {
         /// Refractive index of the inside; the outside is air, index 1.
         ior: f64,
     },
+    /// Diffuse, with an albedo that changes over the surface: a texture of the scene's list,
+    /// looked up at the point's texture coordinates (chapter 15).
+    Textured {
+        /// The texture's index in `Scene::textures`.
+        texture: usize,
+    },
 }
 // ANCHOR_END: material
 
@@ -34,6 +40,7 @@ impl Material {
             Material::Diffuse { .. } => "diffuse",
             Material::Mirror => "mirror",
             Material::Glass { .. } => "glass",
+            Material::Textured { .. } => "textured",
         }
     }
 }
@@ -45,6 +52,7 @@ impl Material {
             Material::Diffuse { .. } => "stage1_light",
             Material::Mirror => "stage5_mirror",
             Material::Glass { .. } => "stage6_refraction",
+            Material::Textured { .. } => "stage15_textures",
         }
     }
 }

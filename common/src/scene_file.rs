@@ -7,7 +7,9 @@ use std::path::Path;
 use glam::DVec3;
 
 use crate::material::Material;
+use crate::mesh::Model;
 use crate::scene::Scene;
+use crate::texture::Texture;
 
 /// The most bounces a scene may ask for; each one is a level of recursion.
 pub const MAX_BOUNCES: u32 = 64;
@@ -24,16 +26,64 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
-/// Reads and checks the scene in a JSON file.
+/// The most squares along a side of a teapot patch, and the most subdivisions of an
+/// icosphere: about a million triangles.
+pub const MAX_TEAPOT_STEPS: u32 = 128;
+
+/// The most times an icosphere's triangles may be cut into four.
+pub const MAX_SUBDIVISIONS: u32 = 7;
+
+/// Reads and checks the scene in a JSON file. The files it names (OBJ models, PNG pictures)
+/// are found relative to the scene file's folder.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
     let name = path.display();
     let text = std::fs::read_to_string(path)
         .map_err(|e| SceneError(format!("cannot read scene file {name}: {e}")))?;
-    parse(&text).map_err(|SceneError(why)| SceneError(format!("{name}: {why}")))
+    let folder = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent,
+        _ => Path::new("."),
+    };
+    parse_in(&text, folder).map_err(|SceneError(why)| SceneError(format!("{name}: {why}")))
 }
 
-/// Reads and checks a scene from JSON text.
+/// Reads and checks a scene from JSON text, with the files it names relative to the current
+/// folder.
 pub fn parse(text: &str) -> Result<Scene, SceneError> {
+    parse_in(text, Path::new("."))
+}
+
+/// Reads and checks a scene from JSON text, with the files it names relative to `folder`:
+/// reads its models and pictures, then checks what needs them.
+pub fn parse_in(text: &str, folder: &Path) -> Result<Scene, SceneError> {
+    let mut scene = parse_json(text)?;
+    load_files(&mut scene, folder)?;
+    Ok(scene)
+}
+
+/// Makes the triangles of each mesh and reads each texture's picture, files relative to
+/// `folder`; then checks that each textured mesh has texture coordinates.
+pub fn load_files(scene: &mut Scene, folder: &Path) -> Result<(), SceneError> {
+    for (index, mesh) in scene.meshes.iter_mut().enumerate() {
+        mesh.load(folder)
+            .map_err(|why| SceneError(format!("meshes[{index}]: {why}")))?;
+    }
+    for (index, texture) in scene.textures.iter_mut().enumerate() {
+        texture
+            .load(folder)
+            .map_err(|why| SceneError(format!("textures[{index}]: {why}")))?;
+    }
+    for (index, mesh) in scene.meshes.iter().enumerate() {
+        if matches!(mesh.material, Material::Textured { .. }) && mesh.triangles.uvs.is_empty() {
+            return Err(SceneError(format!(
+                "meshes[{index}] is textured, but its model has no texture coordinates"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Reads a scene from JSON text and checks its numbers, without reading the files it names.
+fn parse_json(text: &str) -> Result<Scene, SceneError> {
     let mut json = serde_json::Deserializer::from_str(text);
     let scene: Scene = serde_path_to_error::deserialize(&mut json).map_err(|e| {
         let path = e.path().to_string();
@@ -86,20 +136,34 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
         let field = |name: &str| format!("spheres[{index}].{name}");
         vector(&field("center"), sphere.center)?;
         positive(&field("radius"), sphere.radius)?;
-        match sphere.material {
-            Material::Diffuse { albedo } => {
-                for (channel, value) in ["r", "g", "b"].iter().zip(albedo.to_array()) {
-                    if !(0.0..=1.0).contains(&value) {
-                        return fail(
-                            &field("material.albedo"),
-                            &format!("must have every channel from 0 to 1 ({channel} is {value})"),
-                            albedo.to_array(),
-                        );
-                    }
-                }
+        material(scene, &field("material"), &sphere.material)?;
+    }
+    for (index, mesh) in scene.meshes.iter().enumerate() {
+        let field = |name: &str| format!("meshes[{index}].{name}");
+        match mesh.model {
+            Model::Teapot { steps } if !(1..=MAX_TEAPOT_STEPS).contains(&steps) => {
+                let rule = format!("must be from 1 to {MAX_TEAPOT_STEPS}");
+                return fail(&field("model.steps"), &rule, steps);
             }
-            Material::Mirror => {}
-            Material::Glass { ior } => positive(&field("material.ior"), ior)?,
+            Model::Icosphere { subdivisions } if subdivisions > MAX_SUBDIVISIONS => {
+                let rule = format!("must be from 0 to {MAX_SUBDIVISIONS}");
+                return fail(&field("model.subdivisions"), &rule, subdivisions);
+            }
+            _ => {}
+        }
+        positive(&field("scale"), mesh.scale)?;
+        open_range(&field("turn_degrees"), mesh.turn_degrees, -360.1, 360.1)?;
+        vector(&field("position"), mesh.position)?;
+        material(scene, &field("material"), &mesh.material)?;
+    }
+    for (index, texture) in scene.textures.iter().enumerate() {
+        if let Texture::Checker { even, odd, squares } = texture {
+            let field = |name: &str| format!("textures[{index}].{name}");
+            albedo(&field("even"), *even)?;
+            albedo(&field("odd"), *odd)?;
+            if squares.iter().any(|n| !(1..=10_000).contains(n)) {
+                return fail(&field("squares"), "must each be from 1 to 10000", squares);
+            }
         }
     }
 
@@ -111,6 +175,37 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
         );
     }
     open_range("gamma", scene.gamma, 0.0, 10.0)?;
+    Ok(())
+}
+
+/// Checks a material's numbers, and that a texture it names is in the scene's list.
+fn material(scene: &Scene, field: &str, material: &Material) -> Result<(), SceneError> {
+    match *material {
+        Material::Diffuse { albedo: value } => albedo(&format!("{field}.albedo"), value),
+        Material::Mirror => Ok(()),
+        Material::Glass { ior } => positive(&format!("{field}.ior"), ior),
+        Material::Textured { texture } if texture >= scene.textures.len() => fail(
+            &format!("{field}.texture"),
+            &format!(
+                "must name one of the scene's {} textures, from 0",
+                scene.textures.len()
+            ),
+            texture,
+        ),
+        Material::Textured { .. } => Ok(()),
+    }
+}
+
+fn albedo(field: &str, albedo: DVec3) -> Result<(), SceneError> {
+    for (channel, value) in ["r", "g", "b"].iter().zip(albedo.to_array()) {
+        if !(0.0..=1.0).contains(&value) {
+            return fail(
+                field,
+                &format!("must have every channel from 0 to 1 ({channel} is {value})"),
+                albedo.to_array(),
+            );
+        }
+    }
     Ok(())
 }
 
@@ -212,6 +307,8 @@ mod tests {
             .into(),
             bounces: 5,
             gamma: 2.2,
+            meshes: Vec::new(),
+            textures: Vec::new(),
         }
     }
 
@@ -270,6 +367,118 @@ mod tests {
         ];
         for (edit, expected) in cases {
             let error = error_of(edit);
+            assert!(
+                error.contains(expected),
+                "expected {expected:?} in {error:?}"
+            );
+            assert!(!error.contains('\n'), "{error}");
+        }
+    }
+
+    fn with_meshes() -> Scene {
+        let mut scene = scene();
+        let model = Model::Icosphere { subdivisions: 1 };
+        let material = Material::Textured { texture: 0 };
+        let mesh = crate::mesh::Mesh::new("ball", model, 3.0, DVec3::Y, material).unwrap();
+        scene.meshes.push(mesh);
+        scene.textures.push(Texture::Checker {
+            even: DVec3::ONE,
+            odd: DVec3::ZERO,
+            squares: [8, 4],
+        });
+        scene
+    }
+
+    #[test]
+    fn meshes_and_textures_read_back_and_are_left_out_when_there_are_none() {
+        assert!(!describe(&scene()).contains("meshes"));
+        let text = describe(&with_meshes());
+        assert!(
+            text.contains(r#""model": {"#) && text.contains(r#""squares": [8, 4]"#),
+            "{text}"
+        );
+        let error = parse(&text).unwrap_err().0;
+        assert_eq!(
+            error,
+            "meshes[0] is textured, but its model has no texture coordinates"
+        );
+        let text = text.replace(r#""texture": 0"#, r#""texture": 3"#);
+        let error = parse(&text).unwrap_err().0;
+        assert!(
+            error.starts_with("meshes[0].material.texture must name one of the scene's 1"),
+            "{error}"
+        );
+        let mut plain = with_meshes();
+        plain.meshes[0].material = Material::Mirror;
+        assert_eq!(parse(&describe(&plain)).unwrap(), plain);
+    }
+
+    #[test]
+    fn a_model_file_is_found_beside_the_scene_file_and_its_errors_say_where() {
+        let folder = tempfile::tempdir().unwrap();
+        let mut scene = scene();
+        let model = Model::Obj {
+            file: "models/tri.obj".into(),
+        };
+        let material = Material::Mirror;
+        let mut mesh =
+            crate::mesh::Mesh::new("", Model::Bunny, 1.0, DVec3::ZERO, material).unwrap();
+        mesh.model = model;
+        scene.meshes.push(mesh);
+        let path = folder.path().join("scene.json");
+        std::fs::write(&path, describe(&scene)).unwrap();
+        let error = load(&path).unwrap_err().0;
+        assert!(error.contains("meshes[0]: cannot read "), "{error}");
+        assert!(error.contains("models/tri.obj"), "{error}");
+        std::fs::create_dir(folder.path().join("models")).unwrap();
+        let obj = folder.path().join("models/tri.obj");
+        std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        let loaded = load(&path).unwrap();
+        assert_eq!(loaded.meshes[0].triangles.triangles.len(), 1);
+        std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").unwrap();
+        let error = load(&path).unwrap_err().0;
+        assert!(
+            error.ends_with("models/tri.obj: line 4: face vertex index out of bounds"),
+            "{error}"
+        );
+        assert!(!error.contains('\n'));
+    }
+
+    #[test]
+    fn the_numbers_of_meshes_and_textures_are_checked() {
+        type Edit = fn(&mut serde_json::Value);
+        let cases: Vec<(Edit, &str)> = vec![
+            (|j| j["meshes"][0]["scale"] = 0.0.into(), "meshes[0].scale"),
+            (
+                |j| j["meshes"][0]["model"] = serde_json::json!({"type": "teapot", "steps": 0}),
+                "meshes[0].model.steps must be from 1 to 128",
+            ),
+            (
+                |j| j["meshes"][0]["model"]["subdivisions"] = 9.into(),
+                "meshes[0].model.subdivisions must be from 0 to 7",
+            ),
+            (
+                |j| j["meshes"][0]["model"] = serde_json::json!({"type": "dragon"}),
+                "unknown variant `dragon`",
+            ),
+            (
+                |j| j["textures"][0]["squares"] = serde_json::json!([0, 1]),
+                "textures[0].squares",
+            ),
+            (
+                |j| j["textures"][0]["odd"] = serde_json::json!([2.0, 0.0, 0.0]),
+                "textures[0].odd",
+            ),
+            (
+                |j| j["meshes"][0]["position"] = serde_json::json!([1.0, "x", 0.0]),
+                "meshes[0].position",
+            ),
+        ];
+        for (edit, expected) in cases {
+            let mut json: serde_json::Value =
+                serde_json::from_str(&describe(&with_meshes())).unwrap();
+            edit(&mut json);
+            let error = parse(&json.to_string()).unwrap_err().0;
             assert!(
                 error.contains(expected),
                 "expected {expected:?} in {error:?}"

@@ -47,6 +47,8 @@ fn scene(spheres: Vec<Sphere>) -> Scene {
         spheres: spheres.into(),
         bounces: 0,
         gamma: 1.0,
+        meshes: Vec::new(),
+        textures: Vec::new(),
     }
 }
 

@@ -49,6 +49,8 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
         .into(),
         bounces,
         gamma: 1.0,
+        meshes: Vec::new(),
+        textures: Vec::new(),
     }
 }
 

@@ -1,0 +1,231 @@
+//! A mesh in a scene: a model of triangles, where it stands, and what it is made of.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+use crate::bvh::Bvh;
+use crate::icosphere::icosphere;
+use crate::material::Material;
+use crate::obj;
+use crate::ray::Ray;
+use crate::teapot;
+use crate::triangle::TriangleHit;
+use crate::triangle_mesh::TriangleMesh;
+
+/// The Stanford bunny as an OBJ file (3674 triangles, no normals, no texture coordinates).
+pub const BUNNY_OBJ: &str = include_str!("../models/bunny.obj");
+
+// ANCHOR: model
+/// Where a mesh's triangles come from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Model {
+    /// The Stanford bunny, built in: 3674 triangles, 9.66 units high, standing on y = 0.
+    Bunny,
+    /// The Utah teapot, built in: its 32 patches each cut into `steps x steps` squares of two
+    /// triangles, 3.15 units high, standing on y = 0.
+    Teapot {
+        /// Squares along each side of a patch, from 1 to 256.
+        steps: u32,
+    },
+    /// The unit sphere as triangles: an icosahedron subdivided `subdivisions` times (20 x 4^n
+    /// triangles), centred on the origin.
+    Icosphere {
+        /// Times each triangle is cut into four, from 0 to 8.
+        subdivisions: u32,
+    },
+    /// A Wavefront OBJ file, its path relative to the scene file.
+    Obj {
+        /// The file.
+        file: PathBuf,
+    },
+}
+// ANCHOR_END: model
+
+// ANCHOR: mesh
+/// A mesh of the scene: a model, scaled, turned about the vertical and moved into place, and
+/// the material of all its triangles.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mesh {
+    /// A name for people reading the scene ("bunny"); the renderer ignores it.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub name: String,
+    /// Its triangles, as the model has them.
+    pub model: Model,
+    /// How much larger than the model it is (1 by default).
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub scale: f64,
+    /// How far it is turned about the y axis, in degrees, anticlockwise seen from above.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub turn_degrees: f64,
+    /// Where the model's origin goes, after scaling and turning.
+    #[serde(default, skip_serializing_if = "is_origin")]
+    pub position: DVec3,
+    /// What every triangle of it is made of.
+    pub material: Material,
+    /// The triangles where they stand in the scene, made by [`Mesh::load`].
+    #[serde(skip)]
+    pub triangles: Arc<TriangleMesh>,
+    /// The bounding volume hierarchy over them, once a stage has built it (chapter 14);
+    /// without it every triangle is tested.
+    #[serde(skip)]
+    pub bvh: Option<Arc<Bvh>>,
+}
+// ANCHOR_END: mesh
+
+fn one() -> f64 {
+    1.0
+}
+
+fn is_one(value: &f64) -> bool {
+    *value == 1.0
+}
+
+fn is_zero(value: &f64) -> bool {
+    *value == 0.0
+}
+
+fn is_origin(value: &DVec3) -> bool {
+    *value == DVec3::ZERO
+}
+
+impl Mesh {
+    /// A mesh of `model` placed as given, its triangles made ([`Mesh::load`]) with files
+    /// relative to the current folder.
+    pub fn new(
+        name: &str,
+        model: Model,
+        scale: f64,
+        position: DVec3,
+        material: Material,
+    ) -> Result<Mesh, String> {
+        let mut mesh = Mesh {
+            name: name.to_string(),
+            model,
+            scale,
+            turn_degrees: 0.0,
+            position,
+            material,
+            triangles: Arc::default(),
+            bvh: None,
+        };
+        mesh.load(Path::new("."))?;
+        Ok(mesh)
+    }
+
+    /// Makes the triangles of the model, placed in the scene: reads the OBJ file (relative to
+    /// the folder `base`), or makes a built-in model. Drops any BVH, which was for the old
+    /// triangles. An error is one line: the file, and what is wrong with it.
+    pub fn load(&mut self, base: &Path) -> Result<(), String> {
+        let model = match &self.model {
+            Model::Bunny => obj::read(BUNNY_OBJ, "the built-in bunny")?,
+            Model::Teapot { steps } => teapot::tessellate(*steps),
+            Model::Icosphere { subdivisions } => icosphere(*subdivisions),
+            Model::Obj { file } => {
+                let path = base.join(file);
+                let text = std::fs::read_to_string(&path)
+                    .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+                obj::read(&text, &path.display().to_string())?
+            }
+        };
+        let placed = model.placed(self.scale, self.turn_degrees, self.position);
+        self.triangles = Arc::new(placed);
+        self.bvh = None;
+        Ok(())
+    }
+
+    /// Builds the mesh's bounding volume hierarchy, which its queries use from then on.
+    pub fn build_bvh(&mut self) {
+        self.bvh = Some(Arc::new(Bvh::build(&self.triangles)));
+    }
+
+    // ANCHOR: closest
+    /// The triangle the ray meets first, closer than `t_max`: through the BVH if the mesh has
+    /// one, by testing every triangle if not. Both give the same answer.
+    pub fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)> {
+        match &self.bvh {
+            Some(bvh) => bvh.closest(&self.triangles, ray, t_max),
+            None => self.triangles.closest(ray, t_max),
+        }
+    }
+
+    /// Whether the ray meets a triangle closer than `t_max`.
+    pub fn any_closer(&self, ray: &Ray, t_max: f64) -> bool {
+        match &self.bvh {
+            Some(bvh) => bvh.any_closer(&self.triangles, ray, t_max),
+            None => self.triangles.any_closer(ray, t_max),
+        }
+    }
+    // ANCHOR_END: closest
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grey() -> Material {
+        Material::Diffuse {
+            albedo: DVec3::splat(0.5),
+        }
+    }
+
+    #[test]
+    fn the_built_in_bunny_has_its_vertices_and_triangles() {
+        let bunny = Mesh::new("bunny", Model::Bunny, 1.0, DVec3::ZERO, grey()).unwrap();
+        assert_eq!(bunny.triangles.positions.len(), 1839);
+        assert_eq!(bunny.triangles.triangles.len(), 3674);
+        let bounds = bunny.triangles.bounds();
+        assert!((bounds.max.y - 9.654748).abs() < 1e-12 && bounds.min.y > -0.01);
+        // Its triangles face outwards: the normal at the top of the head points up.
+        let top = (0..1839)
+            .max_by(|&a, &b| {
+                bunny.triangles.positions[a]
+                    .y
+                    .total_cmp(&bunny.triangles.positions[b].y)
+            })
+            .unwrap();
+        assert!(bunny.triangles.normals[top].y > 0.5);
+    }
+
+    #[test]
+    fn a_mesh_is_placed_where_the_scene_says() {
+        let mut mesh = Mesh::new(
+            "",
+            Model::Icosphere { subdivisions: 1 },
+            2.0,
+            DVec3::Y * 5.0,
+            grey(),
+        )
+        .unwrap();
+        let bounds = mesh.triangles.bounds();
+        assert!((bounds.max.y - 7.0).abs() < 1e-12 && (bounds.min.y - 3.0).abs() < 1e-12);
+        mesh.turn_degrees = 90.0;
+        mesh.load(Path::new(".")).unwrap();
+        assert!((mesh.triangles.bounds().max.y - 7.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_bvh_changes_the_speed_not_the_answer() {
+        let mut mesh = Mesh::new("", Model::Teapot { steps: 3 }, 1.0, DVec3::ZERO, grey()).unwrap();
+        let ray = Ray::new(DVec3::new(0.1, 1.0, 10.0), DVec3::NEG_Z);
+        let brute = mesh.closest(&ray, f64::INFINITY);
+        assert!(brute.is_some());
+        mesh.build_bvh();
+        assert_eq!(mesh.closest(&ray, f64::INFINITY), brute);
+        assert!(mesh.any_closer(&ray, 100.0) && !mesh.any_closer(&ray, 1.0));
+    }
+
+    #[test]
+    fn a_missing_file_is_one_line_naming_it() {
+        let model = Model::Obj {
+            file: PathBuf::from("no/such.obj"),
+        };
+        let error = Mesh::new("", model, 1.0, DVec3::ZERO, grey()).unwrap_err();
+        assert!(error.starts_with("cannot read ./no/such.obj: "), "{error}");
+        assert!(!error.contains('\n'));
+    }
+}
