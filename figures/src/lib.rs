@@ -3,6 +3,7 @@
 //! figure is exactly what `cargo run --release -p <stage> -- <arguments>` writes.
 
 pub mod convergence;
+pub mod diagrams;
 pub mod manifest;
 pub mod stages;
 

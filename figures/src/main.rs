@@ -1,6 +1,7 @@
 //! `cargo run --release -p figures`: renders every figure of the book at 512 x 512 into
 //! `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`), the table of render
-//! times of chapter 8 (`times.md`) and its convergence plot (`convergence.svg`).
+//! times of chapter 8 (`times.md`), its convergence plot (`convergence.svg`), and the diagrams
+//! (`diagrams/*.svg`).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -26,6 +27,10 @@ struct Options {
     /// Do not measure the convergence of chapter 8 (it takes about a minute)
     #[arg(long)]
     no_convergence: bool,
+
+    /// Write only the diagrams (`diagrams/*.svg`, well under a second), not the figures
+    #[arg(long)]
+    diagrams_only: bool,
 }
 
 fn main() -> ExitCode {
@@ -43,6 +48,12 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
     let out = &options.out;
     if !out.is_dir() {
         return Err(format!("{} is not a folder", out.display()).into());
+    }
+    for file in figures::diagrams::write_all(out)? {
+        println!("{}/{file} written", figures::diagrams::FOLDER);
+    }
+    if options.diagrams_only {
+        return Ok(());
     }
     for name in &options.only {
         if !FIGURES.iter().any(|f| f.file == *name) {

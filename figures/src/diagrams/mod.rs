@@ -1,0 +1,98 @@
+//! The book's diagrams, drawn as SVG by the project's own code: each from the functions and
+//! numbers the chapters use (the camera's rays, `Sphere::intersect`, `reflect`, `refract`,
+//! `cosine_direction`, a path traced through chapter 8's scene), so a change to the code that
+//! changes a diagram shows in the test that compares them with the committed files.
+
+pub mod albedo;
+pub mod camera_fov;
+pub mod camera_grid;
+pub mod normal;
+pub mod ray_sphere;
+pub mod reflection;
+pub mod room;
+pub mod shadow_acne;
+pub mod style;
+pub mod svg;
+
+use std::path::Path;
+
+/// One diagram of the book.
+#[derive(Clone, Copy, Debug)]
+pub struct Diagram {
+    /// File name in `book/src/figures/diagrams/`.
+    pub file: &'static str,
+    /// The chapter it belongs to.
+    pub chapter: u32,
+    /// A one-line caption.
+    pub caption: &'static str,
+    /// Draws it: the whole SVG document.
+    pub draw: fn() -> String,
+}
+
+/// The folder of the diagrams, inside the figures' folder.
+pub const FOLDER: &str = "diagrams";
+
+/// Every diagram, in the book's order.
+pub const DIAGRAMS: [Diagram; 8] = [
+    Diagram {
+        file: "reflection.svg",
+        chapter: 5,
+        caption: reflection::CAPTION,
+        draw: reflection::draw,
+    },
+    Diagram {
+        file: "shadow-acne.svg",
+        chapter: 4,
+        caption: shadow_acne::CAPTION,
+        draw: shadow_acne::draw,
+    },
+    Diagram {
+        file: "albedo.svg",
+        chapter: 3,
+        caption: albedo::CAPTION,
+        draw: albedo::draw,
+    },
+    Diagram {
+        file: "room.svg",
+        chapter: 2,
+        caption: room::CAPTION,
+        draw: room::draw,
+    },
+    Diagram {
+        file: "ray-sphere.svg",
+        chapter: 1,
+        caption: ray_sphere::CAPTION,
+        draw: ray_sphere::draw,
+    },
+    Diagram {
+        file: "normal.svg",
+        chapter: 1,
+        caption: normal::CAPTION,
+        draw: normal::draw,
+    },
+    Diagram {
+        file: "camera-fov.svg",
+        chapter: 1,
+        caption: camera_fov::CAPTION,
+        draw: camera_fov::draw,
+    },
+    Diagram {
+        file: "camera-grid.svg",
+        chapter: 1,
+        caption: camera_grid::CAPTION,
+        draw: camera_grid::draw,
+    },
+];
+
+/// Writes every diagram into `folder/diagrams/`, creating it if needed; returns the files
+/// written.
+pub fn write_all(folder: &Path) -> std::io::Result<Vec<String>> {
+    let out = folder.join(FOLDER);
+    std::fs::create_dir_all(&out)?;
+    let mut written = Vec::new();
+    for diagram in &DIAGRAMS {
+        std::fs::write(out.join(diagram.file), (diagram.draw)())?;
+        written.push(diagram.file.to_string());
+    }
+    Ok(written)
+}
