@@ -6,9 +6,13 @@
 pub mod albedo;
 pub mod camera_fov;
 pub mod camera_grid;
+pub mod gamma;
+pub mod hemisphere;
 pub mod normal;
+pub mod path;
 pub mod ray_sphere;
 pub mod reflection;
+pub mod refraction;
 pub mod room;
 pub mod shadow_acne;
 pub mod style;
@@ -33,7 +37,31 @@ pub struct Diagram {
 pub const FOLDER: &str = "diagrams";
 
 /// Every diagram, in the book's order.
-pub const DIAGRAMS: [Diagram; 8] = [
+pub const DIAGRAMS: [Diagram; 12] = [
+    Diagram {
+        file: "path.svg",
+        chapter: 8,
+        caption: path::CAPTION,
+        draw: path::draw,
+    },
+    Diagram {
+        file: "hemisphere.svg",
+        chapter: 8,
+        caption: hemisphere::CAPTION,
+        draw: hemisphere::draw,
+    },
+    Diagram {
+        file: "gamma.svg",
+        chapter: 7,
+        caption: gamma::CAPTION,
+        draw: gamma::draw,
+    },
+    Diagram {
+        file: "refraction.svg",
+        chapter: 6,
+        caption: refraction::CAPTION,
+        draw: refraction::draw,
+    },
     Diagram {
         file: "reflection.svg",
         chapter: 5,

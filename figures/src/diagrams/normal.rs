@@ -160,5 +160,10 @@ pub fn draw() -> String {
         &LABEL,
     );
     svg.text(DVec2::new(20.0, height - 22.0), "cos θ = ⟨l, N⟩", &LABEL);
+    svg.text(
+        DVec2::new(WIDTH - 20.0, height - 22.0),
+        "l: the unit vector to the light",
+        &NOTE.anchor(Anchor::End),
+    );
     svg.finish()
 }

@@ -109,6 +109,11 @@ impl Font {
         Font { anchor, ..self }
     }
 
+    /// The same font, another colour.
+    pub const fn colour(self, colour: Colour) -> Self {
+        Font { colour, ..self }
+    }
+
     /// The same font, bold.
     pub const fn bold(self) -> Self {
         Font { bold: true, ..self }
@@ -292,8 +297,8 @@ impl Svg {
         self
     }
 
-    /// A text label at `p` (its baseline). In `label`, `_x` or `_{xy}` writes a subscript and
-    /// `^x` or `^{xy}` a superscript.
+    /// A text label at `p` (its baseline). In `label`, `_x` or `_{xy}` writes a subscript,
+    /// `^x` or `^{xy}` a superscript, and `\_` an underscore.
     pub fn text(&mut self, p: DVec2, label: &str, font: &Font) -> &mut Self {
         self.text_turned(p, 0.0, label, font)
     }
@@ -390,6 +395,15 @@ fn rich_text(label: &str, size: f64) -> String {
         let shift = match c {
             '_' => 1,
             '^' => -1,
+            '\\' => {
+                // An escaped character: `\_` is an underscore.
+                let c = chars.next().unwrap_or('\\');
+                match runs.last_mut() {
+                    Some((0, text)) => text.push(c),
+                    _ => runs.push((0, c.to_string())),
+                }
+                continue;
+            }
             _ => {
                 match runs.last_mut() {
                     Some((0, text)) => text.push(c),
@@ -490,6 +504,12 @@ mod tests {
         assert!(text.contains("<title>a &lt; b</title>"));
         assert!(text.contains("θ<tspan dy=\"7\" font-size=\"14.4\">1</tspan>"));
         assert!(text.contains("&amp;"));
+        svg.text(
+            DVec2::ZERO,
+            "cosine\\_direction",
+            &Font::new(20.0, Colour(0, 0, 0)),
+        );
+        assert!(svg.finish().contains(">cosine_direction</text>"));
         assert!(text.contains("<tspan dy=\"-7\"> &amp; t</tspan>"));
         assert!(text.contains("<tspan dy=\"-7\" font-size=\"14.4\">2</tspan>"));
     }
