@@ -105,29 +105,29 @@ pub fn draw() -> String {
         let base = height - 50.0;
         bars(
             &mut svg,
-            left + 40.0,
+            left + 20.0,
             base,
             DVec3::ONE,
             &format!("in-{name}"),
         );
         svg.arrow(
-            DVec2::new(left + 142.0, base - 50.0),
-            DVec2::new(left + 180.0, base - 50.0),
+            DVec2::new(left + 124.0, base - 50.0),
+            DVec2::new(left + 182.0, base - 50.0),
             &Pen::solid(INK, 2.0),
         );
         svg.text(
-            DVec2::new(left + 161.0, base - 62.0),
+            DVec2::new(left + 153.0, base - 62.0),
             "× albedo",
             &NOTE.anchor(Anchor::Middle),
         );
-        bars(&mut svg, left + 194.0, base, albedo, &format!("out-{name}"));
+        bars(&mut svg, left + 206.0, base, albedo, &format!("out-{name}"));
         svg.text(
-            DVec2::new(left + 82.0, base + 26.0),
+            DVec2::new(left + 62.0, base + 26.0),
             "in",
             &NOTE.anchor(Anchor::Middle),
         );
         svg.text(
-            DVec2::new(left + 236.0, base + 26.0),
+            DVec2::new(left + 248.0, base + 26.0),
             "out",
             &NOTE.anchor(Anchor::Middle),
         );
