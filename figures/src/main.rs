@@ -49,16 +49,16 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
     if !out.is_dir() {
         return Err(format!("{} is not a folder", out.display()).into());
     }
+    for name in &options.only {
+        if !FIGURES.iter().any(|f| f.file == *name) {
+            return Err(format!("--only {name}: no such figure").into());
+        }
+    }
     for file in figures::diagrams::write_all(out)? {
         println!("{}/{file} written", figures::diagrams::FOLDER);
     }
     if options.diagrams_only {
         return Ok(());
-    }
-    for name in &options.only {
-        if !FIGURES.iter().any(|f| f.file == *name) {
-            return Err(format!("--only {name}: no such figure").into());
-        }
     }
     let manifest_path = out.join("manifest.json");
     let previous: Option<Manifest> = std::fs::read_to_string(&manifest_path)
