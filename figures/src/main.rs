@@ -1,6 +1,7 @@
 //! `cargo run --release -p figures`: renders every figure of the book at 512 x 512 into
 //! `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`), the table of render
-//! times of chapter 8 (`times.md`) and its convergence plot (`convergence.svg`).
+//! times of chapter 8 (`times.md`), its convergence plot (`convergence.svg`), and the diagrams
+//! (`diagrams/*.svg`).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -26,6 +27,10 @@ struct Options {
     /// Do not measure the convergence of chapter 8 (it takes about a minute)
     #[arg(long)]
     no_convergence: bool,
+
+    /// Write only the diagrams (`diagrams/*.svg`, well under a second), not the figures
+    #[arg(long)]
+    diagrams_only: bool,
 }
 
 fn main() -> ExitCode {
@@ -48,6 +53,12 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         if !FIGURES.iter().any(|f| f.file == *name) {
             return Err(format!("--only {name}: no such figure").into());
         }
+    }
+    for file in figures::diagrams::write_all(out)? {
+        println!("{}/{file} written", figures::diagrams::FOLDER);
+    }
+    if options.diagrams_only {
+        return Ok(());
     }
     let manifest_path = out.join("manifest.json");
     let previous: Option<Manifest> = std::fs::read_to_string(&manifest_path)
