@@ -288,6 +288,7 @@ fn every_report_chapter_has_its_mistakes_a_summary_and_exercises_with_answers() 
             section("What goes wrong").contains("figures/mistakes/"),
             "{shown}: no picture of a mistake"
         );
+        assert!(text.contains("figures/diagrams/"), "{shown}: no diagram");
         section("Summary");
         let exercises = section("Exercises");
         let answers = exercises
