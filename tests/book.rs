@@ -301,3 +301,25 @@ fn every_report_chapter_has_its_mistakes_a_summary_and_exercises_with_answers() 
         );
     }
 }
+
+#[test]
+fn every_listing_fits_the_page() {
+    let mut wide = Vec::new();
+    for (chapter, text) in chapters() {
+        for (target, listing) in listings(&chapter, &text) {
+            for line in listing.lines() {
+                let columns = line.chars().count();
+                if columns > figures::listings::MAX_COLUMNS {
+                    wide.push(format!("{target} ({columns}): {line}"));
+                }
+            }
+        }
+    }
+    assert!(
+        wide.is_empty(),
+        "{} listing lines wider than {} columns:\n{}",
+        wide.len(),
+        figures::listings::MAX_COLUMNS,
+        wide.join("\n")
+    );
+}
