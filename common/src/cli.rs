@@ -3,6 +3,7 @@
 //! A stage's binary declares its own options beside these (`#[command(flatten)]`) and parses with
 //! [`parse`], which turns every usage error into one line on stderr and exit code 2.
 
+use std::io::Write;
 use std::path::PathBuf;
 
 use clap::error::ErrorKind;
@@ -13,7 +14,8 @@ use crate::stage::Stage;
 /// The largest width or height accepted.
 pub const MAX_DIMENSION: u32 = 65_536;
 
-/// The largest image accepted, in pixels (8192 x 8192): its buffers take about 1 GB.
+/// The largest image accepted, in pixels (8192 x 8192): about 0.8 GB for the image, 1.0 GB with
+/// an 8-bit file's display values (see [`crate::output::memory`]).
 pub const MAX_PIXELS: u64 = 8192 * 8192;
 
 /// Options of every stage.
@@ -62,16 +64,30 @@ pub trait StageCommand: Parser {
     fn stage(&self) -> Self::Stage;
 }
 
-/// Parses the command line into `P`. `--help` and `--version` print and exit 0; any other
-/// error prints one line and exits with code 2.
+/// Parses the command line into `P`. `--help` and `--version` print and exit 0 (1 if standard
+/// output cannot be written, 141 if its reader has gone); any other error prints one line and
+/// exits with code 2.
 pub fn parse<P: Parser>() -> P {
-    parse_from(std::env::args_os()).unwrap_or_else(|error| {
-        if error.use_stderr() {
-            eprintln!("{}", one_line(&error));
-            std::process::exit(2);
+    parse_from(std::env::args_os()).unwrap_or_else(|error| std::process::exit(report(&error)))
+}
+
+/// Prints what a parse that gave no options has to say, and returns the exit code.
+fn report(error: &clap::Error) -> i32 {
+    if error.use_stderr() {
+        let mut err = std::io::stderr().lock();
+        let _ = writeln!(err, "{}", one_line(error)).and_then(|()| err.flush());
+        return 2;
+    }
+    match error.print().and_then(|()| std::io::stdout().flush()) {
+        Ok(()) => 0,
+        Err(e) => {
+            let failure = crate::run::streams::stdout_failure(&e, "--help");
+            if let Some(message) = failure.message() {
+                crate::run::streams::error_line(&message);
+            }
+            i32::from(failure.code())
         }
-        error.exit()
-    })
+    }
 }
 
 /// Parses `args` (the first is the program's name) into `P`.

@@ -78,6 +78,25 @@ impl Image {
             .collect()
     }
 
+    /// [`Image::to_rgb8`], or the number of bytes it needed if they cannot be allocated.
+    pub fn try_to_rgb8(&self, gamma: f64) -> Result<Vec<u8>, usize> {
+        let count = self.pixels.len().saturating_mul(3);
+        let mut bytes = Vec::new();
+        bytes.try_reserve_exact(count).map_err(|_| count)?;
+        bytes.extend(
+            self.pixels
+                .iter()
+                .flatten()
+                .map(|&channel| encode::channel(channel, gamma)),
+        );
+        Ok(bytes)
+    }
+
+    /// The pixels' channels in one run, `r, g, b` after `r, g, b`, without copying them.
+    pub fn into_channels(self) -> Vec<f32> {
+        self.pixels.into_flattened()
+    }
+
     /// The mean radiance over the image.
     pub fn mean(&self) -> DVec3 {
         let sum: DVec3 = self
@@ -97,7 +116,39 @@ impl Image {
     }
 }
 
-/// A radiance as the image stores it.
+/// A radiance as the image stores it. A value beyond the range of `f32` becomes the largest
+/// `f32` of its sign rather than an infinity, so that no file ever holds one.
 pub fn to_f32(radiance: DVec3) -> [f32; 3] {
-    [radiance.x as f32, radiance.y as f32, radiance.z as f32]
+    radiance.to_array().map(saturate)
+}
+
+fn saturate(value: f64) -> f32 {
+    let largest = f64::from(f32::MAX);
+    value.clamp(-largest, largest) as f32
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn radiance_beyond_f32_saturates_and_the_rest_is_kept() {
+        let stored = to_f32(DVec3::new(1e308, -1e300, 0.25));
+        assert_eq!(stored, [f32::MAX, -f32::MAX, 0.25]);
+        assert_eq!(to_f32(DVec3::splat(f64::INFINITY)), [f32::MAX; 3]);
+        let ordinary = DVec3::new(0.1, 3.0e38, 1e-40);
+        assert_eq!(
+            to_f32(ordinary),
+            [0.1f64 as f32, 3.0e38f64 as f32, 1e-40f64 as f32]
+        );
+    }
+
+    #[test]
+    fn the_8_bit_and_linear_views_hold_every_channel() {
+        let mut image = Image::new(2, 1);
+        image.set(1, 0, DVec3::new(0.5, 1.0, 2.0));
+        assert_eq!(image.try_to_rgb8(1.0), Ok(image.to_rgb8(1.0)));
+        assert_eq!(image.to_rgb8(1.0), vec![0, 0, 0, 128, 255, 255]);
+        assert_eq!(image.into_channels(), vec![0.0, 0.0, 0.0, 0.5, 1.0, 2.0]);
+    }
 }

@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 /// A sphere's material. Each chapter adds one; a stage refuses the ones it cannot shade yet.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(from = "crate::scene_file::material::MaterialFile")] // refuses a mirror's unknown fields
 pub enum Material {
     /// Scatters light equally in every direction (Lambert): BRDF `albedo / pi`.
     Diffuse {

@@ -1,14 +1,18 @@
 //! Writing the image: PNG or BMP (8-bit, display-encoded) or OpenEXR (linear, 32-bit float),
 //! chosen by the file's extension, and always atomically.
 
-use std::fmt;
-use std::io::{self, BufWriter, Write};
-use std::path::Path;
+mod file;
+pub mod memory;
+mod pixels;
+pub mod target;
 
-use image::{ImageFormat, Rgb32FImage, RgbImage};
+use std::fmt;
+use std::io;
+use std::path::Path;
 
 use crate::image::Image;
 
+pub use pixels::Pixels;
 /// The file formats a stage writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
@@ -47,64 +51,79 @@ impl fmt::Display for UnknownFormat {
     }
 }
 
+/// Why an image was not written. In every case the file at the path is as it was before.
+#[derive(Debug)]
+pub enum WriteError {
+    /// A stop was requested before the file was in place.
+    Stopped,
+    /// A buffer for the encoding could not be allocated.
+    OutOfMemory {
+        /// Bytes asked for.
+        bytes: usize,
+    },
+    /// The file system refused or failed: the real cause, not the encoder's view of it.
+    Io(io::Error),
+}
+
+impl fmt::Display for WriteError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            WriteError::Stopped => f.write_str("stopped before the file was in place"),
+            WriteError::OutOfMemory { bytes } => {
+                write!(f, "not enough memory to encode the image ({bytes} bytes)")
+            }
+            WriteError::Io(error) => write!(f, "{error}"),
+        }
+    }
+}
+
+impl std::error::Error for WriteError {}
+
+impl From<io::Error> for WriteError {
+    fn from(error: io::Error) -> Self {
+        WriteError::Io(error)
+    }
+}
+
 /// Writes the image to `path` in `format`, encoding 8-bit formats for a display of `gamma`.
 ///
 /// The file is first written to a temporary file in the same folder, then renamed over `path`:
 /// whenever the process stops, `path` holds the previous file or the complete new one, never a
-/// part of it.
-pub fn write(path: &Path, image: &Image, format: Format, gamma: f64) -> io::Result<()> {
-    let folder = match path.parent() {
-        Some(parent) if !parent.as_os_str().is_empty() => parent,
-        _ => Path::new("."),
-    };
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(".partial-").suffix(".tmp");
-    #[cfg(unix)]
-    {
-        // A temporary file is private (0600) by default; an image is not.
-        use std::os::unix::fs::PermissionsExt;
-        builder.permissions(std::fs::Permissions::from_mode(0o644));
-    }
-    let mut temporary = builder.tempfile_in(folder)?;
-    {
-        let mut writer = BufWriter::new(temporary.as_file_mut());
-        encode(image, format, gamma, &mut writer)?;
-        writer.flush()?;
-    }
-    temporary.as_file().sync_all()?;
-    temporary.persist(path).map_err(|e| e.error)?;
-    Ok(())
+/// part of it. A file that is replaced keeps its permission bits.
+pub fn write(path: &Path, image: &Image, format: Format, gamma: f64) -> Result<(), WriteError> {
+    let pixels =
+        Pixels::copied(image, format, gamma).map_err(|bytes| WriteError::OutOfMemory { bytes })?;
+    file::write(path, pixels, never)
 }
 
-fn encode<W: Write + io::Seek>(
-    image: &Image,
+/// [`write`], taking the image (an EXR file is then encoded from its buffer, without a copy) and
+/// giving up as soon as `stop` says so: at the next write of the encoder, or at once if the disk
+/// does not answer. It then removes the temporary file and returns [`WriteError::Stopped`].
+pub fn write_until(
+    path: &Path,
+    image: Image,
     format: Format,
     gamma: f64,
-    writer: &mut W,
-) -> io::Result<()> {
-    let (width, height) = (image.width(), image.height());
-    let result = match format {
-        Format::Png | Format::Bmp => {
-            let rgb = RgbImage::from_raw(width, height, image.to_rgb8(gamma))
-                .ok_or_else(|| io::Error::other("image buffer has the wrong size"))?;
-            let format = if format == Format::Png {
-                ImageFormat::Png
-            } else {
-                ImageFormat::Bmp
-            };
-            rgb.write_to(writer, format)
-        }
-        Format::Exr => {
-            let linear: Vec<f32> = image.pixels().iter().flatten().copied().collect();
-            let rgb = Rgb32FImage::from_raw(width, height, linear)
-                .ok_or_else(|| io::Error::other("image buffer has the wrong size"))?;
-            rgb.write_to(writer, ImageFormat::OpenExr)
-        }
-    };
-    result.map_err(|e| match e {
-        image::ImageError::IoError(io) => io,
-        other => io::Error::other(other),
-    })
+    stop: fn() -> bool,
+) -> Result<(), WriteError> {
+    if stop() {
+        return Err(WriteError::Stopped);
+    }
+    let pixels =
+        Pixels::new(image, format, gamma).map_err(|bytes| WriteError::OutOfMemory { bytes })?;
+    file::write(path, pixels, stop)
+}
+
+fn never() -> bool {
+    false
+}
+
+/// The folder a path's file is in: its parent, or the current folder.
+pub fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent,
+        _ => Path::new("."),
+    }
 }
 
 #[cfg(test)]
@@ -161,6 +180,115 @@ mod tests {
         let flat: Vec<f32> = image.pixels().iter().flatten().copied().collect();
         assert_eq!(read.as_raw(), &flat);
         assert_eq!(read.get_pixel(0, 0)[2], 2.5);
+    }
+
+    fn names_in(folder: &Path) -> Vec<std::ffi::OsString> {
+        let mut names: Vec<_> = std::fs::read_dir(folder)
+            .unwrap()
+            .map(|entry| entry.unwrap().file_name())
+            .collect();
+        names.sort();
+        names
+    }
+
+    fn always() -> bool {
+        true
+    }
+
+    #[test]
+    fn a_stop_before_the_write_keeps_the_previous_file() {
+        let folder = tempfile::tempdir().unwrap();
+        let path = folder.path().join("g.png");
+        std::fs::write(&path, "previous").unwrap();
+        let result = write_until(&path, gradient(), Format::Png, 1.0, always);
+        assert!(matches!(result, Err(WriteError::Stopped)), "{result:?}");
+        assert_eq!(std::fs::read(&path).unwrap(), b"previous");
+        assert_eq!(names_in(folder.path()), vec!["g.png"]);
+    }
+
+    /// A stop request that arrives at the fifth look, in the middle of the encoding.
+    fn at_the_fifth_look() -> bool {
+        static LOOKS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        LOOKS.fetch_add(1, std::sync::atomic::Ordering::SeqCst) >= 5
+    }
+
+    #[test]
+    fn a_stop_during_the_encoding_abandons_it_and_removes_the_temporary_file() {
+        let folder = tempfile::tempdir().unwrap();
+        let path = folder.path().join("big.bmp");
+        std::fs::write(&path, "previous").unwrap();
+        // 786 kB of BMP: a dozen writes of the 64 kB buffer.
+        let image = Image::new(512, 512);
+        let result = write_until(&path, image, Format::Bmp, 1.0, at_the_fifth_look);
+        assert!(matches!(result, Err(WriteError::Stopped)), "{result:?}");
+        assert_eq!(std::fs::read(&path).unwrap(), b"previous");
+        assert_eq!(names_in(folder.path()), vec!["big.bmp"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_replaced_file_keeps_its_permission_bits_and_a_new_one_is_readable() {
+        use std::os::unix::fs::PermissionsExt;
+        let folder = tempfile::tempdir().unwrap();
+        let old = folder.path().join("old.png");
+        std::fs::write(&old, "previous").unwrap();
+        std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o600)).unwrap();
+        write(&old, &gradient(), Format::Png, 1.0).unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o7777;
+        assert_eq!(mode(&old), 0o600);
+        let new = folder.path().join("new.png");
+        write(&new, &gradient(), Format::Png, 1.0).unwrap();
+        assert_eq!(mode(&new) & 0o444, 0o444, "{:o}", mode(&new));
+    }
+
+    /// A disk that fills up after `room` bytes.
+    #[derive(Debug)]
+    struct FullAfter {
+        room: usize,
+        position: u64,
+    }
+
+    impl io::Write for FullAfter {
+        fn write(&mut self, buffer: &[u8]) -> io::Result<usize> {
+            if buffer.len() > self.room {
+                return Err(io::Error::from_raw_os_error(28)); // ENOSPC
+            }
+            self.room -= buffer.len();
+            self.position += buffer.len() as u64;
+            Ok(buffer.len())
+        }
+
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+
+    impl io::Seek for FullAfter {
+        fn seek(&mut self, to: io::SeekFrom) -> io::Result<u64> {
+            if let io::SeekFrom::Start(at) = to {
+                self.position = at;
+            }
+            Ok(self.position)
+        }
+    }
+
+    #[test]
+    fn a_full_disk_is_reported_as_such_by_every_encoder() {
+        let image = Image::new(300, 200);
+        for format in [Format::Png, Format::Bmp, Format::Exr] {
+            let pixels = Pixels::copied(&image, format, 1.0).unwrap();
+            let sink = FullAfter {
+                room: 1000,
+                position: 0,
+            };
+            let error = file::encode_into(sink, &pixels, never).unwrap_err();
+            let text = error.to_string();
+            assert!(
+                matches!(&error, WriteError::Io(e) if e.raw_os_error() == Some(28)),
+                "{format:?}: {text}"
+            );
+            assert!(!text.contains("Format error"), "{format:?}: {text}");
+        }
     }
 
     #[test]

@@ -1,53 +1,30 @@
 //! What a stage binary does, from its parsed options to the written file.
+//!
+//! Exit codes (the README says the same): 0 when the image was written (or the scene described);
+//! 2 when the command or the scene is wrong; 1 when the system could not do what was asked; 128
+//! plus the signal's number when a signal stopped the run, and 141 when standard output was
+//! closed by its reader. See [`failure`].
 
-use std::fmt;
-use std::path::{Path, PathBuf};
+pub mod failure;
+pub mod stop;
+pub mod streams;
+
+use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::cli::{CommonArgs, MAX_PIXELS, StageCommand};
-use crate::output::{self, Format};
+use crate::output::{self, WriteError, memory, target};
 use crate::render::{self, RenderError, Watch};
 use crate::scene::Scene;
-use crate::scene_file;
+use crate::scene_file::{self, LoadError};
 use crate::stage::Stage;
 
-/// Set by Ctrl-C (or SIGTERM); the render loop stops at the next pixel.
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-/// Why a run failed, and the exit code that says so.
-#[derive(Debug)]
-enum Failure {
-    /// A bad option or a bad scene: exit 2.
-    Usage(String),
-    /// Reading or writing a file failed: exit 1.
-    Io(String),
-    /// The render did not finish.
-    Render(RenderError),
-}
-
-impl Failure {
-    fn code(&self) -> u8 {
-        match self {
-            Failure::Usage(_) => 2,
-            Failure::Io(_) | Failure::Render(RenderError::OutOfMemory { .. }) => 1,
-            Failure::Render(RenderError::Threads(_)) => 1,
-            Failure::Render(RenderError::Cancelled) => 130,
-        }
-    }
-}
-
-impl fmt::Display for Failure {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Failure::Usage(why) | Failure::Io(why) => f.write_str(why),
-            Failure::Render(why) => write!(f, "{why}"),
-        }
-    }
-}
+use failure::Failure;
+use stop::Signal;
 
 /// The whole of a stage's binary: parses the command line into `C`, then [`run`]s its stage.
 pub fn main<C: StageCommand>() -> ExitCode {
@@ -57,29 +34,30 @@ pub fn main<C: StageCommand>() -> ExitCode {
 
 /// Runs a stage as a command-line tool: reads or builds the scene, renders it and writes the
 /// image, then prints one line saying what it wrote. Errors print one line on stderr and give a
-/// non-zero exit code: 2 for bad options or scenes, 1 for I/O failures, 130 when interrupted.
+/// non-zero exit code: 2 for a wrong command or scene, 1 when the system fails (a file cannot be
+/// read or written, memory runs out), 128 + the signal's number when stopped by one.
 pub fn run<S: Stage>(args: &CommonArgs, stage: &S) -> ExitCode {
     match execute(args, stage) {
-        Ok(Some(line)) => {
-            println!("{line}");
-            ExitCode::SUCCESS
-        }
-        Ok(None) => ExitCode::SUCCESS,
+        Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
-            eprintln!("error: {failure}");
+            if let Some(message) = failure.message() {
+                streams::error_line(&message);
+            }
             ExitCode::from(failure.code())
         }
     }
 }
 
-fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<Option<String>, Failure> {
+fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
     let scene = match &args.scene {
-        Some(path) => scene_file::load(path).map_err(|e| Failure::Usage(e.to_string()))?,
+        Some(path) => scene_file::load(path).map_err(|e| match e {
+            LoadError::Unreadable(why) => Failure::Environment(why),
+            LoadError::Invalid(why) => Failure::Usage(why),
+        })?,
         None => stage.scene(),
     };
     if args.describe {
-        println!("{}", scene_file::describe(&scene));
-        return Ok(None);
+        return streams::print(&scene_file::describe(&scene), "--describe");
     }
     check_materials(stage, &scene)?;
     check_size(args.width, args.height)?;
@@ -87,37 +65,68 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<Option<String>, Fai
         .output
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("{}.png", S::NAME)));
-    let format = check_output(&path)?;
+    let format = target::check(&path).map_err(|e| match e {
+        target::TargetError::Wrong(why) => Failure::Usage(why),
+        target::TargetError::Refused(why) => Failure::Environment(why),
+    })?;
+    let need = memory::need(args.width, args.height, format);
+    if !memory::available(need) {
+        return Err(Failure::Environment(format!(
+            "not enough memory: {} x {} pixels written to {} need about {}",
+            args.width,
+            args.height,
+            path.display(),
+            memory::shown(need)
+        )));
+    }
     let threads = match args.threads {
         Some(n) => usize::from(n),
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
 
-    // Without a handler Ctrl-C would kill the process at once; with it, the render stops
-    // cleanly at the next pixel and no file is written. (It can only be installed once.)
-    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed));
+    // From here on a signal no longer ends the process at once: the run stops at the next pixel
+    // or write, removes its temporary file and exits with the signal's code.
+    stop::watch().map_err(|e| Failure::Environment(format!("cannot watch for Ctrl-C: {e}")))?;
     let progress = progress_bar(args.height);
     let watch = Watch {
-        cancel: Some(&INTERRUPTED),
+        cancel: Some(&stop::REQUESTED),
         progress: Some(&progress),
     };
     let start = Instant::now();
-    let image = render::render(stage, &scene, args.width, args.height, threads, &watch);
+    let rendered = render::render(stage, &scene, args.width, args.height, threads, &watch);
     let elapsed = start.elapsed();
     progress.finish_and_clear();
-    let rendered = image.map_err(Failure::Render)?;
+    let rendered = rendered.map_err(|e| match e {
+        RenderError::Cancelled => Failure::Stopped(stopped_by()),
+        other => Failure::Environment(other.to_string()),
+    })?;
+    let rays = rendered.rays;
 
-    output::write(&path, &rendered.image, format, scene.gamma)
-        .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))?;
+    output::write_until(&path, rendered.image, format, scene.gamma, stop_requested).map_err(
+        |e| match e {
+            WriteError::Stopped => Failure::Stopped(stopped_by()),
+            other => Failure::Environment(format!("cannot write {}: {other}", path.display())),
+        },
+    )?;
     let seconds = elapsed.as_secs_f64();
-    Ok(Some(format!(
+    let line = format!(
         "wrote {}: {} x {} pixels, rendered in {seconds:.3} s{}, {:.1} Mrays/s",
         path.display(),
         args.width,
         args.height,
         stage.summary(elapsed),
-        rendered.rays as f64 / seconds.max(1e-9) / 1e6,
-    )))
+        rays as f64 / seconds.max(1e-9) / 1e6,
+    );
+    let written = format!("the image {} was written", path.display());
+    streams::print(&line, &written)
+}
+
+fn stop_requested() -> bool {
+    stop::REQUESTED.load(Ordering::SeqCst)
+}
+
+fn stopped_by() -> Signal {
+    stop::requested().unwrap_or(Signal::Interrupt)
 }
 
 fn check_materials<S: Stage>(stage: &S, scene: &Scene) -> Result<(), Failure> {
@@ -144,40 +153,6 @@ fn check_size(width: u32, height: u32) -> Result<(), Failure> {
         )));
     }
     Ok(())
-}
-
-/// Checks, before any rendering, that the image can be written where it is asked for.
-fn check_output(path: &Path) -> Result<Format, Failure> {
-    let shown = path.display();
-    let format =
-        Format::from_path(path).map_err(|e| Failure::Usage(format!("--output {shown}: {e}")))?;
-    if path.is_dir() {
-        return Err(Failure::Usage(format!(
-            "--output {shown} is a folder, not a file"
-        )));
-    }
-    let folder = match path.parent() {
-        Some(parent) if !parent.as_os_str().is_empty() => parent,
-        _ => Path::new("."),
-    };
-    if !folder.is_dir() {
-        return Err(Failure::Usage(format!(
-            "--output {shown}: the folder {} does not exist",
-            folder.display()
-        )));
-    }
-    // Try a file in that folder now rather than after a long render.
-    tempfile::Builder::new()
-        .prefix(".probe-")
-        .tempfile_in(folder)
-        .map_err(|e| {
-            Failure::Io(format!(
-                "cannot write in {}: {}",
-                folder.display(),
-                e.kind()
-            ))
-        })?;
-    Ok(format)
 }
 
 /// A bar of rows done, drawn on stderr when it is a terminal and hidden when it is not.

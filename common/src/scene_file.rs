@@ -1,18 +1,23 @@
 //! Scenes as data: reading a scene from JSON (`--scene`), checking it, and printing one
 //! (`--describe`).
 
+mod json;
+mod limits;
+pub(crate) mod material;
+mod read;
+
 use std::fmt;
 use std::path::Path;
 
-use glam::DVec3;
-
-use crate::material::Material;
 use crate::scene::Scene;
 
-/// The most bounces a scene may ask for; each one is a level of recursion.
-pub const MAX_BOUNCES: u32 = 64;
+pub use limits::{
+    LIGHT_CLEARANCE, MAX_BOUNCES, MAX_COORDINATE, MAX_FOV_DEGREES, MAX_IOR, MAX_POWER, MAX_RADIUS,
+    MIN_CAMERA_LENGTH, MIN_FOV_DEGREES, MIN_IOR, MIN_RADIUS, validate,
+};
+pub use read::MAX_SCENE_BYTES;
 
-/// A scene that cannot be read or cannot be rendered, with where the problem is.
+/// A scene that cannot be rendered, with where the problem is.
 #[derive(Debug, PartialEq)]
 pub struct SceneError(pub String);
 
@@ -24,12 +29,29 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
-/// Reads and checks the scene in a JSON file.
-pub fn load(path: &Path) -> Result<Scene, SceneError> {
-    let name = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| SceneError(format!("cannot read scene file {name}: {e}")))?;
-    parse(&text).map_err(|SceneError(why)| SceneError(format!("{name}: {why}")))
+/// Why a scene file gave no scene.
+#[derive(Debug, PartialEq)]
+pub enum LoadError {
+    /// The file is there but the system would not let it be read (permission, a read error).
+    Unreadable(String),
+    /// The path names no file, or the file holds no scene that can be rendered.
+    Invalid(String),
+}
+
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LoadError::Unreadable(why) | LoadError::Invalid(why) => f.write_str(why),
+        }
+    }
+}
+
+impl std::error::Error for LoadError {}
+
+/// Reads and checks the scene in a JSON file of at most [`MAX_SCENE_BYTES`].
+pub fn load(path: &Path) -> Result<Scene, LoadError> {
+    let text = read::text(path)?;
+    parse(&text).map_err(|SceneError(why)| LoadError::Invalid(format!("{}: {why}", path.display())))
 }
 
 /// Reads and checks a scene from JSON text.
@@ -37,12 +59,7 @@ pub fn parse(text: &str) -> Result<Scene, SceneError> {
     let mut json = serde_json::Deserializer::from_str(text);
     let scene: Scene = serde_path_to_error::deserialize(&mut json).map_err(|e| {
         let path = e.path().to_string();
-        let inner = e.into_inner();
-        if path == "." || inner.is_syntax() || inner.is_eof() {
-            SceneError(inner.to_string())
-        } else {
-            SceneError(format!("{path}: {inner}"))
-        }
+        SceneError(json::message(&path, &e.into_inner()))
     })?;
     json.end().map_err(|e| SceneError(e.to_string()))?;
     validate(&scene)?;
@@ -53,141 +70,17 @@ pub fn parse(text: &str) -> Result<Scene, SceneError> {
 pub fn describe(scene: &Scene) -> String {
     let pretty =
         serde_json::to_string_pretty(scene).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
-    inline_number_arrays(&pretty)
-}
-
-/// Checks what JSON cannot say is wrong: ranges, and numbers that must be finite.
-pub fn validate(scene: &Scene) -> Result<(), SceneError> {
-    let camera = &scene.camera;
-    vector("camera.position", camera.position)?;
-    vector("camera.look_at", camera.look_at)?;
-    vector("camera.up", camera.up)?;
-    let view = camera.look_at - camera.position;
-    if view.length() == 0.0 {
-        return fail(
-            "camera.look_at",
-            "must differ from camera.position",
-            camera.look_at.to_array(),
-        );
-    }
-    if view.cross(camera.up).length() <= 1e-12 * view.length() * camera.up.length() {
-        return fail(
-            "camera.up",
-            "must not be zero or parallel to the view direction",
-            camera.up.to_array(),
-        );
-    }
-    open_range("camera.fov_degrees", camera.fov_degrees, 0.0, 180.0)?;
-
-    vector("light.position", scene.light.position)?;
-    at_least("light.power", scene.light.power, 0.0)?;
-
-    for (index, sphere) in scene.spheres.iter().enumerate() {
-        let field = |name: &str| format!("spheres[{index}].{name}");
-        vector(&field("center"), sphere.center)?;
-        positive(&field("radius"), sphere.radius)?;
-        match sphere.material {
-            Material::Diffuse { albedo } => {
-                for (channel, value) in ["r", "g", "b"].iter().zip(albedo.to_array()) {
-                    if !(0.0..=1.0).contains(&value) {
-                        return fail(
-                            &field("material.albedo"),
-                            &format!("must have every channel from 0 to 1 ({channel} is {value})"),
-                            albedo.to_array(),
-                        );
-                    }
-                }
-            }
-            Material::Mirror => {}
-            Material::Glass { ior } => positive(&field("material.ior"), ior)?,
-        }
-    }
-
-    if scene.bounces > MAX_BOUNCES {
-        return fail(
-            "bounces",
-            &format!("must be from 0 to {MAX_BOUNCES}"),
-            scene.bounces,
-        );
-    }
-    open_range("gamma", scene.gamma, 0.0, 10.0)?;
-    Ok(())
-}
-
-fn fail<T: fmt::Debug>(field: &str, rule: &str, value: T) -> Result<(), SceneError> {
-    Err(SceneError(format!("{field} {rule}, got {value:?}")))
-}
-
-fn vector(field: &str, value: DVec3) -> Result<(), SceneError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        fail(field, "must be finite", value.to_array())
-    }
-}
-
-fn positive(field: &str, value: f64) -> Result<(), SceneError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        fail(field, "must be a finite number > 0", value)
-    }
-}
-
-fn at_least(field: &str, value: f64, low: f64) -> Result<(), SceneError> {
-    if value.is_finite() && value >= low {
-        Ok(())
-    } else {
-        fail(field, &format!("must be a finite number >= {low}"), value)
-    }
-}
-
-fn open_range(field: &str, value: f64, low: f64, high: f64) -> Result<(), SceneError> {
-    if value > low && value < high {
-        Ok(())
-    } else {
-        fail(
-            field,
-            &format!("must be between {low} and {high} (exclusive)"),
-            value,
-        )
-    }
-}
-
-/// Rewrites `[\n  1.0,\n  2.0\n]` as `[1.0, 2.0]` wherever an array holds only numbers.
-fn inline_number_arrays(pretty: &str) -> String {
-    let mut out = String::with_capacity(pretty.len());
-    let mut rest = pretty;
-    while let Some(open) = rest.find('[') {
-        out.push_str(&rest[..open]);
-        let after = &rest[open + 1..];
-        match after.find(']') {
-            Some(close)
-                if after[..close]
-                    .chars()
-                    .all(|c| c.is_ascii_digit() || " \n,.-+eE".contains(c)) =>
-            {
-                let items: Vec<&str> = after[..close].split(',').map(str::trim).collect();
-                out.push('[');
-                out.push_str(&items.join(", "));
-                out.push(']');
-                rest = &after[close + 1..];
-            }
-            _ => {
-                out.push('[');
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
+    json::inline_number_arrays(&pretty)
 }
 
 #[cfg(test)]
 mod tests {
+    use glam::DVec3;
+
     use super::*;
     use crate::camera::Camera;
     use crate::light::PointLight;
+    use crate::material::Material;
     use crate::sphere::Sphere;
 
     fn scene() -> Scene {

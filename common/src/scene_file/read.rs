@@ -1,0 +1,115 @@
+//! Reading a scene file, with a limit on its size.
+
+use std::fs::File;
+use std::io::{ErrorKind, Read};
+use std::path::Path;
+
+use super::LoadError;
+
+/// The largest scene file read, in bytes (1 MiB): some thousands of spheres, far more than a
+/// scene without an acceleration structure can render in a reasonable time. Reading stops
+/// there, so that `--scene /dev/zero` fails at once.
+pub const MAX_SCENE_BYTES: u64 = 1 << 20;
+
+/// The text of the scene file at `path`.
+pub fn text(path: &Path) -> Result<String, LoadError> {
+    let name = path.display();
+    let cannot = |e: std::io::Error| {
+        let why = match e.kind() {
+            ErrorKind::NotFound => "no such file".to_string(),
+            ErrorKind::IsADirectory => "it is a folder, not a file".to_string(),
+            ErrorKind::NotADirectory => "a part of the path is a file, not a folder".to_string(),
+            ErrorKind::InvalidFilename => "the path is too long for the file system".to_string(),
+            _ => e.to_string(),
+        };
+        let message = format!("cannot read scene file {name}: {why}");
+        match e.kind() {
+            // The path names no file that could hold a scene: the command must change.
+            ErrorKind::NotFound
+            | ErrorKind::IsADirectory
+            | ErrorKind::NotADirectory
+            | ErrorKind::InvalidFilename => LoadError::Invalid(message),
+            // A file is there, and the system will not give its bytes.
+            _ => LoadError::Unreadable(message),
+        }
+    };
+    let file = File::open(path).map_err(cannot)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_SCENE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_SCENE_BYTES {
+        return Err(LoadError::Invalid(format!(
+            "scene file {name} is larger than {MAX_SCENE_BYTES} bytes (1 MiB), the most a scene may be"
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        LoadError::Invalid(format!(
+            "scene file {name} is not UTF-8 text (byte {} is not)",
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_endless_file_is_refused_after_the_limit() {
+        let path = Path::new("/dev/zero");
+        if !path.exists() {
+            return;
+        }
+        let start = std::time::Instant::now();
+        let error = text(path).unwrap_err();
+        assert!(
+            matches!(&error, LoadError::Invalid(why) if why.contains("larger than 1048576 bytes")),
+            "{error:?}"
+        );
+        assert!(start.elapsed().as_secs() < 2);
+    }
+
+    #[test]
+    fn a_file_of_exactly_the_limit_is_read_and_one_byte_more_is_not() {
+        let folder = tempfile::tempdir().unwrap();
+        let path = folder.path().join("s.json");
+        std::fs::write(&path, " ".repeat(MAX_SCENE_BYTES as usize)).unwrap();
+        assert_eq!(text(&path).unwrap().len() as u64, MAX_SCENE_BYTES);
+        std::fs::write(&path, " ".repeat(MAX_SCENE_BYTES as usize + 1)).unwrap();
+        assert!(matches!(text(&path), Err(LoadError::Invalid(_))));
+    }
+
+    #[test]
+    fn missing_files_and_folders_are_wrong_paths_and_bytes_must_be_text() {
+        let folder = tempfile::tempdir().unwrap();
+        let missing = text(&folder.path().join("absent.json")).unwrap_err();
+        assert!(
+            matches!(&missing, LoadError::Invalid(why) if why.contains("no such file")),
+            "{missing:?}"
+        );
+        let dir = text(folder.path()).unwrap_err();
+        assert!(
+            matches!(&dir, LoadError::Invalid(why) if why.contains("is a folder")),
+            "{dir:?}"
+        );
+        let binary = folder.path().join("b.json");
+        std::fs::write(&binary, [b'{', 0xff, b'}']).unwrap();
+        let error = text(&binary).unwrap_err();
+        assert!(
+            matches!(&error, LoadError::Invalid(why) if why.contains("not UTF-8")),
+            "{error:?}"
+        );
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn a_file_whose_bytes_cannot_be_read_is_the_systems_failure() {
+        // Reading a process's memory at offset 0 fails with an I/O error, even for root.
+        let error = text(Path::new("/proc/self/mem")).unwrap_err();
+        assert!(
+            matches!(&error, LoadError::Unreadable(why) if why.contains("cannot read scene file")),
+            "{error:?}"
+        );
+    }
+}
