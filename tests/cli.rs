@@ -6,6 +6,14 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
+pub mod environment;
+pub mod limits;
+pub mod paths;
+pub mod signals;
+pub mod streams;
+
+pub use signals::interrupt;
+
 /// One bad invocation and what it must give.
 #[derive(Clone, Debug)]
 pub struct Case {
@@ -106,7 +114,7 @@ pub fn common_cases(scene: &str) -> Vec<Case> {
         Case::new(&["--scene", "s.json"], 2, "line 1 column").with_file("s.json", "{ \"camera\": "),
         Case::new(&["--scene", "s.json"], 2, "line 1 column")
             .with_file("s.json", "{\"bounces\": NaN}"),
-        bad_scene("spheres[0].radius must be a finite number > 0", |j| {
+        bad_scene("spheres[0].radius must be from 0.001 to 1e6", |j| {
             j["spheres"][0]["radius"] = (-10.0).into()
         }),
         bad_scene("unknown variant `metal`", |j| {
@@ -125,6 +133,8 @@ pub fn common_cases(scene: &str) -> Vec<Case> {
             j["camera"]["position"] = serde_json::json!([0.0, 0.0])
         }),
     ];
+    cases.extend(limits::cases(scene));
+    cases.extend(paths::cases());
     if Path::new("/sys").is_dir() {
         // sysfs refuses new files, even to root: a folder that exists but cannot be written.
         cases.push(Case::new(
@@ -257,55 +267,51 @@ pub fn check_describe_round_trip(binary: &str, extra: &[&str]) {
     );
 }
 
-/// Starts a long render over an existing `out.png`, sends it `signal` after half a second, and
-/// checks that it stops within two seconds, that `out.png` is untouched and that nothing else
-/// was left in the folder. Returns the exit code and stderr (`None` if killed by the signal).
-pub fn interrupt(binary: &str, long_render: &[&str], signal: &str) -> (Option<i32>, String) {
-    use std::time::{Duration, Instant};
-    let folder = tempfile::tempdir().expect("temporary folder");
-    let previous = b"the previous figure".to_vec();
-    std::fs::write(folder.path().join("out.png"), &previous).expect("previous file");
-    let mut child = Command::new(binary)
-        .args(long_render)
-        .args(["-o", "out.png"])
-        .current_dir(folder.path())
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("start the render");
-    std::thread::sleep(Duration::from_millis(500));
-    assert!(
-        child.try_wait().expect("poll").is_none(),
-        "the render finished too soon to interrupt"
-    );
-    let sent = Instant::now();
-    let kill = Command::new("kill")
-        .args([signal, &child.id().to_string()])
-        .status()
-        .expect("kill");
-    assert!(kill.success());
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("poll") {
-            break status;
+/// Sphere names that hold brackets, commas, quotes and escapes come back from `--describe`
+/// exactly as they were given.
+pub fn check_names_round_trip(binary: &str) {
+    let names = [
+        "pos[1,2]",
+        "[3, 4]",
+        "a \"[5,6]\" b",
+        "back\\slash[7]",
+        "[\n8]",
+    ];
+    let scene = edited(&describe(binary), |j| {
+        for name in names {
+            let mut sphere = j["spheres"][0].clone();
+            sphere["name"] = Value::from(name);
+            if let Some(list) = j["spheres"].as_array_mut() {
+                list.push(sphere);
+            }
         }
+    });
+    let folder = tempfile::tempdir().expect("temporary folder");
+    std::fs::write(folder.path().join("s.json"), &scene).expect("scene file");
+    let args = ["--scene", "s.json", "--describe"].map(String::from);
+    let output = run_in(binary, folder.path(), &args);
+    assert!(output.status.success(), "{output:?}");
+    let described: Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let read: Vec<&str> = described["spheres"]
+        .as_array()
+        .expect("spheres")
+        .iter()
+        .filter_map(|s| s["name"].as_str())
+        .collect();
+    for name in names {
         assert!(
-            sent.elapsed() < Duration::from_secs(2),
-            "still running 2 s after {signal}"
+            read.contains(&name),
+            "{name:?} came back as one of {read:?}"
         );
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    let mut stderr = String::new();
-    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
-        .expect("read stderr");
-    assert_eq!(
-        std::fs::read(folder.path().join("out.png")).expect("out.png"),
-        previous,
-        "out.png changed"
-    );
-    assert_eq!(
-        listing(folder.path()),
-        vec!["out.png".to_string()],
-        "files left behind"
-    );
-    (status.code(), stderr)
+    }
+}
+
+/// Everything of the system around a run that every stage must meet alike: streams that cannot
+/// be written, memory and file-size limits, permissions, names that `--describe` must keep.
+pub fn check_environment(binary: &str) {
+    streams::check_streams(binary);
+    environment::check_memory_limits(binary);
+    environment::check_file_too_large(binary);
+    environment::check_permissions_kept(binary);
+    check_names_round_trip(binary);
 }

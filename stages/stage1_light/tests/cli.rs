@@ -27,3 +27,31 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
 fn the_described_scene_renders_the_same_image() {
     check_describe_round_trip(BINARY, &[]);
 }
+
+#[test]
+fn full_streams_closed_pipes_and_system_limits_are_met_without_a_panic() {
+    course_tests::cli::check_environment(BINARY);
+}
+
+/// Long enough to write (a 4096 x 4096 BMP) for a signal to arrive before the rename.
+const BIG: &[&str] = &["--flat", "--width", "4096", "--height", "4096"];
+
+#[test]
+fn ctrl_c_while_the_file_is_written_keeps_the_old_one() {
+    course_tests::cli::signals::interrupt_while_writing(BINARY, BIG, "bmp", "-INT");
+}
+
+#[test]
+fn sigterm_while_the_file_is_written_keeps_the_old_one() {
+    course_tests::cli::signals::interrupt_while_writing(BINARY, BIG, "bmp", "-TERM");
+}
+
+#[test]
+fn sighup_while_the_file_is_written_keeps_the_old_one() {
+    course_tests::cli::signals::interrupt_while_writing(BINARY, BIG, "bmp", "-HUP");
+}
+
+#[test]
+fn a_file_of_another_user_in_a_sticky_folder_is_refused_before_rendering() {
+    course_tests::cli::environment::check_sticky_folder(BINARY);
+}

@@ -27,3 +27,8 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
 fn the_described_scene_renders_the_same_image() {
     check_describe_round_trip(BINARY, &[]);
 }
+
+#[test]
+fn full_streams_closed_pipes_and_system_limits_are_met_without_a_panic() {
+    course_tests::cli::check_environment(BINARY);
+}

@@ -109,17 +109,35 @@ const LONG: &[&str] = &["--samples", "100000", "--width", "256", "--height", "25
 fn ctrl_c_stops_the_render_promptly_and_writes_nothing() {
     let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-INT");
     assert_eq!(code, Some(130), "{stderr}");
-    assert_eq!(stderr.trim_end(), "error: interrupted; no image written");
+    assert_eq!(
+        stderr.trim_end(),
+        "error: interrupted (SIGINT); no image written"
+    );
 }
 
 #[test]
 fn a_terminated_render_stops_the_same_way() {
     let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-TERM");
-    assert_eq!(code, Some(130), "{stderr}");
+    assert_eq!(code, Some(143), "{stderr}");
+    assert_eq!(
+        stderr.trim_end(),
+        "error: terminated (SIGTERM); no image written"
+    );
+}
+
+#[test]
+fn a_hung_up_render_stops_with_129() {
+    let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-HUP");
+    assert_eq!(code, Some(129), "{stderr}");
 }
 
 #[test]
 fn a_killed_render_leaves_the_previous_file_intact() {
     let (code, _) = course_tests::cli::interrupt(BINARY, LONG, "-KILL");
     assert_eq!(code, None, "killed by the signal");
+}
+
+#[test]
+fn full_streams_closed_pipes_and_system_limits_are_met_without_a_panic() {
+    course_tests::cli::check_environment(BINARY);
 }
