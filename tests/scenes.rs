@@ -1,0 +1,304 @@
+//! The scene loader under mutation: valid scenes with numbers at the edges of `f64`, fields
+//! removed and added, strings and nestings where numbers were, the light moved onto a surface.
+//! No mutation may make it panic, and every scene it accepts renders at 8 x 8 with finite
+//! pixels, with each stage that shades its materials, in every format.
+
+use common::output::{self, Format};
+use common::render::{self, Watch};
+use common::{Scene, Stage, scene_file};
+use proptest::prelude::*;
+use serde_json::{Value, json};
+
+/// Numbers at the edges: of `f64`, and of the limits the loader sets.
+const EDGES: [f64; 27] = [
+    0.0,
+    -0.0,
+    5e-324,
+    -5e-324,
+    1e-310,
+    f64::MIN_POSITIVE,
+    1e-300,
+    1e-9,
+    1e-6,
+    0.000999,
+    0.001,
+    0.5,
+    1.0,
+    -1.0,
+    1.0000001,
+    10.0,
+    100.0,
+    100.01,
+    179.0,
+    179.0001,
+    180.0,
+    1e6,
+    1000000.1,
+    1e12,
+    1.0001e12,
+    1e300,
+    f64::MAX,
+];
+
+/// One change to a scene's JSON, applied at the `at`-th node (modulo their number).
+#[derive(Clone, Debug)]
+enum Mutation {
+    Number { at: usize, value: f64, negate: bool },
+    Remove { at: usize },
+    AddField { at: usize },
+    Replace { at: usize, with: u8 },
+    Nest { at: usize, in_array: bool },
+    Duplicate { at: usize },
+    LightOnSurface { sphere: usize, offset: f64 },
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    let at = 0usize..10_000;
+    prop_oneof![
+        4 => (at.clone(), prop::sample::select(EDGES.to_vec()), any::<bool>())
+            .prop_map(|(at, value, negate)| Mutation::Number { at, value, negate }),
+        1 => at.clone().prop_map(|at| Mutation::Remove { at }),
+        1 => at.clone().prop_map(|at| Mutation::AddField { at }),
+        1 => (at.clone(), 0u8..4).prop_map(|(at, with)| Mutation::Replace { at, with }),
+        1 => (at.clone(), any::<bool>()).prop_map(|(at, in_array)| Mutation::Nest { at, in_array }),
+        1 => at.prop_map(|at| Mutation::Duplicate { at }),
+        2 => (0usize..16, prop::sample::select(vec![0.0, 1e-15, 1e-12, 1e-9, 1e-7, 1e-6, 2e-6, 1e-3]))
+            .prop_map(|(sphere, offset)| Mutation::LightOnSurface { sphere, offset }),
+    ]
+}
+
+/// Every node of the JSON, as a JSON pointer, in document order.
+fn pointers(value: &Value, at: String, into: &mut Vec<String>) {
+    match value {
+        Value::Object(map) => {
+            for (key, child) in map {
+                pointers(child, format!("{at}/{key}"), into);
+            }
+        }
+        Value::Array(list) => {
+            for (index, child) in list.iter().enumerate() {
+                pointers(child, format!("{at}/{index}"), into);
+            }
+        }
+        _ => {}
+    }
+    into.push(at);
+}
+
+fn apply(json: &mut Value, mutation: &Mutation) {
+    let mut all = Vec::new();
+    pointers(json, String::new(), &mut all);
+    let pick = |at: usize| all[at % all.len()].clone();
+    match *mutation {
+        Mutation::Number { at, value, negate } => {
+            let value = if negate { -value } else { value };
+            if let (Some(node), Some(number)) = (json.pointer_mut(&pick(at)), json_number(value)) {
+                *node = number;
+            }
+        }
+        Mutation::Remove { at } => {
+            let pointer = pick(at);
+            if let Some((parent, key)) = pointer.rsplit_once('/')
+                && let Some(node) = json.pointer_mut(parent)
+            {
+                match node {
+                    Value::Object(map) => {
+                        map.remove(key);
+                    }
+                    Value::Array(list) => {
+                        if let Ok(index) = key.parse::<usize>()
+                            && index < list.len()
+                        {
+                            list.remove(index);
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        Mutation::AddField { at } => {
+            if let Some(Value::Object(map)) = json.pointer_mut(&pick(at)) {
+                map.insert("extra".to_string(), json!(1.0));
+            }
+        }
+        Mutation::Replace { at, with } => {
+            if let Some(node) = json.pointer_mut(&pick(at)) {
+                *node = match with {
+                    0 => json!("10"),
+                    1 => Value::Null,
+                    2 => json!(true),
+                    _ => json!([]),
+                };
+            }
+        }
+        Mutation::Nest { at, in_array } => {
+            if let Some(node) = json.pointer_mut(&pick(at)) {
+                let inner = node.take();
+                *node = if in_array {
+                    json!([inner])
+                } else {
+                    json!({ "value": inner })
+                };
+            }
+        }
+        Mutation::Duplicate { at } => {
+            if let Some(Value::Array(list)) = json.pointer_mut(&pick(at))
+                && let Some(first) = list.first().cloned()
+            {
+                list.push(first);
+            }
+        }
+        Mutation::LightOnSurface { sphere, offset } => light_on_surface(json, sphere, offset),
+    }
+}
+
+/// Puts the light on sphere `index`'s surface (then `offset` times its radius off it), at the
+/// point that faces the camera.
+fn light_on_surface(json: &mut Value, index: usize, offset: f64) {
+    let count = json["spheres"].as_array().map_or(0, Vec::len);
+    if count == 0 {
+        return;
+    }
+    let sphere = json["spheres"][index % count].clone();
+    let vector = |v: &Value| [0, 1, 2].map(|i| v[i].as_f64());
+    let (Some([Some(cx), Some(cy), Some(cz)]), Some(radius), Some([Some(ex), Some(ey), Some(ez)])) = (
+        Some(vector(&sphere["center"])),
+        sphere["radius"].as_f64(),
+        Some(vector(&json["camera"]["position"])),
+    ) else {
+        return;
+    };
+    let toward = [ex - cx, ey - cy, ez - cz];
+    let length = toward.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if !length.is_normal() {
+        return;
+    }
+    let reach = radius * (1.0 + offset);
+    let on = [cx, cy, cz]
+        .iter()
+        .zip(toward)
+        .map(|(c, t)| c + reach * t / length)
+        .collect::<Vec<f64>>();
+    if let Some(position) = on
+        .iter()
+        .map(|&v| json_number(v))
+        .collect::<Option<Vec<_>>>()
+        && let Some(Value::Object(light)) = json.get_mut("light")
+    {
+        light.insert("position".to_string(), Value::Array(position));
+    }
+}
+
+fn json_number(value: f64) -> Option<Value> {
+    serde_json::Number::from_f64(value).map(Value::Number)
+}
+
+/// Renders the scene with the stage, if it shades every material of it, and checks that every
+/// pixel is finite, in the image and in each file format.
+fn renders_finite<S: Stage>(stage: &S, scene: &Scene, folder: &std::path::Path) {
+    if !scene.spheres.iter().all(|s| stage.shades(&s.material)) {
+        return;
+    }
+    let image = render::render(stage, scene, 8, 8, 1, &Watch::default())
+        .expect("render")
+        .image;
+    for (index, pixel) in image.pixels().iter().enumerate() {
+        assert!(
+            pixel.iter().all(|c| c.is_finite()),
+            "{}: pixel {index} is {pixel:?} for {}",
+            S::NAME,
+            scene_file::describe(scene)
+        );
+    }
+    for (name, format) in [
+        ("s.png", Format::Png),
+        ("s.bmp", Format::Bmp),
+        ("s.exr", Format::Exr),
+    ] {
+        let path = folder.join(name);
+        output::write(&path, &image, format, scene.gamma).expect("write");
+        let read = image::open(&path).expect("read back");
+        if format == Format::Exr {
+            let linear = read.to_rgb32f();
+            assert!(
+                linear.as_raw().iter().all(|c| c.is_finite()),
+                "{}: EXR",
+                S::NAME
+            );
+        } else {
+            assert_eq!((read.width(), read.height()), (8, 8));
+        }
+    }
+}
+
+fn bases() -> Vec<Value> {
+    let scenes = [
+        stage1_light::Light::default().scene(),
+        stage2_spheres::Spheres.scene(),
+        stage3_colors::Colors.scene(),
+        stage5_mirror::Mirror::default().scene(),
+        stage6_refraction::Refraction::default().scene(),
+        stage8_indirect::Indirect::default().scene(),
+    ];
+    scenes
+        .iter()
+        .map(|scene| serde_json::from_str(&scene_file::describe(scene)).expect("JSON"))
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_scenes_are_refused_or_render_finite(
+        base in 0usize..6,
+        mutations in prop::collection::vec(mutation(), 1..4),
+    ) {
+        let mut json = bases()[base].clone();
+        for mutation in &mutations {
+            apply(&mut json, mutation);
+        }
+        let text = json.to_string();
+        if let Ok(scene) = scene_file::parse(&text) {
+            let folder = tempfile::tempdir().expect("folder");
+            let at = folder.path();
+            renders_finite(&stage1_light::Light::default(), &scene, at);
+            renders_finite(&stage3_colors::Colors, &scene, at);
+            renders_finite(&stage4_shadows::Shadows::default(), &scene, at);
+            renders_finite(&stage5_mirror::Mirror::default(), &scene, at);
+            renders_finite(&stage6_refraction::Refraction::default(), &scene, at);
+            renders_finite(&stage7_gamma::Gamma::default(), &scene, at);
+            renders_finite(&stage8_indirect::Indirect::default(), &scene, at);
+        }
+    }
+}
+
+/// The mutations reach what they are meant to: a light on a surface is refused, one just off
+/// it accepted, and some edge numbers get through to the render.
+#[test]
+fn the_mutations_hit_both_sides_of_the_limits() {
+    let base = bases()[0].clone();
+    let mut on = base.clone();
+    light_on_surface(&mut on, 0, 0.0);
+    let error = scene_file::parse(&on.to_string()).unwrap_err().0;
+    assert!(
+        error.contains("light.position must not lie on the surface"),
+        "{error}"
+    );
+    let mut near = base.clone();
+    light_on_surface(&mut near, 0, 2e-6);
+    let scene = scene_file::parse(&near.to_string()).expect("just off the surface");
+    let folder = tempfile::tempdir().expect("folder");
+    renders_finite(&stage1_light::Light::default(), &scene, folder.path());
+    let mut accepted = 0;
+    for value in EDGES {
+        let mut edited = base.clone();
+        edited["camera"]["fov_degrees"] = json_number(value).expect("finite");
+        if let Ok(scene) = scene_file::parse(&edited.to_string()) {
+            renders_finite(&stage1_light::Light::default(), &scene, folder.path());
+            accepted += 1;
+        }
+    }
+    // 0.001, 0.5, 1, 1.0000001, 10, 100, 100.01 and 179 degrees.
+    assert_eq!(accepted, 8);
+}
