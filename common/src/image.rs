@@ -80,8 +80,16 @@ impl Image {
 
     /// [`Image::to_rgb8`], or the number of bytes it needed if they cannot be allocated.
     pub fn try_to_rgb8(&self, gamma: f64) -> Result<Vec<u8>, usize> {
-        let count = self.pixels.len().saturating_mul(3);
         let mut bytes = Vec::new();
+        self.rgb8_into(&mut bytes, gamma)?;
+        Ok(bytes)
+    }
+
+    /// [`Image::to_rgb8`] into `bytes` (emptied first), which allocates only if their capacity
+    /// is too small; the error is the number of bytes needed if they cannot be allocated.
+    pub fn rgb8_into(&self, bytes: &mut Vec<u8>, gamma: f64) -> Result<(), usize> {
+        let count = self.pixels.len().saturating_mul(3);
+        bytes.clear();
         bytes.try_reserve_exact(count).map_err(|_| count)?;
         bytes.extend(
             self.pixels
@@ -89,7 +97,7 @@ impl Image {
                 .flatten()
                 .map(|&channel| encode::channel(channel, gamma)),
         );
-        Ok(bytes)
+        Ok(())
     }
 
     /// The pixels' channels in one run, `r, g, b` after `r, g, b`, without copying them.

@@ -12,7 +12,7 @@ use std::path::Path;
 
 use crate::image::Image;
 
-pub use pixels::Pixels;
+pub use pixels::{Pixels, Reserved};
 /// The file formats a stage writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
@@ -96,13 +96,14 @@ pub fn write(path: &Path, image: &Image, format: Format, gamma: f64) -> Result<(
     file::write(path, pixels, never)
 }
 
-/// [`write`], taking the image (an EXR file is then encoded from its buffer, without a copy) and
-/// giving up as soon as `stop` says so: at the next write of the encoder, or at once if the disk
-/// does not answer. It then removes the temporary file and returns [`WriteError::Stopped`].
+/// [`write`], taking the image and the buffers [`Reserved`] for its format before the render
+/// (an EXR file is encoded from the image's own buffer, without a copy), and giving up as soon
+/// as `stop` says so: at the next write of the encoder, or at once if the disk does not answer.
+/// It then removes the temporary file and returns [`WriteError::Stopped`].
 pub fn write_until(
     path: &Path,
     image: Image,
-    format: Format,
+    reserved: Reserved,
     gamma: f64,
     stop: fn() -> bool,
 ) -> Result<(), WriteError> {
@@ -110,7 +111,7 @@ pub fn write_until(
         return Err(WriteError::Stopped);
     }
     let pixels =
-        Pixels::new(image, format, gamma).map_err(|bytes| WriteError::OutOfMemory { bytes })?;
+        Pixels::new(image, reserved, gamma).map_err(|bytes| WriteError::OutOfMemory { bytes })?;
     file::write(path, pixels, stop)
 }
 
@@ -200,7 +201,8 @@ mod tests {
         let folder = tempfile::tempdir().unwrap();
         let path = folder.path().join("g.png");
         std::fs::write(&path, "previous").unwrap();
-        let result = write_until(&path, gradient(), Format::Png, 1.0, always);
+        let reserved = Reserved::new(4, 3, Format::Png).unwrap();
+        let result = write_until(&path, gradient(), reserved, 1.0, always);
         assert!(matches!(result, Err(WriteError::Stopped)), "{result:?}");
         assert_eq!(std::fs::read(&path).unwrap(), b"previous");
         assert_eq!(names_in(folder.path()), vec!["g.png"]);
@@ -219,7 +221,9 @@ mod tests {
         std::fs::write(&path, "previous").unwrap();
         // 786 kB of BMP: a dozen writes of the 64 kB buffer.
         let image = Image::new(512, 512);
-        let result = write_until(&path, image, Format::Bmp, 1.0, at_the_fifth_look);
+        let reserved = Reserved::new(512, 512, Format::Bmp).unwrap();
+        assert_eq!(reserved.bytes(), 512 * 512 * 3);
+        let result = write_until(&path, image, reserved, 1.0, at_the_fifth_look);
         assert!(matches!(result, Err(WriteError::Stopped)), "{result:?}");
         assert_eq!(std::fs::read(&path).unwrap(), b"previous");
         assert_eq!(names_in(folder.path()), vec!["big.bmp"]);

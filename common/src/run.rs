@@ -69,15 +69,21 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
         target::TargetError::Wrong(why) => Failure::Usage(why),
         target::TargetError::Refused(why) => Failure::Environment(why),
     })?;
+    // The memory the encoding needs is taken now, and the image's and the encoder's probed, so
+    // that a lack of it is said before the render rather than after.
     let need = memory::need(args.width, args.height, format);
-    if !memory::available(need) {
-        return Err(Failure::Environment(format!(
+    let short = || {
+        Failure::Environment(format!(
             "not enough memory: {} x {} pixels written to {} need about {}",
             args.width,
             args.height,
             path.display(),
             memory::shown(need)
-        )));
+        ))
+    };
+    let reserved = output::Reserved::new(args.width, args.height, format).map_err(|_| short())?;
+    if !memory::available(need - reserved.bytes() as u64) {
+        return Err(short());
     }
     let threads = match args.threads {
         Some(n) => usize::from(n),
@@ -102,7 +108,7 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
     })?;
     let rays = rendered.rays;
 
-    output::write_until(&path, rendered.image, format, scene.gamma, stop_requested).map_err(
+    output::write_until(&path, rendered.image, reserved, scene.gamma, stop_requested).map_err(
         |e| match e {
             WriteError::Stopped => Failure::Stopped(stopped_by()),
             other => Failure::Environment(format!("cannot write {}: {other}", path.display())),

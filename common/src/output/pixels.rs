@@ -25,14 +25,47 @@ enum Data {
     Linear(Vec<f32>),
 }
 
+/// The memory an encoding needs besides the image, allocated before the render so that a lack
+/// of it is known before the render: the display values of an 8-bit file, 3 bytes a pixel.
+#[derive(Debug)]
+pub struct Reserved {
+    format: Format,
+    display: Vec<u8>,
+}
+
+impl Reserved {
+    /// The buffers for a `width` x `height` image written as `format`, or the number of bytes
+    /// they need if they cannot be allocated.
+    pub fn new(width: u32, height: u32, format: Format) -> Result<Reserved, usize> {
+        let mut display = Vec::new();
+        if format != Format::Exr {
+            let count = (width as usize)
+                .saturating_mul(height as usize)
+                .saturating_mul(3);
+            display.try_reserve_exact(count).map_err(|_| count)?;
+        }
+        Ok(Reserved { format, display })
+    }
+
+    /// The bytes reserved.
+    pub fn bytes(&self) -> usize {
+        self.display.capacity()
+    }
+}
+
 impl Pixels {
-    /// The image, taken, ready to be encoded as `format` for a display of `gamma`. An EXR file
-    /// uses the image's own buffer; an 8-bit one needs 3 bytes a pixel more, and the number of
-    /// those bytes is the error if they cannot be allocated.
-    pub fn new(image: Image, format: Format, gamma: f64) -> Result<Pixels, usize> {
+    /// The image, taken, ready to be encoded for a display of `gamma` in the format `reserved`
+    /// was made for. An EXR file uses the image's own buffer; an 8-bit one the reserved bytes.
+    /// The error is the number of bytes needed if more had to be allocated and could not be.
+    pub fn new(image: Image, reserved: Reserved, gamma: f64) -> Result<Pixels, usize> {
         let (width, height) = (image.width(), image.height());
+        let format = reserved.format;
         let data = match format {
-            Format::Png | Format::Bmp => Data::Display(image.try_to_rgb8(gamma)?),
+            Format::Png | Format::Bmp => {
+                let mut display = reserved.display;
+                image.rgb8_into(&mut display, gamma)?;
+                Data::Display(display)
+            }
             Format::Exr => Data::Linear(image.into_channels()),
         };
         Ok(Pixels {
