@@ -191,6 +191,41 @@ mod tests {
     }
 
     #[test]
+    fn names_with_brackets_and_quotes_come_back_unchanged() {
+        let mut scene = scene();
+        let names = ["pos[1,2]", "[3, 4]", "q \"[5,6]\"", "b\\[7]", "[\n8]"];
+        let mut spheres: Vec<Sphere> = scene.spheres.to_vec();
+        for (sphere, name) in spheres.iter_mut().zip(names) {
+            sphere.name = name.to_string();
+        }
+        scene.spheres = spheres.into();
+        let text = describe(&scene);
+        assert_eq!(parse(&text).unwrap(), scene, "{text}");
+    }
+
+    #[test]
+    fn a_vector_of_four_numbers_names_its_field() {
+        let error = error_of(|j| j["spheres"][0]["center"] = serde_json::json!([1, 2, 3, 4]));
+        assert!(
+            error.starts_with("spheres[0].center must be an array of 3 numbers (line 1 column"),
+            "{error}"
+        );
+        let error = error_of(|j| j["camera"]["up"] = serde_json::json!([1, 2]));
+        assert!(error.starts_with("camera.up"), "{error}");
+    }
+
+    #[test]
+    fn a_mirror_with_fields_is_refused() {
+        let error = error_of(|j| {
+            j["spheres"][1]["material"]["albedo"] = serde_json::json!([1, 1, 1]);
+        });
+        assert!(
+            error.starts_with("spheres[1].material: unknown field `albedo`"),
+            "{error}"
+        );
+    }
+
+    #[test]
     fn trailing_text_after_the_scene_is_refused() {
         let text = describe(&scene()) + " {}";
         assert!(parse(&text).is_err());

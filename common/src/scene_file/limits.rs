@@ -157,3 +157,148 @@ fn within(field: &str, value: f64, low: f64, high: f64, high_text: &str) -> Resu
         fail(field, &format!("must be from {low} to {high_text}"), value)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::camera::Camera;
+    use crate::light::PointLight;
+    use crate::sphere::Sphere;
+
+    fn scene() -> Scene {
+        Scene {
+            camera: Camera::course(),
+            light: PointLight {
+                position: DVec3::new(-10.0, 20.0, 40.0),
+                power: 1e5,
+            },
+            spheres: vec![Sphere::new(
+                "ball",
+                DVec3::ZERO,
+                10.0,
+                Material::Glass { ior: 1.3 },
+            )]
+            .into(),
+            bounces: 5,
+            gamma: 2.2,
+        }
+    }
+
+    fn error(edit: impl FnOnce(&mut Scene)) -> String {
+        let mut scene = scene();
+        edit(&mut scene);
+        validate(&scene).unwrap_err().0
+    }
+
+    #[test]
+    fn the_scene_of_the_course_is_within_the_limits_and_so_are_the_limits() {
+        assert_eq!(validate(&scene()), Ok(()));
+        let mut edge = scene();
+        edge.camera.fov_degrees = MAX_FOV_DEGREES;
+        edge.light.power = MAX_POWER;
+        edge.light.position = DVec3::splat(-MAX_COORDINATE);
+        edge.spheres = vec![
+            Sphere::new("small", DVec3::X * 5.0, MIN_RADIUS, Material::Mirror),
+            Sphere::new(
+                "big",
+                DVec3::ZERO,
+                MAX_RADIUS,
+                Material::Glass { ior: MIN_IOR },
+            ),
+        ]
+        .into();
+        assert_eq!(validate(&edge), Ok(()));
+    }
+
+    #[test]
+    fn numbers_the_arithmetic_cannot_handle_are_refused_by_field() {
+        type Edit = fn(&mut Scene);
+        let cases: [(Edit, &str); 11] = [
+            (
+                |s| s.camera.fov_degrees = 5e-324,
+                "camera.fov_degrees must be from 0.001 to 179",
+            ),
+            (|s| s.camera.fov_degrees = 179.5, "camera.fov_degrees"),
+            (
+                |s| s.camera.position.z = 1.7e308,
+                "camera.position must have every coordinate",
+            ),
+            (
+                |s| s.camera.look_at.x = 1e200,
+                "camera.look_at must have every coordinate",
+            ),
+            (
+                |s| s.camera.up = DVec3::new(0.0, 1e-300, 0.0),
+                "camera.up must have a length",
+            ),
+            (
+                |s| s.camera.up = DVec3::new(0.0, 0.0, -3.0),
+                "camera.up must not be parallel",
+            ),
+            (
+                |s| s.camera.look_at = s.camera.position + 1e-9,
+                "camera.look_at must be at least",
+            ),
+            (
+                |s| s.light.power = 1e308,
+                "light.power must be from 0 to 1e12",
+            ),
+            (
+                |s| s.light.position.y = f64::MAX,
+                "light.position must have every coordinate",
+            ),
+            (|s| s.gamma = 10.0, "gamma"),
+            (|s| s.bounces = 65, "bounces"),
+        ];
+        for (edit, says) in cases {
+            let message = error(edit);
+            assert!(message.contains(says), "expected {says:?} in {message:?}");
+        }
+        let radius = |r: f64| {
+            let mut scene = scene();
+            scene.spheres = vec![Sphere::new("", DVec3::ZERO, r, Material::Mirror)].into();
+            validate(&scene).map_err(|e| e.0)
+        };
+        for r in [1e-310, 0.0, 9.9e-4, 1.1e6] {
+            assert!(
+                radius(r)
+                    .unwrap_err()
+                    .contains("spheres[0].radius must be from 0.001 to 1e6")
+            );
+        }
+        let ior = |ior: f64| {
+            let mut scene = scene();
+            scene.spheres = vec![Sphere::new("", DVec3::ZERO, 1.0, Material::Glass { ior })].into();
+            validate(&scene).map_err(|e| e.0)
+        };
+        assert!(
+            ior(1e-300)
+                .unwrap_err()
+                .contains("spheres[0].material.ior must be from 0.01 to 100")
+        );
+        assert!(ior(1e300).is_err());
+    }
+
+    #[test]
+    fn a_light_on_a_surface_is_refused_and_one_just_off_it_is_not() {
+        let on = |position: DVec3| {
+            let mut scene = scene();
+            scene.light.position = position;
+            validate(&scene).map_err(|e| e.0)
+        };
+        // The point of the ball the camera sees at the centre of the image, and nearly there.
+        let message = on(DVec3::new(0.0, 0.0, 10.0)).unwrap_err();
+        assert!(
+            message.starts_with("light.position must not lie on the surface of spheres[0]"),
+            "{message}"
+        );
+        assert!(on(DVec3::new(0.0, 0.0, 10.0 + 5e-6)).is_err());
+        assert!(on(DVec3::new(0.0, 0.0, 10.0 - 5e-6)).is_err());
+        assert_eq!(on(DVec3::new(0.0, 0.0, 10.0 + 2e-5)), Ok(()));
+        assert_eq!(
+            on(DVec3::ZERO),
+            Ok(()),
+            "the centre is far from the surface"
+        );
+    }
+}
