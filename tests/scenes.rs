@@ -302,3 +302,27 @@ fn the_mutations_hit_both_sides_of_the_limits() {
     // 0.001, 0.5, 1, 1.0000001, 10, 100, 100.01 and 179 degrees.
     assert_eq!(accepted, 8);
 }
+
+/// The one number of the command line that enters the arithmetic, `--epsilon`, at its edges:
+/// every pixel stays finite.
+#[test]
+fn every_accepted_epsilon_renders_finite() {
+    let folder = tempfile::tempdir().expect("folder");
+    let at = folder.path();
+    for epsilon in [0.0, 5e-324, 1e-300, 1e-4, 1.0, 1e6, 1e300, f64::MAX] {
+        let shadows = stage4_shadows::Shadows { epsilon };
+        renders_finite(&shadows, &shadows.scene(), at);
+        let mirror = stage5_mirror::Mirror { epsilon };
+        renders_finite(&mirror, &mirror.scene(), at);
+        let glass = stage6_refraction::Refraction { epsilon };
+        renders_finite(&glass, &glass.scene(), at);
+        let gamma = stage7_gamma::Gamma { epsilon };
+        renders_finite(&gamma, &gamma.scene(), at);
+        let indirect = stage8_indirect::Indirect {
+            epsilon,
+            samples: 4,
+            ..stage8_indirect::Indirect::default()
+        };
+        renders_finite(&indirect, &indirect.scene(), at);
+    }
+}

@@ -59,6 +59,11 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
     if args.describe {
         return streams::print(&scene_file::describe(&scene), "--describe");
     }
+    // From here on a signal no longer ends the process at once (which could leave the probe
+    // file of the output's folder behind): the run stops at the next pixel or write, removes
+    // its temporary file and exits with the signal's code. Until here nothing was written, and
+    // reading the scene (from a terminal, a pipe) stays stoppable by the signal's default.
+    stop::watch().map_err(|e| Failure::Environment(format!("cannot watch for Ctrl-C: {e}")))?;
     check_materials(stage, &scene)?;
     check_size(args.width, args.height)?;
     let path = args
@@ -90,9 +95,6 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
 
-    // From here on a signal no longer ends the process at once: the run stops at the next pixel
-    // or write, removes its temporary file and exits with the signal's code.
-    stop::watch().map_err(|e| Failure::Environment(format!("cannot watch for Ctrl-C: {e}")))?;
     let progress = progress_bar(args.height);
     let watch = Watch {
         cancel: Some(&stop::REQUESTED),
