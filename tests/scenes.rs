@@ -40,16 +40,50 @@ const EDGES: [f64; 27] = [
     f64::MAX,
 ];
 
+/// How far off a surface, in radii, a mutation puts the light.
+const OFFSETS: [f64; 8] = [0.0, 1e-15, 1e-12, 1e-9, 1e-7, 1e-6, 2e-6, 1e-3];
+
 /// One change to a scene's JSON, applied at the `at`-th node (modulo their number).
 #[derive(Clone, Debug)]
 enum Mutation {
-    Number { at: usize, value: f64, negate: bool },
-    Remove { at: usize },
-    AddField { at: usize },
-    Replace { at: usize, with: u8 },
-    Nest { at: usize, in_array: bool },
-    Duplicate { at: usize },
-    LightOnSurface { sphere: usize, offset: f64 },
+    Number {
+        at: usize,
+        value: f64,
+        negate: bool,
+    },
+    Remove {
+        at: usize,
+    },
+    AddField {
+        at: usize,
+    },
+    Replace {
+        at: usize,
+        with: u8,
+    },
+    Nest {
+        at: usize,
+        in_array: bool,
+    },
+    Duplicate {
+        at: usize,
+    },
+    LightOnSurface {
+        sphere: usize,
+        offset: f64,
+    },
+    LightOnPixel {
+        x: u32,
+        y: u32,
+        offset: f64,
+    },
+    SphereOnPixel {
+        sphere: usize,
+        x: u32,
+        y: u32,
+        distance: f64,
+        radius: f64,
+    },
 }
 
 fn mutation() -> impl Strategy<Value = Mutation> {
@@ -62,8 +96,22 @@ fn mutation() -> impl Strategy<Value = Mutation> {
         1 => (at.clone(), 0u8..4).prop_map(|(at, with)| Mutation::Replace { at, with }),
         1 => (at.clone(), any::<bool>()).prop_map(|(at, in_array)| Mutation::Nest { at, in_array }),
         1 => at.prop_map(|at| Mutation::Duplicate { at }),
-        2 => (0usize..16, prop::sample::select(vec![0.0, 1e-15, 1e-12, 1e-9, 1e-7, 1e-6, 2e-6, 1e-3]))
+        2 => (0usize..16, prop::sample::select(OFFSETS.to_vec()))
             .prop_map(|(sphere, offset)| Mutation::LightOnSurface { sphere, offset }),
+        3 => (0u32..8, 0u32..8, prop::sample::select(OFFSETS.to_vec()))
+            .prop_map(|(x, y, offset)| Mutation::LightOnPixel { x, y, offset }),
+        2 => (
+            (0usize..16, 0u32..8, 0u32..8),
+            prop::sample::select(vec![1.0, 10.0, 50.0]),
+            prop::sample::select(EDGES.to_vec()),
+        )
+            .prop_map(|((sphere, x, y), distance, radius)| Mutation::SphereOnPixel {
+                sphere,
+                x,
+                y,
+                distance,
+                radius,
+            }),
     ]
 }
 
@@ -92,7 +140,13 @@ fn apply(json: &mut Value, mutation: &Mutation) {
     match *mutation {
         Mutation::Number { at, value, negate } => {
             let value = if negate { -value } else { value };
-            if let (Some(node), Some(number)) = (json.pointer_mut(&pick(at)), json_number(value)) {
+            let numbers: Vec<&String> = all
+                .iter()
+                .filter(|p| json.pointer(p).is_some_and(Value::is_number))
+                .collect();
+            if let Some(&pointer) = numbers.get(at % numbers.len().max(1))
+                && let (Some(node), Some(number)) = (json.pointer_mut(pointer), json_number(value))
+            {
                 *node = number;
             }
         }
@@ -149,6 +203,70 @@ fn apply(json: &mut Value, mutation: &Mutation) {
             }
         }
         Mutation::LightOnSurface { sphere, offset } => light_on_surface(json, sphere, offset),
+        Mutation::LightOnPixel { x, y, offset } => light_on_pixel(json, x, y, offset),
+        Mutation::SphereOnPixel {
+            sphere,
+            x,
+            y,
+            distance,
+            radius,
+        } => sphere_on_pixel(json, sphere, (x, y), distance, radius),
+    }
+}
+
+/// The scene the JSON says, if the loader takes it as it is: the camera of a scene it refuses
+/// may have no rays to aim at.
+fn accepted(json: &Value) -> Option<Scene> {
+    scene_file::parse(&json.to_string()).ok()
+}
+
+/// Puts the light exactly where the ray of pixel (x, y) of an 8 x 8 image meets a surface (then
+/// `offset` times that sphere's radius off it, along the normal): there `1 / d^2` is `1 / 0`.
+fn light_on_pixel(json: &mut Value, x: u32, y: u32, offset: f64) {
+    let Some(scene) = accepted(json) else {
+        return;
+    };
+    let ray = scene.camera.rays(8, 8).through_pixel(x, y);
+    let Some(hit) = scene.hit(&ray) else {
+        return;
+    };
+    let point = hit.point + offset * hit.sphere.radius * hit.normal;
+    set_vector(json, "/light/position", point.to_array());
+}
+
+/// Moves sphere `index` onto the ray of pixel (x, y) of an 8 x 8 image, `distance` along it,
+/// with the given radius: a tiny sphere that a ray still meets.
+fn sphere_on_pixel(json: &mut Value, index: usize, pixel: (u32, u32), distance: f64, radius: f64) {
+    let Some(scene) = accepted(json) else {
+        return;
+    };
+    let count = scene.spheres.len();
+    if count == 0 {
+        return;
+    }
+    let ray = scene.camera.rays(8, 8).through_pixel(pixel.0, pixel.1);
+    let sphere = format!("/spheres/{}", index % count);
+    set_vector(
+        json,
+        &format!("{sphere}/center"),
+        ray.at(distance).to_array(),
+    );
+    if let (Some(node), Some(number)) = (
+        json.pointer_mut(&format!("{sphere}/radius")),
+        json_number(radius),
+    ) {
+        *node = number;
+    }
+}
+
+fn set_vector(json: &mut Value, pointer: &str, vector: [f64; 3]) {
+    if let Some(numbers) = vector
+        .iter()
+        .map(|&v| json_number(v))
+        .collect::<Option<Vec<_>>>()
+        && let Some(node) = json.pointer_mut(pointer)
+    {
+        *node = Value::Array(numbers);
     }
 }
 

@@ -1,10 +1,11 @@
 //! What JSON cannot say is wrong: the ranges a scene's numbers must lie in.
 //!
-//! The limits keep every accepted scene within what the arithmetic of the stages handles: every
-//! pixel finite, every camera ray distinct. Within them, squares and products of coordinates
-//! stay far from the range of `f64`, a hit point is computed to within about `1e-9` of the
-//! surface, a normal (`(P - C) / r`) is a unit vector to within rounding, and the light's
-//! `power / d^2` at any surface point is at most about `1e24`.
+//! The limits keep every accepted scene within what the arithmetic of the stages handles, so
+//! that every pixel is finite and every camera ray distinct (the property test of
+//! `tests/scenes.rs` checks it on mutated scenes). Coordinates of at most `1e6` keep squares and
+//! products far from the range of `f64`; a radius of at least `1e-3` keeps `1 / r` and the
+//! normal `(P - C) / r` meaningful; a light at least `1e-6` from every surface, with a power of
+//! at most `1e12`, bounds its `power / d^2` by `1e24`.
 
 use std::fmt;
 
@@ -18,6 +19,10 @@ use crate::scene::Scene;
 pub const MAX_COORDINATE: f64 = 1e6;
 /// The smallest sphere radius.
 pub const MIN_RADIUS: f64 = 1e-3;
+/// The smallest sphere radius as a fraction of the scene's size (the diagonal of the box that
+/// holds the camera and every sphere). A normal `(P - C) / r` computed for a ray from as far
+/// as `D` is a unit vector only to within about `(D / r)^2 * 1e-16`: 1e-8 at this limit.
+pub const MIN_RADIUS_FRACTION: f64 = 1e-4;
 /// The largest sphere radius.
 pub const MAX_RADIUS: f64 = 1e6;
 /// The largest light power.
@@ -54,22 +59,19 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
             MAX_RADIUS,
             "1e6",
         )?;
-        match sphere.material {
-            Material::Diffuse { albedo } => {
-                for (channel, value) in ["r", "g", "b"].iter().zip(albedo.to_array()) {
-                    if !(0.0..=1.0).contains(&value) {
-                        return fail(
-                            &field("material.albedo"),
-                            &format!("must have every channel from 0 to 1 ({channel} is {value})"),
-                            albedo.to_array(),
-                        );
-                    }
-                }
-            }
-            Material::Mirror => {}
-            Material::Glass { ior } => {
-                within(&field("material.ior"), ior, MIN_IOR, MAX_IOR, "100")?
-            }
+        material(&field("material"), &sphere.material)?;
+    }
+    let size = size(scene);
+    let least = MIN_RADIUS_FRACTION * size;
+    for (index, sphere) in scene.spheres.iter().enumerate() {
+        if sphere.radius < least {
+            return fail(
+                &format!("spheres[{index}].radius"),
+                &format!(
+                    "must be at least 1e-4 of the scene's size (the diagonal of the box around the camera and the spheres, {size:e}), so at least {least:e}"
+                ),
+                sphere.radius,
+            );
         }
         let clearance = LIGHT_CLEARANCE * sphere.radius.max(1.0);
         let gap = ((light.position - sphere.center).length() - sphere.radius).abs();
@@ -94,6 +96,43 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
         return fail("gamma", "must be between 0 and 10 (exclusive)", scene.gamma);
     }
     Ok(())
+}
+
+/// A material's own numbers.
+fn material(field: &str, material: &Material) -> Result<(), SceneError> {
+    match *material {
+        Material::Diffuse { albedo } => {
+            for (channel, value) in ["r", "g", "b"].iter().zip(albedo.to_array()) {
+                if !(0.0..=1.0).contains(&value) {
+                    return fail(
+                        &format!("{field}.albedo"),
+                        &format!("must have every channel from 0 to 1 ({channel} is {value})"),
+                        albedo.to_array(),
+                    );
+                }
+            }
+            Ok(())
+        }
+        Material::Mirror => Ok(()),
+        Material::Glass { ior } => within(&format!("{field}.ior"), ior, MIN_IOR, MAX_IOR, "100"),
+    }
+}
+
+/// The diagonal of the box that holds the camera's position and every sphere: no ray starts
+/// farther than that from a sphere's centre.
+fn size(scene: &Scene) -> f64 {
+    let eye = scene.camera.position;
+    let (low, high) = scene
+        .spheres
+        .iter()
+        .fold((eye, eye), |(low, high), sphere| {
+            let reach = DVec3::splat(sphere.radius);
+            (
+                low.min(sphere.center - reach),
+                high.max(sphere.center + reach),
+            )
+        });
+    (high - low).length()
 }
 
 /// The camera: positions in range, a view direction, an `up` not along it, a field of view.
@@ -197,17 +236,46 @@ mod tests {
         edge.camera.fov_degrees = MAX_FOV_DEGREES;
         edge.light.power = MAX_POWER;
         edge.light.position = DVec3::splat(-MAX_COORDINATE);
-        edge.spheres = vec![
-            Sphere::new("small", DVec3::X * 5.0, MIN_RADIUS, Material::Mirror),
-            Sphere::new(
-                "big",
-                DVec3::ZERO,
-                MAX_RADIUS,
-                Material::Glass { ior: MIN_IOR },
-            ),
-        ]
+        edge.spheres = vec![Sphere::new(
+            "big",
+            DVec3::ZERO,
+            MAX_RADIUS,
+            Material::Glass { ior: MIN_IOR },
+        )]
         .into();
         assert_eq!(validate(&edge), Ok(()));
+        let mut small = scene();
+        small.camera.position = DVec3::new(0.0, 0.0, 2.0);
+        small.camera.fov_degrees = MIN_FOV_DEGREES;
+        small.spheres = vec![Sphere::new(
+            "small",
+            DVec3::ZERO,
+            MIN_RADIUS,
+            Material::Mirror,
+        )]
+        .into();
+        assert_eq!(validate(&small), Ok(()));
+    }
+
+    #[test]
+    fn a_sphere_too_small_for_the_size_of_its_scene_is_refused() {
+        let mut scene = scene();
+        let wall = Material::Diffuse { albedo: DVec3::ONE };
+        scene.spheres = vec![
+            Sphere::new("wall", DVec3::new(-1000.0, 0.0, 0.0), 940.0, wall),
+            Sphere::new("marble", DVec3::ZERO, 0.15, Material::Mirror),
+        ]
+        .into();
+        // The box runs from -1940 to 0.15 in x and from -940 to 940 in y and z: 3291 across.
+        let message = validate(&scene).unwrap_err().0;
+        assert!(
+            message.starts_with("spheres[1].radius must be at least 1e-4 of the scene's size"),
+            "{message}"
+        );
+        let mut spheres = scene.spheres.to_vec();
+        spheres[1].radius = 0.33;
+        scene.spheres = spheres.into();
+        assert_eq!(validate(&scene), Ok(()));
     }
 
     #[test]
