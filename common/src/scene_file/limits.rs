@@ -68,7 +68,7 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
             return fail(
                 &format!("spheres[{index}].radius"),
                 &format!(
-                    "must be at least 1e-4 of the scene's size (the diagonal of the box around the camera and the spheres, {size:e}), so at least {least:e}"
+                    "must be at least 1e-4 of the scene's size (the diagonal of the box around the camera and the spheres, {size:.4e}), so at least {least:.4e}"
                 ),
                 sphere.radius,
             );
@@ -79,7 +79,7 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
             return fail(
                 "light.position",
                 &format!(
-                    "must not lie on the surface of spheres[{index}] (it is {gap:e} from it; the least is {clearance:e})"
+                    "must not lie on the surface of spheres[{index}] (it is {gap:.3e} from it; the least is {clearance:.3e})"
                 ),
                 light.position.to_array(),
             );
