@@ -98,7 +98,7 @@ pub fn write(path: &Path, image: &Image, format: Format, gamma: f64) -> Result<(
 
 /// [`write`], taking the image and the buffers [`Reserved`] for its format before the render
 /// (an EXR file is encoded from the image's own buffer, without a copy), and giving up as soon
-/// as `stop` says so: at the next write of the encoder, or at once if the disk does not answer.
+/// as `stop` says so: at the next write of the encoder, or at once if a write does not return.
 /// It then removes the temporary file and returns [`WriteError::Stopped`].
 pub fn write_until(
     path: &Path,

@@ -1,8 +1,9 @@
 //! The temporary file, the encoder's thread and the final rename.
 //!
 //! The encoder runs on a thread of its own while this one watches for a stop request, so that a
-//! stop is honoured even when the disk does not answer: the temporary file is removed and the
-//! caller told at once, and the thread, if it is stuck, ends with the process.
+//! stop does not wait for a write that does not return: the temporary file is removed (which
+//! needs the disk to answer) and the caller told, and the thread, if it is stuck, ends with the
+//! process.
 
 use std::fs::{self, File};
 use std::io::{self, BufWriter, Seek, SeekFrom, Write};
