@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(from = "crate::scene_file::material::MaterialFile")] // refuses a mirror's unknown fields
 pub enum Material {
     /// Scatters light equally in every direction (Lambert): BRDF `albedo / pi`.
     Diffuse {

@@ -45,6 +45,6 @@ impl StageCommand for Options {
 pub struct Offset {
     /// How far from a surface, along its normal, the rays that leave it start (shadow rays, then
     /// reflected and refracted ones); 0 gives the speckle of Figure 4
-    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::non_negative)]
+    #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::offset)]
     pub epsilon: f64,
 }

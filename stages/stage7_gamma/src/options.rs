@@ -21,7 +21,7 @@ pub struct Options {
     pub offset: Offset,
 
     /// The light's power; 5e4, chapter 6's, shows what gamma does alone
-    #[arg(long, value_name = "WATTS", default_value_t = POWER, allow_negative_numbers = true, value_parser = cli::non_negative)]
+    #[arg(long, value_name = "WATTS", default_value_t = POWER, allow_negative_numbers = true, value_parser = cli::power)]
     pub power: f64,
 
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")

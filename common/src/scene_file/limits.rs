@@ -1,0 +1,372 @@
+//! What JSON cannot say is wrong: the ranges a scene's numbers must lie in.
+//!
+//! The limits keep every accepted scene within what the arithmetic of the stages handles, so
+//! that every pixel is finite and every camera ray distinct (the property test of
+//! `tests/scenes.rs` checks it on mutated scenes). Coordinates of at most `1e6` keep squares and
+//! products far from the range of `f64`; a radius of at least `1e-3` keeps `1 / r` and the
+//! normal `(P - C) / r` meaningful; a light at least `1e-6` from every surface, with a power of
+//! at most `1e12`, bounds its `power / d^2` by `1e24`.
+
+use std::fmt;
+
+use glam::DVec3;
+
+use super::SceneError;
+use crate::material::Material;
+use crate::scene::Scene;
+
+/// The largest coordinate of a position (camera, light, sphere centre), in either direction.
+pub const MAX_COORDINATE: f64 = 1e6;
+/// The smallest sphere radius.
+pub const MIN_RADIUS: f64 = 1e-3;
+/// The smallest sphere radius as a fraction of the scene's size (the diagonal of the box that
+/// holds the camera and every sphere). A normal `(P - C) / r` computed for a ray from as far
+/// as `D` is a unit vector only to within about `(D / r)^2 * 1e-16`: 1e-8 at this limit.
+pub const MIN_RADIUS_FRACTION: f64 = 1e-4;
+/// The largest sphere radius.
+pub const MAX_RADIUS: f64 = 1e6;
+/// The largest light power.
+pub const MAX_POWER: f64 = 1e12;
+/// The narrowest horizontal field of view, in degrees.
+pub const MIN_FOV_DEGREES: f64 = 1e-3;
+/// The widest horizontal field of view, in degrees.
+pub const MAX_FOV_DEGREES: f64 = 179.0;
+/// The smallest refractive index.
+pub const MIN_IOR: f64 = 0.01;
+/// The largest refractive index.
+pub const MAX_IOR: f64 = 100.0;
+/// The shortest distance from the camera to the point it looks at, and the shortest `up`.
+pub const MIN_CAMERA_LENGTH: f64 = 1e-6;
+/// How close the light may come to a sphere's surface: this fraction of the radius, and never
+/// less than this distance. On the surface the light's `1 / d^2` has no value.
+pub const LIGHT_CLEARANCE: f64 = 1e-6;
+/// The most bounces a scene may ask for; each one is a level of recursion.
+pub const MAX_BOUNCES: u32 = 64;
+
+/// Checks the scene's numbers against the limits above, naming the first field out of them.
+pub fn validate(scene: &Scene) -> Result<(), SceneError> {
+    camera(scene)?;
+    let light = &scene.light;
+    position("light.position", light.position)?;
+    within("light.power", light.power, 0.0, MAX_POWER, "1e12")?;
+    for (index, sphere) in scene.spheres.iter().enumerate() {
+        let field = |name: &str| format!("spheres[{index}].{name}");
+        position(&field("center"), sphere.center)?;
+        within(
+            &field("radius"),
+            sphere.radius,
+            MIN_RADIUS,
+            MAX_RADIUS,
+            "1e6",
+        )?;
+        material(&field("material"), &sphere.material)?;
+    }
+    let size = size(scene);
+    let least = MIN_RADIUS_FRACTION * size;
+    for (index, sphere) in scene.spheres.iter().enumerate() {
+        if sphere.radius < least {
+            return fail(
+                &format!("spheres[{index}].radius"),
+                &format!(
+                    "must be at least 1e-4 of the scene's size (the diagonal of the box around the camera and the spheres, {size:.4e}), so at least {least:.4e}"
+                ),
+                sphere.radius,
+            );
+        }
+        let clearance = LIGHT_CLEARANCE * sphere.radius.max(1.0);
+        let gap = ((light.position - sphere.center).length() - sphere.radius).abs();
+        if gap < clearance {
+            return fail(
+                "light.position",
+                &format!(
+                    "must not lie on the surface of spheres[{index}] (it is {gap:.3e} from it; the least is {clearance:.3e})"
+                ),
+                light.position.to_array(),
+            );
+        }
+    }
+    if scene.bounces > MAX_BOUNCES {
+        return fail(
+            "bounces",
+            &format!("must be from 0 to {MAX_BOUNCES}"),
+            scene.bounces,
+        );
+    }
+    if !(scene.gamma > 0.0 && scene.gamma < 10.0) {
+        return fail("gamma", "must be between 0 and 10 (exclusive)", scene.gamma);
+    }
+    Ok(())
+}
+
+/// A material's own numbers.
+fn material(field: &str, material: &Material) -> Result<(), SceneError> {
+    match *material {
+        Material::Diffuse { albedo } => {
+            for (channel, value) in ["r", "g", "b"].iter().zip(albedo.to_array()) {
+                if !(0.0..=1.0).contains(&value) {
+                    return fail(
+                        &format!("{field}.albedo"),
+                        &format!("must have every channel from 0 to 1 ({channel} is {value})"),
+                        albedo.to_array(),
+                    );
+                }
+            }
+            Ok(())
+        }
+        Material::Mirror => Ok(()),
+        Material::Glass { ior } => within(&format!("{field}.ior"), ior, MIN_IOR, MAX_IOR, "100"),
+    }
+}
+
+/// The diagonal of the box that holds the camera's position and every sphere: no ray starts
+/// farther than that from a sphere's centre.
+fn size(scene: &Scene) -> f64 {
+    let eye = scene.camera.position;
+    let (low, high) = scene
+        .spheres
+        .iter()
+        .fold((eye, eye), |(low, high), sphere| {
+            let reach = DVec3::splat(sphere.radius);
+            (
+                low.min(sphere.center - reach),
+                high.max(sphere.center + reach),
+            )
+        });
+    (high - low).length()
+}
+
+/// The camera: positions in range, a view direction, an `up` not along it, a field of view.
+fn camera(scene: &Scene) -> Result<(), SceneError> {
+    let camera = &scene.camera;
+    position("camera.position", camera.position)?;
+    position("camera.look_at", camera.look_at)?;
+    position("camera.up", camera.up)?;
+    let view = camera.look_at - camera.position;
+    if view.length() < MIN_CAMERA_LENGTH {
+        return fail(
+            "camera.look_at",
+            "must be at least 1e-6 away from camera.position",
+            camera.look_at.to_array(),
+        );
+    }
+    if camera.up.length() < MIN_CAMERA_LENGTH {
+        return fail(
+            "camera.up",
+            "must have a length of at least 1e-6",
+            camera.up.to_array(),
+        );
+    }
+    if view.normalize().cross(camera.up.normalize()).length() <= 1e-12 {
+        return fail(
+            "camera.up",
+            "must not be parallel to the view direction (camera.look_at - camera.position)",
+            camera.up.to_array(),
+        );
+    }
+    within(
+        "camera.fov_degrees",
+        camera.fov_degrees,
+        MIN_FOV_DEGREES,
+        MAX_FOV_DEGREES,
+        "179",
+    )
+}
+
+fn fail<T: fmt::Debug>(field: &str, rule: &str, value: T) -> Result<(), SceneError> {
+    Err(SceneError(format!("{field} {rule}, got {value:?}")))
+}
+
+fn position(field: &str, value: DVec3) -> Result<(), SceneError> {
+    if value.is_finite() && value.abs().max_element() <= MAX_COORDINATE {
+        Ok(())
+    } else {
+        fail(
+            field,
+            "must have every coordinate from -1e6 to 1e6",
+            value.to_array(),
+        )
+    }
+}
+
+/// `low <= value <= high`, where `high` reads `high_text` in the message.
+fn within(field: &str, value: f64, low: f64, high: f64, high_text: &str) -> Result<(), SceneError> {
+    if (low..=high).contains(&value) {
+        Ok(())
+    } else {
+        fail(field, &format!("must be from {low} to {high_text}"), value)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::camera::Camera;
+    use crate::light::PointLight;
+    use crate::sphere::Sphere;
+
+    fn scene() -> Scene {
+        Scene {
+            camera: Camera::course(),
+            light: PointLight {
+                position: DVec3::new(-10.0, 20.0, 40.0),
+                power: 1e5,
+            },
+            spheres: vec![Sphere::new(
+                "ball",
+                DVec3::ZERO,
+                10.0,
+                Material::Glass { ior: 1.3 },
+            )]
+            .into(),
+            bounces: 5,
+            gamma: 2.2,
+        }
+    }
+
+    fn error(edit: impl FnOnce(&mut Scene)) -> String {
+        let mut scene = scene();
+        edit(&mut scene);
+        validate(&scene).unwrap_err().0
+    }
+
+    #[test]
+    fn the_scene_of_the_course_is_within_the_limits_and_so_are_the_limits() {
+        assert_eq!(validate(&scene()), Ok(()));
+        let mut edge = scene();
+        edge.camera.fov_degrees = MAX_FOV_DEGREES;
+        edge.light.power = MAX_POWER;
+        edge.light.position = DVec3::splat(-MAX_COORDINATE);
+        edge.spheres = vec![Sphere::new(
+            "big",
+            DVec3::ZERO,
+            MAX_RADIUS,
+            Material::Glass { ior: MIN_IOR },
+        )]
+        .into();
+        assert_eq!(validate(&edge), Ok(()));
+        let mut small = scene();
+        small.camera.position = DVec3::new(0.0, 0.0, 2.0);
+        small.camera.fov_degrees = MIN_FOV_DEGREES;
+        small.spheres = vec![Sphere::new(
+            "small",
+            DVec3::ZERO,
+            MIN_RADIUS,
+            Material::Mirror,
+        )]
+        .into();
+        assert_eq!(validate(&small), Ok(()));
+    }
+
+    #[test]
+    fn a_sphere_too_small_for_the_size_of_its_scene_is_refused() {
+        let mut scene = scene();
+        let wall = Material::Diffuse { albedo: DVec3::ONE };
+        scene.spheres = vec![
+            Sphere::new("wall", DVec3::new(-1000.0, 0.0, 0.0), 940.0, wall),
+            Sphere::new("marble", DVec3::ZERO, 0.15, Material::Mirror),
+        ]
+        .into();
+        // The box runs from -1940 to 0.15 in x and from -940 to 940 in y and z: 3291 across.
+        let message = validate(&scene).unwrap_err().0;
+        assert!(
+            message.starts_with("spheres[1].radius must be at least 1e-4 of the scene's size"),
+            "{message}"
+        );
+        let mut spheres = scene.spheres.to_vec();
+        spheres[1].radius = 0.33;
+        scene.spheres = spheres.into();
+        assert_eq!(validate(&scene), Ok(()));
+    }
+
+    #[test]
+    fn numbers_the_arithmetic_cannot_handle_are_refused_by_field() {
+        type Edit = fn(&mut Scene);
+        let cases: [(Edit, &str); 11] = [
+            (
+                |s| s.camera.fov_degrees = 5e-324,
+                "camera.fov_degrees must be from 0.001 to 179",
+            ),
+            (|s| s.camera.fov_degrees = 179.5, "camera.fov_degrees"),
+            (
+                |s| s.camera.position.z = 1.7e308,
+                "camera.position must have every coordinate",
+            ),
+            (
+                |s| s.camera.look_at.x = 1e200,
+                "camera.look_at must have every coordinate",
+            ),
+            (
+                |s| s.camera.up = DVec3::new(0.0, 1e-300, 0.0),
+                "camera.up must have a length",
+            ),
+            (
+                |s| s.camera.up = DVec3::new(0.0, 0.0, -3.0),
+                "camera.up must not be parallel",
+            ),
+            (
+                |s| s.camera.look_at = s.camera.position + 1e-9,
+                "camera.look_at must be at least",
+            ),
+            (
+                |s| s.light.power = 1e308,
+                "light.power must be from 0 to 1e12",
+            ),
+            (
+                |s| s.light.position.y = f64::MAX,
+                "light.position must have every coordinate",
+            ),
+            (|s| s.gamma = 10.0, "gamma"),
+            (|s| s.bounces = 65, "bounces"),
+        ];
+        for (edit, says) in cases {
+            let message = error(edit);
+            assert!(message.contains(says), "expected {says:?} in {message:?}");
+        }
+        let radius = |r: f64| {
+            let mut scene = scene();
+            scene.spheres = vec![Sphere::new("", DVec3::ZERO, r, Material::Mirror)].into();
+            validate(&scene).map_err(|e| e.0)
+        };
+        for r in [1e-310, 0.0, 9.9e-4, 1.1e6] {
+            assert!(
+                radius(r)
+                    .unwrap_err()
+                    .contains("spheres[0].radius must be from 0.001 to 1e6")
+            );
+        }
+        let ior = |ior: f64| {
+            let mut scene = scene();
+            scene.spheres = vec![Sphere::new("", DVec3::ZERO, 1.0, Material::Glass { ior })].into();
+            validate(&scene).map_err(|e| e.0)
+        };
+        assert!(
+            ior(1e-300)
+                .unwrap_err()
+                .contains("spheres[0].material.ior must be from 0.01 to 100")
+        );
+        assert!(ior(1e300).is_err());
+    }
+
+    #[test]
+    fn a_light_on_a_surface_is_refused_and_one_just_off_it_is_not() {
+        let on = |position: DVec3| {
+            let mut scene = scene();
+            scene.light.position = position;
+            validate(&scene).map_err(|e| e.0)
+        };
+        // The point of the ball the camera sees at the centre of the image, and nearly there.
+        let message = on(DVec3::new(0.0, 0.0, 10.0)).unwrap_err();
+        assert!(
+            message.starts_with("light.position must not lie on the surface of spheres[0]"),
+            "{message}"
+        );
+        assert!(on(DVec3::new(0.0, 0.0, 10.0 + 5e-6)).is_err());
+        assert!(on(DVec3::new(0.0, 0.0, 10.0 - 5e-6)).is_err());
+        assert_eq!(on(DVec3::new(0.0, 0.0, 10.0 + 2e-5)), Ok(()));
+        assert_eq!(
+            on(DVec3::ZERO),
+            Ok(()),
+            "the centre is far from the surface"
+        );
+    }
+}
