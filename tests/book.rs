@@ -1,5 +1,5 @@
-//! The book against the code: its figures exist and are the ones the code renders, and its
-//! listings come from the code.
+//! The book against the code: its figures exist and are the ones the code renders,
+//! and its listings come from the code.
 
 use std::path::{Path, PathBuf};
 
@@ -42,8 +42,8 @@ fn figure_references(text: &str) -> Vec<String> {
 }
 
 fn manifest() -> Manifest {
-    let text =
-        std::fs::read_to_string(book().join("figures/manifest.json")).expect("manifest.json");
+    let text = std::fs::read_to_string(book().join("figures/manifest.json"))
+        .expect("manifest.json");
     serde_json::from_str(&text).expect("manifest.json parses")
 }
 
@@ -97,7 +97,8 @@ fn the_manifest_says_how_each_figure_is_made() {
 
 #[test]
 fn the_quick_figures_are_what_the_code_renders_now() {
-    // A change to the code that alters a figure must come with the figure made again.
+    // A change to the code that alters a figure must come with the figure made
+    // again.
     let manifest = manifest();
     for figure in FIGURES.iter().filter(|f| f.quick) {
         let entry = manifest
@@ -123,7 +124,8 @@ fn every_listing_comes_from_an_anchor_in_the_code() {
             let rest = &text[start + "{{#include ".len()..];
             let target = &rest[..rest.find("}}").expect("closed include")];
             let Some((file, anchor)) = target.rsplit_once(':') else {
-                // A whole file: only the tables the figures tool writes are included so.
+                // A whole file: only the tables the figures tool writes are
+                // included so.
                 assert!(
                     target.starts_with("figures/"),
                     "{}: {target} has no anchor",
@@ -136,8 +138,10 @@ fn every_listing_comes_from_an_anchor_in_the_code() {
                 );
                 continue;
             };
-            let source = std::fs::read_to_string(folder.join(file))
-                .unwrap_or_else(|_| panic!("{}: no file {file}", chapter.display()));
+            let source =
+                std::fs::read_to_string(folder.join(file)).unwrap_or_else(|_| {
+                    panic!("{}: no file {file}", chapter.display())
+                });
             assert!(
                 source.contains(&format!("ANCHOR: {anchor}\n")),
                 "{file}: no ANCHOR: {anchor}"
@@ -155,15 +159,18 @@ fn every_listing_comes_from_an_anchor_in_the_code() {
 #[test]
 fn the_example_snapshot_of_the_readme_and_the_book_is_the_real_one() {
     let snapshot = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("snapshots/figures__fig05_shadows.snap"),
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("snapshots/figures__fig05_shadows.snap"),
     )
     .expect("snapshot");
     let body = snapshot.splitn(3, "---\n").nth(2).expect("insta header");
     let head: Vec<&str> = body.lines().take(6).collect();
     let example = head.join("\n");
     for file in ["../README.md", "../book/src/introduction.md"] {
-        let text =
-            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(file)).expect(file);
+        let text = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join(file),
+        )
+        .expect(file);
         assert!(
             text.contains(&example),
             "{file} shows another snapshot than tests/snapshots/figures__fig05_shadows.snap:\n{example}"
@@ -190,8 +197,8 @@ fn anchored(source: &str, anchor: &str) -> Option<String> {
     None
 }
 
-/// Every listing a chapter includes from the code, dedented as the book shows it, with the
-/// file and anchor it comes from.
+/// Every listing a chapter includes from the code, dedented as the book shows it,
+/// with the file and anchor it comes from.
 fn listings(chapter: &Path, text: &str) -> Vec<(String, String)> {
     let folder = chapter.parent().expect("folder");
     let mut found = Vec::new();
@@ -257,7 +264,8 @@ fn every_figure_has_the_command_that_makes_it_under_it() {
         for (start, _) in text.match_indices("<img src=\"figures/") {
             let rest = &text[start + "<img src=\"figures/".len()..];
             let file = &rest[..rest.find('"').expect("closed src")];
-            let Some(entry) = manifest.figures.iter().find(|e| e.file == file) else {
+            let Some(entry) = manifest.figures.iter().find(|e| e.file == file)
+            else {
                 continue; // a diagram or a plot, which no command under it makes
             };
             let caption = &rest[..rest.find("</figcaption>").expect("a caption")];

@@ -1,5 +1,6 @@
-//! Running a stage's real binary: with bad arguments, it must fail with one clear line and
-//! write nothing; with good ones, it must write the image it says it wrote.
+//! Running a stage's real binary: with bad arguments, it must fail with one clear
+//! line and write nothing; with good ones, it must write the image it says it
+//! wrote.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -73,16 +74,18 @@ pub fn describe(binary: &str) -> String {
 
 /// The stage's scene (its `--describe` JSON) with one change, as JSON text.
 pub fn edited(scene: &str, edit: impl FnOnce(&mut Value)) -> String {
-    let mut json: Value = serde_json::from_str(scene).expect("--describe prints JSON");
+    let mut json: Value =
+        serde_json::from_str(scene).expect("--describe prints JSON");
     edit(&mut json);
     json.to_string()
 }
 
-/// Bad invocations that every stage must refuse. `scene` is the stage's own scene as JSON,
-/// from which the malformed scene files are made.
+/// Bad invocations that every stage must refuse. `scene` is the stage's own scene
+/// as JSON, from which the malformed scene files are made.
 pub fn common_cases(scene: &str) -> Vec<Case> {
     let bad_scene = |says: &str, edit: fn(&mut Value)| {
-        Case::new(&["--scene", "s.json"], 2, says).with_file("s.json", &edited(scene, edit))
+        Case::new(&["--scene", "s.json"], 2, says)
+            .with_file("s.json", &edited(scene, edit))
     };
     let mut cases = vec![
         Case::new(&["--width", "0"], 2, "--width"),
@@ -105,13 +108,15 @@ pub fn common_cases(scene: &str) -> Vec<Case> {
             2,
             "does not exist",
         ),
-        Case::new(&["--output", "taken.png"], 2, "is a folder").with_folder("taken.png"),
+        Case::new(&["--output", "taken.png"], 2, "is a folder")
+            .with_folder("taken.png"),
         Case::new(
             &["--scene", "absent.json"],
             2,
             "cannot read scene file absent.json",
         ),
-        Case::new(&["--scene", "s.json"], 2, "line 1 column").with_file("s.json", "{ \"camera\": "),
+        Case::new(&["--scene", "s.json"], 2, "line 1 column")
+            .with_file("s.json", "{ \"camera\": "),
         Case::new(&["--scene", "s.json"], 2, "line 1 column")
             .with_file("s.json", "{\"bounces\": NaN}"),
         bad_scene("spheres[0].radius must be from 0.001 to 1e6", |j| {
@@ -136,7 +141,8 @@ pub fn common_cases(scene: &str) -> Vec<Case> {
     cases.extend(limits::cases(scene));
     cases.extend(paths::cases());
     if Path::new("/sys").is_dir() {
-        // sysfs refuses new files, even to root: a folder that exists but cannot be written.
+        // sysfs refuses new files, even to root: a folder that exists but cannot be
+        // written.
         cases.push(Case::new(
             &["--output", "/sys/figure.png"],
             1,
@@ -152,8 +158,9 @@ pub fn unshadable(scene: &str, material: Value) -> Case {
     Case::new(&["--scene", "s.json"], 2, "cannot shade").with_file("s.json", &text)
 }
 
-/// Runs every case in a fresh folder and checks the exit code, that stderr is one line holding
-/// the expected words and no panic, and that the folder holds nothing new afterwards.
+/// Runs every case in a fresh folder and checks the exit code, that stderr is one
+/// line holding the expected words and no panic, and that the folder holds nothing
+/// new afterwards.
 pub fn check_failures(binary: &str, cases: &[Case]) {
     assert!(cases.len() >= 10, "too few cases to mean much");
     for case in cases {
@@ -203,7 +210,9 @@ pub fn check_default_run(binary: &str, name: &str) -> Vec<u8> {
     );
     assert_eq!(stdout.lines().count(), 1, "{stdout}");
     assert!(
-        stdout.starts_with(&format!("wrote {name}.png: 512 x 512 pixels, rendered in ")),
+        stdout.starts_with(&format!(
+            "wrote {name}.png: 512 x 512 pixels, rendered in "
+        )),
         "{stdout}"
     );
     let file = folder.path().join(format!("{name}.png"));
@@ -229,8 +238,9 @@ pub fn listing(folder: &Path) -> Vec<String> {
     names
 }
 
-/// Runs the binary twice on a small image: once with its own scene, once with that scene as
-/// `--describe` printed it, read back with `--scene`. The two images must be the same file.
+/// Runs the binary twice on a small image: once with its own scene, once with that
+/// scene as `--describe` printed it, read back with `--scene`. The two images must
+/// be the same file.
 pub fn check_describe_round_trip(binary: &str, extra: &[&str]) {
     let folder = tempfile::tempdir().expect("temporary folder");
     let scene = describe(binary);
@@ -267,8 +277,8 @@ pub fn check_describe_round_trip(binary: &str, extra: &[&str]) {
     );
 }
 
-/// Sphere names that hold brackets, commas, quotes and escapes come back from `--describe`
-/// exactly as they were given.
+/// Sphere names that hold brackets, commas, quotes and escapes come back from
+/// `--describe` exactly as they were given.
 pub fn check_names_round_trip(binary: &str) {
     let names = [
         "pos[1,2]",
@@ -306,8 +316,9 @@ pub fn check_names_round_trip(binary: &str) {
     }
 }
 
-/// Everything of the system around a run that every stage must meet alike: streams that cannot
-/// be written, memory and file-size limits, permissions, names that `--describe` must keep.
+/// Everything of the system around a run that every stage must meet alike: streams
+/// that cannot be written, memory and file-size limits, permissions, names that
+/// `--describe` must keep.
 pub fn check_environment(binary: &str) {
     streams::check_streams(binary);
     environment::check_memory_limits(binary);

@@ -1,5 +1,6 @@
-//! Each stage's scene, as `--describe` prints it, pinned: a new scene field for a later chapter
-//! must leave the JSON of the earlier chapters byte for byte as it was.
+//! Each stage's scene, as `--describe` prints it, pinned: a new scene field for a
+//! later chapter must leave the JSON of the earlier chapters byte for byte as it
+//! was.
 
 use common::scene_file::describe;
 use figures::stages::STAGES;

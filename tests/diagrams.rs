@@ -1,7 +1,7 @@
-//! The book's diagrams against the code: each committed SVG is what the code draws now, is
-//! well-formed, and shows what it claims (the reflected angle equals the incident one, the
-//! refracted ray obeys Snell, the path's hits lie on their spheres, ...), measured on the
-//! drawing itself.
+//! The book's diagrams against the code: each committed SVG is what the code draws
+//! now, is well-formed, and shows what it claims (the reflected angle equals the
+//! incident one, the refracted ray obeys Snell, the path's hits lie on their
+//! spheres, ...), measured on the drawing itself.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -28,7 +28,8 @@ fn drawn(file: &str) -> String {
 fn every_committed_diagram_is_what_the_code_draws() {
     let mut stale = Vec::new();
     for diagram in &DIAGRAMS {
-        let committed = std::fs::read_to_string(folder().join(diagram.file)).unwrap_or_default();
+        let committed = std::fs::read_to_string(folder().join(diagram.file))
+            .unwrap_or_default();
         if committed != (diagram.draw)() {
             stale.push(diagram.file);
         }
@@ -53,7 +54,8 @@ fn the_folder_holds_the_diagrams_and_nothing_else() {
         })
         .collect();
     files.sort();
-    let mut expected: Vec<String> = DIAGRAMS.iter().map(|d| d.file.to_string()).collect();
+    let mut expected: Vec<String> =
+        DIAGRAMS.iter().map(|d| d.file.to_string()).collect();
     expected.sort();
     assert_eq!(files, expected);
 }
@@ -100,7 +102,9 @@ fn every_diagram_is_a_well_formed_svg_that_scales() {
         let svg = (diagram.draw)();
         let name = diagram.file;
         assert!(
-            svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 "),
+            svg.starts_with(
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 "
+            ),
             "{name}"
         );
         assert!(svg.ends_with("</svg>\n"), "{name}");
@@ -313,8 +317,8 @@ fn the_light_out_is_the_albedo_times_the_light_in_channel_by_channel() {
     for wall in figures::diagrams::albedo::WALLS {
         let albedo = stage3_colors::albedo_of(wall);
         for (c, channel) in ["r", "g", "b"].iter().enumerate() {
-            let ratio =
-                height(&format!("out-{wall}-{channel}")) / height(&format!("in-{wall}-{channel}"));
+            let ratio = height(&format!("out-{wall}-{channel}"))
+                / height(&format!("in-{wall}-{channel}"));
             assert!(
                 (ratio - albedo[c]).abs() < 1e-3,
                 "{wall} {channel}: {ratio}"
@@ -431,7 +435,9 @@ fn the_gamma_curves_are_the_powers_of_the_code() {
 
 #[test]
 fn both_views_show_the_same_unit_directions_above_the_surface() {
-    use figures::diagrams::hemisphere::{COUNT, RADIUS, SIDE_ORIGIN, TOP_CENTRE, directions};
+    use figures::diagrams::hemisphere::{
+        COUNT, RADIUS, SIDE_ORIGIN, TOP_CENTRE, directions,
+    };
     let svg = drawn("hemisphere.svg");
     for k in 0..COUNT {
         let (origin, tip) = line(&svg, &format!("side-{k}"));
@@ -448,7 +454,8 @@ fn both_views_show_the_same_unit_directions_above_the_surface() {
         );
     }
     assert!(!svg.contains(&format!("id=\"top-{COUNT}\"")));
-    // And they follow the cosine law, roughly: the mean cosine is 2/3 (1/2 for uniform).
+    // And they follow the cosine law, roughly: the mean cosine is 2/3 (1/2 for
+    // uniform).
     let mean = directions().iter().map(|d| d.z).sum::<f64>() / COUNT as f64;
     assert!((mean - 2.0 / 3.0).abs() < 0.05, "mean cos θ {mean}");
 }

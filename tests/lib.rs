@@ -1,5 +1,5 @@
-//! Helpers for the course's tests: render a stage small, describe the result for a snapshot,
-//! and run a stage's binary with bad arguments.
+//! Helpers for the course's tests: render a stage small, describe the result for a
+//! snapshot, and run a stage's binary with bad arguments.
 
 pub mod cli;
 pub mod picture;
@@ -11,7 +11,12 @@ use common::render::{self, Watch};
 use common::{Image, Scene, Stage};
 
 /// Renders the stage's own scene at `width` x `height` on `threads` threads.
-pub fn render<S: Stage>(stage: &S, width: u32, height: u32, threads: usize) -> Image {
+pub fn render<S: Stage>(
+    stage: &S,
+    width: u32,
+    height: u32,
+    threads: usize,
+) -> Image {
     render_scene(stage, &stage.scene(), width, height, threads)
 }
 
@@ -28,8 +33,9 @@ pub fn render_scene<S: Stage>(
         .image
 }
 
-/// What a snapshot holds: the stage, its options, the size, the hash of the 8-bit pixels, and a
-/// grid of block-average colours, so that a changed snapshot can be read in review.
+/// What a snapshot holds: the stage, its options, the size, the hash of the 8-bit
+/// pixels, and a grid of block-average colours, so that a changed snapshot can be
+/// read in review.
 pub fn snapshot(stage: &str, options: &str, image: &Image, gamma: f64) -> String {
     let (width, height) = (image.width(), image.height());
     let rgb8 = image.to_rgb8(gamma);
@@ -51,7 +57,8 @@ pub fn snapshot(stage: &str, options: &str, image: &Image, gamma: f64) -> String
     text
 }
 
-/// The mean 8-bit colour of each block of a `blocks` x `blocks` grid over the image, as hex.
+/// The mean 8-bit colour of each block of a `blocks` x `blocks` grid over the
+/// image, as hex.
 pub fn block_means(rgb8: &[u8], width: u32, height: u32, blocks: u32) -> String {
     let mut text = String::new();
     for by in 0..blocks {

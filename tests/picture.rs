@@ -1,5 +1,6 @@
-//! Pictures of what changed, for a reader of a failed snapshot: the old image, the new one and
-//! where they differ, side by side, with how many pixels changed and by how much.
+//! Pictures of what changed, for a reader of a failed snapshot: the old image, the
+//! new one and where they differ, side by side, with how many pixels changed and by
+//! how much.
 
 use std::path::Path;
 
@@ -45,8 +46,9 @@ pub fn change(old: &[u8], new: &[u8]) -> Change {
     change
 }
 
-/// Writes `old`, `new` and a map of their difference side by side to `path` (PNG): in the map,
-/// black where nothing changed, and the brighter the larger the change (8 times amplified).
+/// Writes `old`, `new` and a map of their difference side by side to `path` (PNG):
+/// in the map, black where nothing changed, and the brighter the larger the change
+/// (8 times amplified).
 pub fn write_side_by_side(
     path: &Path,
     width: u32,
@@ -55,14 +57,16 @@ pub fn write_side_by_side(
     new: &[u8],
 ) -> image::ImageResult<()> {
     let gap = 4;
-    let mut picture = RgbImage::from_pixel(3 * width + 2 * gap, height, Rgb([255, 255, 255]));
+    let mut picture =
+        RgbImage::from_pixel(3 * width + 2 * gap, height, Rgb([255, 255, 255]));
     for y in 0..height {
         for x in 0..width {
             let i = 3 * (y as usize * width as usize + x as usize);
             let (a, b) = (&old[i..i + 3], &new[i..i + 3]);
             picture.put_pixel(x, y, Rgb([a[0], a[1], a[2]]));
             picture.put_pixel(width + gap + x, y, Rgb([b[0], b[1], b[2]]));
-            let d: [u8; 3] = std::array::from_fn(|c| a[c].abs_diff(b[c]).saturating_mul(8));
+            let d: [u8; 3] =
+                std::array::from_fn(|c| a[c].abs_diff(b[c]).saturating_mul(8));
             picture.put_pixel(2 * (width + gap) + x, y, Rgb(d));
         }
     }

@@ -1,7 +1,8 @@
-//! The scene loader under mutation: valid scenes with numbers at the edges of `f64`, fields
-//! removed and added, strings and nestings where numbers were, the light moved onto a surface.
-//! No mutation may make it panic, and every scene it accepts renders at 8 x 8 with finite
-//! pixels, with each stage that shades its materials, in every format.
+//! The scene loader under mutation: valid scenes with numbers at the edges of
+//! `f64`, fields removed and added, strings and nestings where numbers were, the
+//! light moved onto a surface. No mutation may make it panic, and every scene it
+//! accepts renders at 8 x 8 with finite pixels, with each stage that shades its
+//! materials, in every format.
 
 use common::output::{self, Format};
 use common::render::{self, Watch};
@@ -145,7 +146,8 @@ fn apply(json: &mut Value, mutation: &Mutation) {
                 .filter(|p| json.pointer(p).is_some_and(Value::is_number))
                 .collect();
             if let Some(&pointer) = numbers.get(at % numbers.len().max(1))
-                && let (Some(node), Some(number)) = (json.pointer_mut(pointer), json_number(value))
+                && let (Some(node), Some(number)) =
+                    (json.pointer_mut(pointer), json_number(value))
             {
                 *node = number;
             }
@@ -202,8 +204,12 @@ fn apply(json: &mut Value, mutation: &Mutation) {
                 list.push(first);
             }
         }
-        Mutation::LightOnSurface { sphere, offset } => light_on_surface(json, sphere, offset),
-        Mutation::LightOnPixel { x, y, offset } => light_on_pixel(json, x, y, offset),
+        Mutation::LightOnSurface { sphere, offset } => {
+            light_on_surface(json, sphere, offset)
+        }
+        Mutation::LightOnPixel { x, y, offset } => {
+            light_on_pixel(json, x, y, offset)
+        }
         Mutation::SphereOnPixel {
             sphere,
             x,
@@ -214,14 +220,15 @@ fn apply(json: &mut Value, mutation: &Mutation) {
     }
 }
 
-/// The scene the JSON says, if the loader takes it as it is: the camera of a scene it refuses
-/// may have no rays to aim at.
+/// The scene the JSON says, if the loader takes it as it is: the camera of a scene
+/// it refuses may have no rays to aim at.
 fn accepted(json: &Value) -> Option<Scene> {
     scene_file::parse(&json.to_string()).ok()
 }
 
-/// Puts the light exactly where the ray of pixel (x, y) of an 8 x 8 image meets a surface (then
-/// `offset` times that sphere's radius off it, along the normal): there `1 / d^2` is `1 / 0`.
+/// Puts the light exactly where the ray of pixel (x, y) of an 8 x 8 image meets a
+/// surface (then `offset` times that sphere's radius off it, along the normal):
+/// there `1 / d^2` is `1 / 0`.
 fn light_on_pixel(json: &mut Value, x: u32, y: u32, offset: f64) {
     let Some(scene) = accepted(json) else {
         return;
@@ -235,9 +242,15 @@ fn light_on_pixel(json: &mut Value, x: u32, y: u32, offset: f64) {
     set_vector(json, "/light/position", point.to_array());
 }
 
-/// Moves sphere `index` onto the ray of pixel (x, y) of an 8 x 8 image, `distance` along it,
-/// with the given radius: a tiny sphere that a ray still meets.
-fn sphere_on_pixel(json: &mut Value, index: usize, pixel: (u32, u32), distance: f64, radius: f64) {
+/// Moves sphere `index` onto the ray of pixel (x, y) of an 8 x 8 image, `distance`
+/// along it, with the given radius: a tiny sphere that a ray still meets.
+fn sphere_on_pixel(
+    json: &mut Value,
+    index: usize,
+    pixel: (u32, u32),
+    distance: f64,
+    radius: f64,
+) {
     let Some(scene) = accepted(json) else {
         return;
     };
@@ -271,8 +284,8 @@ fn set_vector(json: &mut Value, pointer: &str, vector: [f64; 3]) {
     }
 }
 
-/// Puts the light on sphere `index`'s surface (then `offset` times its radius off it), at the
-/// point that faces the camera.
+/// Puts the light on sphere `index`'s surface (then `offset` times its radius off
+/// it), at the point that faces the camera.
 fn light_on_surface(json: &mut Value, index: usize, offset: f64) {
     let count = json["spheres"].as_array().map_or(0, Vec::len);
     if count == 0 {
@@ -280,11 +293,16 @@ fn light_on_surface(json: &mut Value, index: usize, offset: f64) {
     }
     let sphere = json["spheres"][index % count].clone();
     let vector = |v: &Value| [0, 1, 2].map(|i| v[i].as_f64());
-    let (Some([Some(cx), Some(cy), Some(cz)]), Some(radius), Some([Some(ex), Some(ey), Some(ez)])) = (
+    let (
+        Some([Some(cx), Some(cy), Some(cz)]),
+        Some(radius),
+        Some([Some(ex), Some(ey), Some(ez)]),
+    ) = (
         Some(vector(&sphere["center"])),
         sphere["radius"].as_f64(),
         Some(vector(&json["camera"]["position"])),
-    ) else {
+    )
+    else {
         return;
     };
     let toward = [ex - cx, ey - cy, ez - cz];
@@ -312,8 +330,8 @@ fn json_number(value: f64) -> Option<Value> {
     serde_json::Number::from_f64(value).map(Value::Number)
 }
 
-/// Renders the scene with the stage, if it shades every material of it, and checks that every
-/// pixel is finite, in the image and in each file format.
+/// Renders the scene with the stage, if it shades every material of it, and checks
+/// that every pixel is finite, in the image and in each file format.
 fn renders_finite<S: Stage>(stage: &S, scene: &Scene, folder: &std::path::Path) {
     if !scene.spheres.iter().all(|s| stage.shades(&s.material)) {
         return;
@@ -361,7 +379,9 @@ fn bases() -> Vec<Value> {
     ];
     scenes
         .iter()
-        .map(|scene| serde_json::from_str(&scene_file::describe(scene)).expect("JSON"))
+        .map(|scene| {
+            serde_json::from_str(&scene_file::describe(scene)).expect("JSON")
+        })
         .collect()
 }
 
@@ -392,8 +412,8 @@ proptest! {
     }
 }
 
-/// The mutations reach what they are meant to: a light on a surface is refused, one just off
-/// it accepted, and some edge numbers get through to the render.
+/// The mutations reach what they are meant to: a light on a surface is refused, one
+/// just off it accepted, and some edge numbers get through to the render.
 #[test]
 fn the_mutations_hit_both_sides_of_the_limits() {
     let base = bases()[0].clone();
@@ -422,8 +442,8 @@ fn the_mutations_hit_both_sides_of_the_limits() {
     assert_eq!(accepted, 8);
 }
 
-/// The one number of the command line that enters the arithmetic, `--epsilon`, at its edges:
-/// every pixel stays finite.
+/// The one number of the command line that enters the arithmetic, `--epsilon`, at
+/// its edges: every pixel stays finite.
 #[test]
 fn every_accepted_epsilon_renders_finite() {
     let folder = tempfile::tempdir().expect("folder");

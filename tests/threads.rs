@@ -1,5 +1,5 @@
-//! The image is a function of the arguments alone: the same pixels on 1, 2 or 3 threads, for
-//! every figure of every stage.
+//! The image is a function of the arguments alone: the same pixels on 1, 2 or 3
+//! threads, for every figure of every stage.
 
 use figures::{FIGURES, stages};
 
@@ -7,7 +7,8 @@ use figures::{FIGURES, stages};
 fn every_figure_is_the_same_on_any_number_of_threads() {
     for figure in FIGURES {
         // An odd size, so that rows do not split evenly between threads.
-        let mut arguments: Vec<&str> = figure.arguments.split_whitespace().collect();
+        let mut arguments: Vec<&str> =
+            figure.arguments.split_whitespace().collect();
         arguments.extend(["--width", "37", "--height", "29"]);
         let render = |threads| {
             stages::render(figure.stage, &arguments, threads)

@@ -1,6 +1,7 @@
-//! The two scene queries on their own: closest hit and shadow test, over rays like those of a
-//! path tracer in the course's room (nine spheres), the chapters' plain way and the packed way
-//! of the fast engine (Appendix A). Run with `cargo bench -p common`.
+//! The two scene queries on their own: closest hit and shadow test, over rays like
+//! those of a path tracer in the course's room (nine spheres), the chapters' plain
+//! way and the packed way of the fast engine (Appendix A). Run with
+//! `cargo bench -p common`.
 
 use common::random::PixelRng;
 use common::{Camera, DVec3, Hit, Material, PointLight, Ray, Scene, Sphere};
@@ -16,7 +17,9 @@ fn room() -> Scene {
     let diffuse = Material::Diffuse {
         albedo: DVec3::splat(0.5),
     };
-    let sphere = |x: f64, y: f64, z: f64, r: f64| Sphere::new("", DVec3::new(x, y, z), r, diffuse);
+    let sphere = |x: f64, y: f64, z: f64, r: f64| {
+        Sphere::new("", DVec3::new(x, y, z), r, diffuse)
+    };
     let light = PointLight {
         position: DVec3::new(-10.0, 20.0, 40.0),
         power: 1e4,
@@ -38,8 +41,8 @@ fn room() -> Scene {
     )
 }
 
-/// The closest hit as the fast engine finds it: the packed query, then the hit point and
-/// normal.
+/// The closest hit as the fast engine finds it: the packed query, then the hit
+/// point and normal.
 fn packed_hit<'a>(scene: &'a Scene, ray: &Ray) -> Option<Hit<'a>> {
     let (index, t) = scene.spheres.closest(ray)?;
     Some(Hit::on_sphere(ray, t, index, &scene.spheres[index]))
@@ -97,7 +100,8 @@ fn shadow_rays(scene: &Scene) -> Vec<(Ray, f64)> {
         .collect()
 }
 
-/// Chapter 4's shadow ray: the closest hit along the ray to the light, closer than the light?
+/// Chapter 4's shadow ray: the closest hit along the ray to the light, closer than
+/// the light?
 #[divan::bench]
 fn shadow_ray_plain(bencher: Bencher) {
     let scene = room();
@@ -131,8 +135,9 @@ fn blocks(bencher: Bencher) {
     });
 }
 
-/// Closest hits one after the other, each ray starting where the last one hit, as along a path:
-/// the time of one query when it cannot overlap with the next (its latency).
+/// Closest hits one after the other, each ray starting where the last one hit, as
+/// along a path: the time of one query when it cannot overlap with the next (its
+/// latency).
 #[divan::bench]
 fn closest_hit_chained(bencher: Bencher) {
     let scene = room();
@@ -154,8 +159,9 @@ fn closest_hit_chained(bencher: Bencher) {
     });
 }
 
-/// As `closest_hit_chained`, with only the sphere query: no hit point or normal. Each ray starts
-/// at the middle of the last one's path, so it never leaves the room.
+/// As `closest_hit_chained`, with only the sphere query: no hit point or normal.
+/// Each ray starts at the middle of the last one's path, so it never leaves the
+/// room.
 #[divan::bench]
 fn closest_index_chained(bencher: Bencher) {
     let scene = room();
@@ -175,8 +181,8 @@ fn closest_index_chained(bencher: Bencher) {
     });
 }
 
-/// Four chains of closest hits advanced side by side: each query waits on its own chain only,
-/// so the processor can work on four at once.
+/// Four chains of closest hits advanced side by side: each query waits on its own
+/// chain only, so the processor can work on four at once.
 #[divan::bench]
 fn closest_hit_four_chains(bencher: Bencher) {
     let scene = room();
@@ -221,8 +227,8 @@ fn closest_of_four(bencher: Bencher) {
     });
 }
 
-/// The fast engine's shadow query: does anything lie between a point and the light, asked
-/// from the light's end?
+/// The fast engine's shadow query: does anything lie between a point and the light,
+/// asked from the light's end?
 #[divan::bench]
 fn shadowed(bencher: Bencher) {
     let scene = room();
@@ -231,7 +237,9 @@ fn shadowed(bencher: Bencher) {
     bencher.counter(ItemsCount::new(RAYS)).bench(|| {
         points
             .iter()
-            .filter(|&&point| scene.spheres.any_between(light, divan::black_box(point)))
+            .filter(|&&point| {
+                scene.spheres.any_between(light, divan::black_box(point))
+            })
             .count()
     });
 }

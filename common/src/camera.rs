@@ -13,7 +13,8 @@ pub struct Camera {
     pub position: DVec3,
     /// The point seen at the centre of the image.
     pub look_at: DVec3,
-    /// Which way is up in the image (need not be exactly perpendicular to the view direction).
+    /// Which way is up in the image (need not be exactly perpendicular to the view
+    /// direction).
     pub up: DVec3,
     /// Horizontal field of view, in degrees, between 0 and 180.
     pub fov_degrees: f64,
@@ -43,7 +44,8 @@ impl Camera {
             forward,
             half_width: f64::from(width) / 2.0,
             half_height: f64::from(height) / 2.0,
-            // libm, not the platform's tan, so that every machine computes the same rays.
+            // libm, not the platform's tan, so that every machine computes the same
+            // rays.
             depth: f64::from(width) / (2.0 * libm::tan(half_fov)),
         }
     }
@@ -63,15 +65,18 @@ pub struct CameraRays {
 
 impl CameraRays {
     // ANCHOR: through_pixel
-    /// The ray through the centre of the pixel in column `x` and row `y`, row 0 at the top.
+    /// The ray through the centre of the pixel in column `x` and row `y`, row 0 at
+    /// the top.
     ///
-    /// In the camera's frame its direction is `(x + 0.5 - W/2, H/2 - y - 0.5, -W / (2 tan(fov/2)))`:
-    /// the image plane stands at the distance where `W` pixels span the field of view.
+    /// In the camera's frame its direction is
+    /// `(x + 0.5 - W/2, H/2 - y - 0.5, -W / (2 tan(fov/2)))`: the image plane
+    /// stands at the distance where `W` pixels span the field of view.
     pub fn through_pixel(&self, x: u32, y: u32) -> Ray {
         self.through(f64::from(x) + 0.5, f64::from(y) + 0.5)
     }
 
-    /// The ray through the point `(u, v)` of the image, in pixels from its top-left corner.
+    /// The ray through the point `(u, v)` of the image, in pixels from its top-left
+    /// corner.
     pub fn through(&self, u: f64, v: f64) -> Ray {
         let direction = (u - self.half_width) * self.right
             + (self.half_height - v) * self.up
@@ -114,7 +119,8 @@ mod tests {
         let rays = Camera::course().rays(4, 4);
         let top_left = rays.through_pixel(0, 0);
         assert!(top_left.direction.x < 0.0 && top_left.direction.y > 0.0);
-        let expected = DVec3::new(-1.5, 1.5, -2.0 / libm::tan(30f64.to_radians())).normalize();
+        let expected =
+            DVec3::new(-1.5, 1.5, -2.0 / libm::tan(30f64.to_radians())).normalize();
         assert!((top_left.direction - expected).length() < 1e-12);
     }
 

@@ -1,7 +1,8 @@
 //! The command line every stage shares.
 //!
-//! A stage's binary declares its own options beside these (`#[command(flatten)]`) and parses with
-//! [`parse`], which turns every usage error into one line on stderr and exit code 2.
+//! A stage's binary declares its own options beside these (`#[command(flatten)]`)
+//! and parses with [`parse`], which turns every usage error into one line on stderr
+//! and exit code 2.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -14,8 +15,8 @@ use crate::stage::Stage;
 /// The largest width or height accepted.
 pub const MAX_DIMENSION: u32 = 65_536;
 
-/// The largest image accepted, in pixels (8192 x 8192): about 0.8 GB for the image, 1.0 GB with
-/// an 8-bit file's display values (see [`crate::output::memory`]).
+/// The largest image accepted, in pixels (8192 x 8192): about 0.8 GB for the image,
+/// 1.0 GB with an 8-bit file's display values (see [`crate::output::memory`]).
 pub const MAX_PIXELS: u64 = 8192 * 8192;
 
 /// Options of every stage.
@@ -31,13 +32,14 @@ pub struct CommonArgs {
           value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_DIMENSION)))]
     pub height: u32,
 
-    /// Where to write the image: .png or .bmp (8-bit, for a display) or .exr (linear radiance,
-    /// 32-bit floats) [default: <stage name>.png in the current folder]
+    /// Where to write the image: .png or .bmp (8-bit, for a display) or .exr
+    /// (linear radiance, 32-bit floats) [default: <stage name>.png in the current
+    /// folder]
     #[arg(long, short, value_name = "PATH")]
     pub output: Option<PathBuf>,
 
-    /// Render the scene described in this JSON file instead of the chapter's own (write one with
-    /// --describe)
+    /// Render the scene described in this JSON file instead of the chapter's own
+    /// (write one with --describe)
     #[arg(long, value_name = "FILE.json")]
     pub scene: Option<PathBuf>,
 
@@ -50,9 +52,9 @@ pub struct CommonArgs {
     pub threads: Option<u16>,
 }
 
-/// A stage's whole command line: the options every stage shares, and the stage they set up.
-/// The binary of a stage is `common::run::main::<Options>()`; the figures of the book are made
-/// by parsing their arguments with the same `Options`.
+/// A stage's whole command line: the options every stage shares, and the stage they
+/// set up. The binary of a stage is `common::run::main::<Options>()`; the figures
+/// of the book are made by parsing their arguments with the same `Options`.
 pub trait StageCommand: Parser {
     /// The stage this command line runs.
     type Stage: Stage;
@@ -64,11 +66,12 @@ pub trait StageCommand: Parser {
     fn stage(&self) -> Self::Stage;
 }
 
-/// Parses the command line into `P`. `--help` and `--version` print and exit 0 (1 if standard
-/// output cannot be written, 141 if its reader has gone); any other error prints one line and
-/// exits with code 2.
+/// Parses the command line into `P`. `--help` and `--version` print and exit 0 (1
+/// if standard output cannot be written, 141 if its reader has gone); any other
+/// error prints one line and exits with code 2.
 pub fn parse<P: Parser>() -> P {
-    parse_from(std::env::args_os()).unwrap_or_else(|error| std::process::exit(report(&error)))
+    parse_from(std::env::args_os())
+        .unwrap_or_else(|error| std::process::exit(report(&error)))
 }
 
 /// Prints what a parse that gave no options has to say, and returns the exit code.
@@ -100,7 +103,8 @@ where
     P::try_parse_from(args)
 }
 
-/// The first line of a clap error, which names the option and what is wrong with it.
+/// The first line of a clap error, which names the option and what is wrong with
+/// it.
 fn one_line(error: &clap::Error) -> String {
     let text = error.render().to_string();
     let first = text
@@ -118,8 +122,9 @@ fn one_line(error: &clap::Error) -> String {
     }
 }
 
-/// The largest offset of a ray leaving a surface (`--epsilon`): the largest coordinate a scene
-/// may have. Beyond it, the offset point alone could overflow the arithmetic of a shadow ray.
+/// The largest offset of a ray leaving a surface (`--epsilon`): the largest
+/// coordinate a scene may have. Beyond it, the offset point alone could overflow
+/// the arithmetic of a shadow ray.
 pub const MAX_OFFSET: f64 = crate::scene_file::limits::MAX_COORDINATE;
 
 /// A value parser for an offset, a finite number from 0 to [`MAX_OFFSET`]:
@@ -136,7 +141,9 @@ pub fn power(text: &str) -> Result<f64, String> {
 
 fn number_in(text: &str, low: f64, high: f64) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
-        Ok(value) if value.is_finite() && (low..=high).contains(&value) => Ok(value),
+        Ok(value) if value.is_finite() && (low..=high).contains(&value) => {
+            Ok(value)
+        }
         _ => Err(format!("must be a finite number from {low} to {high:e}")),
     }
 }

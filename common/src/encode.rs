@@ -1,14 +1,16 @@
 //! From linear radiance to the 8-bit values a display shows.
 
 // ANCHOR: channel
-/// One channel of a pixel as an 8-bit display value: the linear value clamped to [0, 1],
-/// raised to the power `1 / gamma` (gamma 1 leaves it as it is), and quantised to 0..=255.
+/// One channel of a pixel as an 8-bit display value: the linear value clamped to
+/// [0, 1], raised to the power `1 / gamma` (gamma 1 leaves it as it is), and
+/// quantised to 0..=255.
 pub fn channel(linear: f32, gamma: f64) -> u8 {
     let clamped = f64::from(linear).clamp(0.0, 1.0);
     let encoded = if gamma == 1.0 {
         clamped
     } else {
-        // libm's pow gives the same bits on every machine; the platform's powf may not.
+        // libm's pow gives the same bits on every machine; the platform's powf may
+        // not.
         libm::pow(clamped, 1.0 / gamma)
     };
     (encoded * 255.0).round() as u8

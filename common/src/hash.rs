@@ -32,8 +32,8 @@ impl Default for Fnv1a64 {
     }
 }
 
-/// The hash of an 8-bit RGB image: its width and height (little-endian u32) then its bytes,
-/// written as `fnv1a64:` and 16 hex digits.
+/// The hash of an 8-bit RGB image: its width and height (little-endian u32) then
+/// its bytes, written as `fnv1a64:` and 16 hex digits.
 pub fn pixel_hash(width: u32, height: u32, rgb8: &[u8]) -> String {
     let mut hash = Fnv1a64::new();
     hash.write(&width.to_le_bytes());
@@ -63,8 +63,8 @@ mod tests {
 
     #[test]
     fn a_known_buffer_gives_a_known_hash() {
-        // A 2 x 1 image: one red pixel, one white. The value was computed independently (Python)
-        // over 02 00 00 00 01 00 00 00 ff 00 00 ff ff ff.
+        // A 2 x 1 image: one red pixel, one white. The value was computed
+        // independently (Python) over 02 00 00 00 01 00 00 00 ff 00 00 ff ff ff.
         let rgb8 = [255, 0, 0, 255, 255, 255];
         assert_eq!(pixel_hash(2, 1, &rgb8), "fnv1a64:99538d38ad70ec4a");
     }

@@ -7,17 +7,19 @@ use crate::ray::Ray;
 use crate::sphere::Sphere;
 
 // ANCHOR: hit
-/// The first surface a ray meets: where, which way the surface faces there, and what it is.
+/// The first surface a ray meets: where, which way the surface faces there, and
+/// what it is.
 #[derive(Clone, Copy, Debug)]
 pub struct Hit<'a> {
     /// Distance along the ray.
     pub t: f64,
     /// The point hit.
     pub point: DVec3,
-    /// Unit normal of the surface on the side the ray came from, so `<ray direction, normal> < 0`.
+    /// Unit normal of the surface on the side the ray came from, so
+    /// `<ray direction, normal> < 0`.
     pub normal: DVec3,
-    /// True when the ray arrived from outside the object (the normal is then its outward
-    /// normal), false when it hit the surface from within.
+    /// True when the ray arrived from outside the object (the normal is then its
+    /// outward normal), false when it hit the surface from within.
     pub outside: bool,
     /// What the surface does with light.
     pub material: &'a Material,

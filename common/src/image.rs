@@ -1,10 +1,12 @@
-//! The image a stage renders: linear radiance per pixel, before any display encoding.
+//! The image a stage renders: linear radiance per pixel, before any display
+//! encoding.
 
 use glam::DVec3;
 
 use crate::encode;
 
-/// A width x height grid of linear RGB radiance, row 0 at the top, stored as 32-bit floats.
+/// A width x height grid of linear RGB radiance, row 0 at the top, stored as 32-bit
+/// floats.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Image {
     width: u32,
@@ -63,13 +65,14 @@ impl Image {
         &self.pixels
     }
 
-    /// All pixels, mutably, row after row: for a renderer that fills them in parallel.
+    /// All pixels, mutably, row after row: for a renderer that fills them in
+    /// parallel.
     pub fn pixels_mut(&mut self) -> &mut [[f32; 3]] {
         &mut self.pixels
     }
 
-    /// The pixels as 8-bit RGB, row after row: clamped to [0, 1], encoded for a display of the
-    /// given gamma, quantised.
+    /// The pixels as 8-bit RGB, row after row: clamped to [0, 1], encoded for a
+    /// display of the given gamma, quantised.
     pub fn to_rgb8(&self, gamma: f64) -> Vec<u8> {
         self.pixels
             .iter()
@@ -78,15 +81,17 @@ impl Image {
             .collect()
     }
 
-    /// [`Image::to_rgb8`], or the number of bytes it needed if they cannot be allocated.
+    /// [`Image::to_rgb8`], or the number of bytes it needed if they cannot be
+    /// allocated.
     pub fn try_to_rgb8(&self, gamma: f64) -> Result<Vec<u8>, usize> {
         let mut bytes = Vec::new();
         self.rgb8_into(&mut bytes, gamma)?;
         Ok(bytes)
     }
 
-    /// [`Image::to_rgb8`] into `bytes` (emptied first), which allocates only if their capacity
-    /// is too small; the error is the number of bytes needed if they cannot be allocated.
+    /// [`Image::to_rgb8`] into `bytes` (emptied first), which allocates only if
+    /// their capacity is too small; the error is the number of bytes needed if they
+    /// cannot be allocated.
     pub fn rgb8_into(&self, bytes: &mut Vec<u8>, gamma: f64) -> Result<(), usize> {
         let count = self.pixels.len().saturating_mul(3);
         bytes.clear();
@@ -100,7 +105,8 @@ impl Image {
         Ok(())
     }
 
-    /// The pixels' channels in one run, `r, g, b` after `r, g, b`, without copying them.
+    /// The pixels' channels in one run, `r, g, b` after `r, g, b`, without copying
+    /// them.
     pub fn into_channels(self) -> Vec<f32> {
         self.pixels.into_flattened()
     }
@@ -124,8 +130,9 @@ impl Image {
     }
 }
 
-/// A radiance as the image stores it. A value beyond the range of `f32` becomes the largest
-/// `f32` of its sign rather than an infinity, so that no file ever holds one.
+/// A radiance as the image stores it. A value beyond the range of `f32` becomes the
+/// largest `f32` of its sign rather than an infinity, so that no file ever holds
+/// one.
 pub fn to_f32(radiance: DVec3) -> [f32; 3] {
     radiance.to_array().map(saturate)
 }

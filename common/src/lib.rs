@@ -1,9 +1,10 @@
 //! What no chapter of the course is about, written once for every stage.
 //!
-//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, the scene's closest
-//! hit, the course camera, the linear-RGB image and its output, the parallel render loop, the
-//! command line every stage shares, and a stable pixel hash. The shading, which is what each
-//! chapter teaches, lives in the stage crates.
+//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, the
+//! scene's closest hit, the course camera, the linear-RGB image and its output, the
+//! parallel render loop, the command line every stage shares, and a stable pixel
+//! hash. The shading, which is what each chapter teaches, lives in the stage
+//! crates.
 
 pub mod camera;
 pub mod cli;

@@ -4,14 +4,17 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 // ANCHOR: material
-/// A sphere's material. Each chapter adds one; a stage refuses the ones it cannot shade yet.
+/// A sphere's material. Each chapter adds one; a stage refuses the ones it cannot
+/// shade yet.
 ///
-/// The list grows with the course, so a `match` on it outside `common` needs a `_` arm: the
-/// stages use it for what they do not shade (their `Stage::shades` refuses such scenes first).
+/// The list grows with the course, so a `match` on it outside `common` needs a `_`
+/// arm: the stages use it for what they do not shade (their `Stage::shades` refuses
+/// such scenes first).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
-#[serde(from = "crate::scene_file::material::MaterialFile")] // refuses a mirror's unknown fields
+// Read through MaterialFile, which refuses a mirror's unknown fields.
+#[serde(from = "crate::scene_file::material::MaterialFile")]
 pub enum Material {
     /// Scatters light equally in every direction (Lambert): BRDF `albedo / pi`.
     Diffuse {

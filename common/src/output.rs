@@ -1,5 +1,5 @@
-//! Writing the image: PNG or BMP (8-bit, display-encoded) or OpenEXR (linear, 32-bit float),
-//! chosen by the file's extension, and always atomically.
+//! Writing the image: PNG or BMP (8-bit, display-encoded) or OpenEXR (linear,
+//! 32-bit float), chosen by the file's extension, and always atomically.
 
 mod file;
 pub mod memory;
@@ -51,7 +51,8 @@ impl fmt::Display for UnknownFormat {
     }
 }
 
-/// Why an image was not written. In every case the file at the path is as it was before.
+/// Why an image was not written. In every case the file at the path is as it was
+/// before.
 #[derive(Debug)]
 pub enum WriteError {
     /// A stop was requested before the file was in place.
@@ -61,14 +62,17 @@ pub enum WriteError {
         /// Bytes asked for.
         bytes: usize,
     },
-    /// The file system refused or failed: the real cause, not the encoder's view of it.
+    /// The file system refused or failed: the real cause, not the encoder's view of
+    /// it.
     Io(io::Error),
 }
 
 impl fmt::Display for WriteError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            WriteError::Stopped => f.write_str("stopped before the file was in place"),
+            WriteError::Stopped => {
+                f.write_str("stopped before the file was in place")
+            }
             WriteError::OutOfMemory { bytes } => {
                 write!(f, "not enough memory to encode the image ({bytes} bytes)")
             }
@@ -85,21 +89,29 @@ impl From<io::Error> for WriteError {
     }
 }
 
-/// Writes the image to `path` in `format`, encoding 8-bit formats for a display of `gamma`.
+/// Writes the image to `path` in `format`, encoding 8-bit formats for a display of
+/// `gamma`.
 ///
-/// The file is first written to a temporary file in the same folder, then renamed over `path`:
-/// whenever the process stops, `path` holds the previous file or the complete new one, never a
-/// part of it. A file that is replaced keeps its permission bits.
-pub fn write(path: &Path, image: &Image, format: Format, gamma: f64) -> Result<(), WriteError> {
-    let pixels =
-        Pixels::copied(image, format, gamma).map_err(|bytes| WriteError::OutOfMemory { bytes })?;
+/// The file is first written to a temporary file in the same folder, then renamed
+/// over `path`: whenever the process stops, `path` holds the previous file or the
+/// complete new one, never a part of it. A file that is replaced keeps its
+/// permission bits.
+pub fn write(
+    path: &Path,
+    image: &Image,
+    format: Format,
+    gamma: f64,
+) -> Result<(), WriteError> {
+    let pixels = Pixels::copied(image, format, gamma)
+        .map_err(|bytes| WriteError::OutOfMemory { bytes })?;
     file::write(path, pixels, never)
 }
 
-/// [`write`], taking the image and the buffers [`Reserved`] for its format before the render
-/// (an EXR file is encoded from the image's own buffer, without a copy), and giving up as soon
-/// as `stop` says so: at the next write of the encoder, or at once if a write does not return.
-/// It then removes the temporary file and returns [`WriteError::Stopped`].
+/// [`write`], taking the image and the buffers [`Reserved`] for its format before
+/// the render (an EXR file is encoded from the image's own buffer, without a copy),
+/// and giving up as soon as `stop` says so: at the next write of the encoder, or at
+/// once if a write does not return. It then removes the temporary file and returns
+/// [`WriteError::Stopped`].
 pub fn write_until(
     path: &Path,
     image: Image,
@@ -110,8 +122,8 @@ pub fn write_until(
     if stop() {
         return Err(WriteError::Stopped);
     }
-    let pixels =
-        Pixels::new(image, reserved, gamma).map_err(|bytes| WriteError::OutOfMemory { bytes })?;
+    let pixels = Pixels::new(image, reserved, gamma)
+        .map_err(|bytes| WriteError::OutOfMemory { bytes })?;
     file::write(path, pixels, stop)
 }
 
@@ -208,9 +220,11 @@ mod tests {
         assert_eq!(names_in(folder.path()), vec!["g.png"]);
     }
 
-    /// A stop request that arrives at the fifth look, in the middle of the encoding.
+    /// A stop request that arrives at the fifth look, in the middle of the
+    /// encoding.
     fn at_the_fifth_look() -> bool {
-        static LOOKS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        static LOOKS: std::sync::atomic::AtomicUsize =
+            std::sync::atomic::AtomicUsize::new(0);
         LOOKS.fetch_add(1, std::sync::atomic::Ordering::SeqCst) >= 5
     }
 
@@ -236,9 +250,11 @@ mod tests {
         let folder = tempfile::tempdir().unwrap();
         let old = folder.path().join("old.png");
         std::fs::write(&old, "previous").unwrap();
-        std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o600)).unwrap();
+        std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o600))
+            .unwrap();
         write(&old, &gradient(), Format::Png, 1.0).unwrap();
-        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o7777;
+        let mode =
+            |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o7777;
         assert_eq!(mode(&old), 0o600);
         let new = folder.path().join("new.png");
         write(&new, &gradient(), Format::Png, 1.0).unwrap();

@@ -1,14 +1,15 @@
 //! Random numbers that do not depend on threads or the clock.
 //!
-//! Every sample of every pixel has its own stream, derived from the seed, the pixel's position
-//! and the sample's number, so a pixel's samples are the same whichever thread renders it, in
-//! whatever order, and however many are followed side by side.
+//! Every sample of every pixel has its own stream, derived from the seed, the
+//! pixel's position and the sample's number, so a pixel's samples are the same
+//! whichever thread renders it, in whatever order, and however many are followed
+//! side by side.
 
 use rand_core::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-/// The random stream of one sample of one pixel: xoshiro256++, a small, fast, portable
-/// generator.
+/// The random stream of one sample of one pixel: xoshiro256++, a small, fast,
+/// portable generator.
 #[derive(Clone, Debug)]
 pub struct PixelRng(Xoshiro256PlusPlus);
 
@@ -30,7 +31,8 @@ impl PixelRng {
     }
 }
 
-/// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2, 3) far apart.
+/// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2,
+/// 3) far apart.
 fn mix(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -53,7 +55,8 @@ mod tests {
 
     #[test]
     fn other_pixels_and_seeds_give_other_streams() {
-        let first = |seed, x, y, sample| PixelRng::new(seed, x, y, sample).uniform();
+        let first =
+            |seed, x, y, sample| PixelRng::new(seed, x, y, sample).uniform();
         let base = first(7, 3, 4, 0);
         assert_ne!(base, first(8, 3, 4, 0));
         assert_ne!(base, first(7, 4, 3, 0));
@@ -71,7 +74,8 @@ mod tests {
             assert!((0.0..1.0).contains(&u));
             sum += u;
         }
-        // The mean of n uniforms has standard deviation 1 / sqrt(12 n); allow 5 of them.
+        // The mean of n uniforms has standard deviation 1 / sqrt(12 n); allow 5 of
+        // them.
         let tolerance = 5.0 / (12.0 * n as f64).sqrt();
         assert!((sum / n as f64 - 0.5).abs() < tolerance);
     }

@@ -15,9 +15,10 @@ pub struct Ray {
 impl Ray {
     /// A ray from `origin` along `direction`, which must already be a unit vector.
     pub fn new(origin: DVec3, direction: DVec3) -> Self {
-        // 1e-6, not tighter: a normal (P - C) / r is a unit vector only to within about
-        // (D / r)^2 * 1e-16, D the distance from the ray's origin to the centre, and the scenes'
-        // limits allow D / r up to 1e4 (`scene_file::MIN_RADIUS_FRACTION`).
+        // 1e-6, not tighter: a normal (P - C) / r is a unit vector only to within
+        // about (D / r)^2 * 1e-16, D the distance from the ray's origin to the
+        // centre, and the scenes' limits allow D / r up to 1e4
+        // (`scene_file::MIN_RADIUS_FRACTION`).
         debug_assert!(
             (direction.length_squared() - 1.0).abs() < 1e-6,
             "ray direction must be a unit vector, got {direction}"

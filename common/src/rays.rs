@@ -1,9 +1,10 @@
 //! Counting the rays traced, for the line a stage prints after rendering.
 //!
-//! Every ray of the chapters' code goes through [`Scene::hit`](crate::Scene::hit), which counts
-//! it here: camera rays, bounces and shadow rays alike. The fast engine of chapter 8 counts its
-//! rays itself, with [`count_many`] and [`count`]. Each thread keeps its own count, so counting
-//! costs no synchronisation; the render loop collects the counts row by row.
+//! Every ray of the chapters' code goes through [`Scene::hit`](crate::Scene::hit),
+//! which counts it here: camera rays, bounces and shadow rays alike. The fast
+//! engine of chapter 8 counts its rays itself, with [`count_many`] and [`count`].
+//! Each thread keeps its own count, so counting costs no synchronisation; the
+//! render loop collects the counts row by row.
 
 use std::cell::Cell;
 
@@ -18,7 +19,8 @@ pub fn count() {
     TRACED.with(|traced| traced.set(traced.get() + 1));
 }
 
-/// The rays this thread traced since the last call; the count starts again from zero.
+/// The rays this thread traced since the last call; the count starts again from
+/// zero.
 pub fn take() -> u64 {
     TRACED.with(|traced| traced.replace(0))
 }

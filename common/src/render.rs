@@ -1,9 +1,10 @@
 //! The render loop: every pixel of the image, on every core.
 //!
-//! Rows are handed to rayon's worker threads, which steal work from each other, so the cores stay
-//! busy even where some rows cost more than others. A pixel's value depends only on the scene and
-//! its position (stages that need random numbers draw them from the pixel's own stream), so the
-//! image is the same whatever the number of threads.
+//! Rows are handed to rayon's worker threads, which steal work from each other, so
+//! the cores stay busy even where some rows cost more than others. A pixel's value
+//! depends only on the scene and its position (stages that need random numbers draw
+//! them from the pixel's own stream), so the image is the same whatever the number
+//! of threads.
 
 use std::fmt;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -16,7 +17,8 @@ use crate::rays;
 use crate::scene::Scene;
 use crate::stage::Stage;
 
-/// Who watches a render: a flag that stops it (set by Ctrl-C) and a bar that shows its rows.
+/// Who watches a render: a flag that stops it (set by Ctrl-C) and a bar that shows
+/// its rows.
 #[derive(Default)]
 pub struct Watch<'a> {
     /// Set to stop the render; it then returns [`RenderError::Cancelled`].
@@ -52,7 +54,9 @@ impl fmt::Display for RenderError {
             RenderError::OutOfMemory { bytes } => {
                 write!(f, "not enough memory for the image ({bytes} bytes)")
             }
-            RenderError::Threads(why) => write!(f, "cannot start the worker threads: {why}"),
+            RenderError::Threads(why) => {
+                write!(f, "cannot start the worker threads: {why}")
+            }
         }
     }
 }
@@ -69,7 +73,8 @@ pub struct Rendered {
 }
 
 // ANCHOR: render
-/// Renders the stage's view of `scene` at `width` x `height` pixels on `threads` threads.
+/// Renders the stage's view of `scene` at `width` x `height` pixels on `threads`
+/// threads.
 pub fn render<S: Stage>(
     stage: &S,
     scene: &Scene,
@@ -79,8 +84,8 @@ pub fn render<S: Stage>(
     watch: &Watch<'_>,
 ) -> Result<Rendered, RenderError> {
     let camera = scene.camera.rays(width, height);
-    let mut image =
-        Image::try_new(width, height).map_err(|bytes| RenderError::OutOfMemory { bytes })?;
+    let mut image = Image::try_new(width, height)
+        .map_err(|bytes| RenderError::OutOfMemory { bytes })?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -96,7 +101,8 @@ pub fn render<S: Stage>(
                     if watch.cancelled() {
                         return Err(RenderError::Cancelled);
                     }
-                    *pixel = to_f32(stage.pixel(scene, &camera, x as u32, y as u32));
+                    *pixel =
+                        to_f32(stage.pixel(scene, &camera, x as u32, y as u32));
                 }
                 traced.fetch_add(rays::take(), Ordering::Relaxed);
                 if let Some(bar) = watch.progress {

@@ -1,9 +1,9 @@
 //! What a stage binary does, from its parsed options to the written file.
 //!
-//! Exit codes (the README says the same): 0 when the image was written (or the scene described);
-//! 2 when the command or the scene is wrong; 1 when the system could not do what was asked; 128
-//! plus the signal's number when a signal stopped the run, and 141 when standard output was
-//! closed by its reader. See [`failure`].
+//! Exit codes (the README says the same): 0 when the image was written (or the
+//! scene described); 2 when the command or the scene is wrong; 1 when the system
+//! could not do what was asked; 128 plus the signal's number when a signal stopped
+//! the run, and 141 when standard output was closed by its reader. See [`failure`].
 
 pub mod failure;
 pub mod stop;
@@ -26,16 +26,18 @@ use crate::stage::Stage;
 use failure::Failure;
 use stop::Signal;
 
-/// The whole of a stage's binary: parses the command line into `C`, then [`run`]s its stage.
+/// The whole of a stage's binary: parses the command line into `C`, then [`run`]s
+/// its stage.
 pub fn main<C: StageCommand>() -> ExitCode {
     let command: C = crate::cli::parse();
     run(command.common(), &command.stage())
 }
 
-/// Runs a stage as a command-line tool: reads or builds the scene, renders it and writes the
-/// image, then prints one line saying what it wrote. Errors print one line on stderr and give a
-/// non-zero exit code: 2 for a wrong command or scene, 1 when the system fails (a file cannot be
-/// read or written, memory runs out), 128 + the signal's number when stopped by one.
+/// Runs a stage as a command-line tool: reads or builds the scene, renders it and
+/// writes the image, then prints one line saying what it wrote. Errors print one
+/// line on stderr and give a non-zero exit code: 2 for a wrong command or scene, 1
+/// when the system fails (a file cannot be read or written, memory runs out), 128 +
+/// the signal's number when stopped by one.
 pub fn run<S: Stage>(args: &CommonArgs, stage: &S) -> ExitCode {
     match execute(args, stage) {
         Ok(()) => ExitCode::SUCCESS,
@@ -59,11 +61,14 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
     if args.describe {
         return streams::print(&scene_file::describe(&scene), "--describe");
     }
-    // From here on a signal no longer ends the process at once (which could leave the probe
-    // file of the output's folder behind): the run stops at the next pixel or write, removes
-    // its temporary file and exits with the signal's code. Until here nothing was written, and
-    // reading the scene (from a terminal, a pipe) stays stoppable by the signal's default.
-    stop::watch().map_err(|e| Failure::Environment(format!("cannot watch for Ctrl-C: {e}")))?;
+    // From here on a signal no longer ends the process at once (which could leave
+    // the probe file of the output's folder behind): the run stops at the next
+    // pixel or write, removes its temporary file and exits with the signal's code.
+    // Until here nothing was written, and reading the scene (from a terminal, a
+    // pipe) stays stoppable by the signal's default.
+    stop::watch().map_err(|e| {
+        Failure::Environment(format!("cannot watch for Ctrl-C: {e}"))
+    })?;
     check_materials(stage, &scene)?;
     check_size(args.width, args.height)?;
     let path = args
@@ -74,8 +79,8 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
         target::TargetError::Wrong(why) => Failure::Usage(why),
         target::TargetError::Refused(why) => Failure::Environment(why),
     })?;
-    // The memory the encoding needs is taken now, and the image's and the encoder's probed, so
-    // that a lack of it is said before the render rather than after.
+    // The memory the encoding needs is taken now, and the image's and the encoder's
+    // probed, so that a lack of it is said before the render rather than after.
     let need = memory::need(args.width, args.height, format);
     let short = || {
         Failure::Environment(format!(
@@ -86,7 +91,8 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
             memory::shown(need)
         ))
     };
-    let reserved = output::Reserved::new(args.width, args.height, format).map_err(|_| short())?;
+    let reserved = output::Reserved::new(args.width, args.height, format)
+        .map_err(|_| short())?;
     if !memory::available(need - reserved.bytes() as u64) {
         return Err(short());
     }
@@ -101,7 +107,8 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
         progress: Some(&progress),
     };
     let start = Instant::now();
-    let rendered = render::render(stage, &scene, args.width, args.height, threads, &watch);
+    let rendered =
+        render::render(stage, &scene, args.width, args.height, threads, &watch);
     let elapsed = start.elapsed();
     progress.finish_and_clear();
     let rendered = rendered.map_err(|e| match e {
@@ -110,12 +117,20 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
     })?;
     let rays = rendered.rays;
 
-    output::write_until(&path, rendered.image, reserved, scene.gamma, stop_requested).map_err(
-        |e| match e {
-            WriteError::Stopped => Failure::Stopped(stopped_by()),
-            other => Failure::Environment(format!("cannot write {}: {other}", path.display())),
-        },
-    )?;
+    output::write_until(
+        &path,
+        rendered.image,
+        reserved,
+        scene.gamma,
+        stop_requested,
+    )
+    .map_err(|e| match e {
+        WriteError::Stopped => Failure::Stopped(stopped_by()),
+        other => Failure::Environment(format!(
+            "cannot write {}: {other}",
+            path.display()
+        )),
+    })?;
     let seconds = elapsed.as_secs_f64();
     let line = format!(
         "wrote {}: {} x {} pixels, rendered in {seconds:.3} s{}, {:.1} Mrays/s",
@@ -163,12 +178,17 @@ fn check_size(width: u32, height: u32) -> Result<(), Failure> {
     Ok(())
 }
 
-/// A bar of rows done, drawn on stderr when it is a terminal and hidden when it is not.
+/// A bar of rows done, drawn on stderr when it is a terminal and hidden when it is
+/// not.
 fn progress_bar(rows: u32) -> ProgressBar {
-    let bar = ProgressBar::with_draw_target(Some(u64::from(rows)), ProgressDrawTarget::stderr());
-    let style =
-        ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {pos}/{len} rows, {eta} left")
-            .unwrap_or_else(|_| ProgressStyle::default_bar());
+    let bar = ProgressBar::with_draw_target(
+        Some(u64::from(rows)),
+        ProgressDrawTarget::stderr(),
+    );
+    let style = ProgressStyle::with_template(
+        "{elapsed_precise} [{wide_bar}] {pos}/{len} rows, {eta} left",
+    )
+    .unwrap_or_else(|_| ProgressStyle::default_bar());
     bar.set_style(style);
     bar
 }

@@ -11,8 +11,8 @@ use crate::sphere::Sphere;
 use crate::spheres::Spheres;
 
 // ANCHOR: scene
-/// Everything a stage renders. The built-in scene of each chapter is one of these, and so is a
-/// scene read from a JSON file (`--scene`); `--describe` prints it.
+/// Everything a stage renders. The built-in scene of each chapter is one of these,
+/// and so is a scene read from a JSON file (`--scene`); `--describe` prints it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scene {
@@ -20,22 +20,26 @@ pub struct Scene {
     pub camera: Camera,
     /// The one light.
     pub light: PointLight,
-    /// Every object of the scene, in order. It reads as a slice of spheres, `&[Sphere]`; it also
-    /// keeps the packed copy that the fast engine of Appendix A queries.
+    /// Every object of the scene, in order. It reads as a slice of spheres,
+    /// `&[Sphere]`; it also keeps the packed copy that the fast engine of Appendix
+    /// A queries.
     pub spheres: Spheres,
-    /// How many times a path may bounce off a mirror, through glass or (chapter 8) off a diffuse
-    /// surface after the camera ray. Stages 1 to 4 trace no bounces and ignore it.
+    /// How many times a path may bounce off a mirror, through glass or (chapter 8)
+    /// off a diffuse surface after the camera ray. Stages 1 to 4 trace no bounces
+    /// and ignore it.
     pub bounces: u32,
-    /// The display's gamma: pixel values are encoded with the power `1 / gamma`. 1 means the
-    /// linear values are written as they are (stages 1 to 6); chapter 7 sets 2.2.
+    /// The display's gamma: pixel values are encoded with the power `1 / gamma`. 1
+    /// means the linear values are written as they are (stages 1 to 6); chapter 7
+    /// sets 2.2.
     pub gamma: f64,
 }
 // ANCHOR_END: scene
 
 impl Scene {
     // ANCHOR: new
-    /// A scene of spheres seen by `camera` and lit by `light`, with no bounces and no display
-    /// encoding (gamma 1): what chapters 1 to 4 render. Later chapters change the rest.
+    /// A scene of spheres seen by `camera` and lit by `light`, with no bounces and
+    /// no display encoding (gamma 1): what chapters 1 to 4 render. Later chapters
+    /// change the rest.
     pub fn new(camera: Camera, light: PointLight, spheres: Vec<Sphere>) -> Self {
         Scene {
             camera,
@@ -48,8 +52,9 @@ impl Scene {
     // ANCHOR_END: new
 
     // ANCHOR: hit
-    /// The first surface the ray meets, if any ([`closest_hit`](Self::closest_hit)). Each call
-    /// is counted, for the rays per second a stage prints.
+    /// The first surface the ray meets, if any
+    /// ([`closest_hit`](Self::closest_hit)). Each call is counted, for the rays per
+    /// second a stage prints.
     pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         rays::count();
         self.closest_hit(ray)
@@ -57,8 +62,9 @@ impl Scene {
     // ANCHOR_END: hit
 
     // ANCHOR: closest_hit
-    /// The first surface the ray meets: of all the spheres it hits, the closest wins. Of two
-    /// spheres hit at exactly the same distance, the first in the list wins.
+    /// The first surface the ray meets: of all the spheres it hits, the closest
+    /// wins. Of two spheres hit at exactly the same distance, the first in the list
+    /// wins.
     pub fn closest_hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         let mut closest: Option<(usize, f64)> = None;
         for (index, sphere) in self.spheres.iter().enumerate() {

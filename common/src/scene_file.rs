@@ -1,5 +1,5 @@
-//! Scenes as data: reading a scene from JSON (`--scene`), checking it, and printing one
-//! (`--describe`).
+//! Scenes as data: reading a scene from JSON (`--scene`), checking it, and printing
+//! one (`--describe`).
 
 mod json;
 pub mod limits;
@@ -12,8 +12,9 @@ use std::path::Path;
 use crate::scene::Scene;
 
 pub use limits::{
-    LIGHT_CLEARANCE, MAX_BOUNCES, MAX_COORDINATE, MAX_FOV_DEGREES, MAX_IOR, MAX_POWER, MAX_RADIUS,
-    MIN_CAMERA_LENGTH, MIN_FOV_DEGREES, MIN_IOR, MIN_RADIUS, validate,
+    LIGHT_CLEARANCE, MAX_BOUNCES, MAX_COORDINATE, MAX_FOV_DEGREES, MAX_IOR,
+    MAX_POWER, MAX_RADIUS, MIN_CAMERA_LENGTH, MIN_FOV_DEGREES, MIN_IOR, MIN_RADIUS,
+    validate,
 };
 pub use read::MAX_SCENE_BYTES;
 
@@ -32,7 +33,8 @@ impl std::error::Error for SceneError {}
 /// Why a scene file gave no scene.
 #[derive(Debug, PartialEq)]
 pub enum LoadError {
-    /// The file is there but the system would not let it be read (permission, a read error).
+    /// The file is there but the system would not let it be read (permission, a
+    /// read error).
     Unreadable(String),
     /// The path names no file, or the file holds no scene that can be rendered.
     Invalid(String),
@@ -41,7 +43,9 @@ pub enum LoadError {
 impl fmt::Display for LoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            LoadError::Unreadable(why) | LoadError::Invalid(why) => f.write_str(why),
+            LoadError::Unreadable(why) | LoadError::Invalid(why) => {
+                f.write_str(why)
+            }
         }
     }
 }
@@ -51,16 +55,19 @@ impl std::error::Error for LoadError {}
 /// Reads and checks the scene in a JSON file of at most [`MAX_SCENE_BYTES`].
 pub fn load(path: &Path) -> Result<Scene, LoadError> {
     let text = read::text(path)?;
-    parse(&text).map_err(|SceneError(why)| LoadError::Invalid(format!("{}: {why}", path.display())))
+    parse(&text).map_err(|SceneError(why)| {
+        LoadError::Invalid(format!("{}: {why}", path.display()))
+    })
 }
 
 /// Reads and checks a scene from JSON text.
 pub fn parse(text: &str) -> Result<Scene, SceneError> {
     let mut json = serde_json::Deserializer::from_str(text);
-    let scene: Scene = serde_path_to_error::deserialize(&mut json).map_err(|e| {
-        let path = e.path().to_string();
-        SceneError(json::message(&path, &e.into_inner()))
-    })?;
+    let scene: Scene =
+        serde_path_to_error::deserialize(&mut json).map_err(|e| {
+            let path = e.path().to_string();
+            SceneError(json::message(&path, &e.into_inner()))
+        })?;
     json.end().map_err(|e| SceneError(e.to_string()))?;
     validate(&scene)?;
     Ok(scene)
@@ -68,8 +75,8 @@ pub fn parse(text: &str) -> Result<Scene, SceneError> {
 
 /// The scene as pretty JSON, with each vector on one line.
 pub fn describe(scene: &Scene) -> String {
-    let pretty =
-        serde_json::to_string_pretty(scene).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+    let pretty = serde_json::to_string_pretty(scene)
+        .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
     json::inline_number_arrays(&pretty)
 }
 
@@ -100,7 +107,12 @@ mod tests {
                     },
                 ),
                 Sphere::new("mirror", DVec3::X * 20.0, 10.0, Material::Mirror),
-                Sphere::new("", DVec3::X * -20.0, 10.0, Material::Glass { ior: 1.3 }),
+                Sphere::new(
+                    "",
+                    DVec3::X * -20.0,
+                    10.0,
+                    Material::Glass { ior: 1.3 },
+                ),
             ]
             .into(),
             bounces: 5,
@@ -116,7 +128,8 @@ mod tests {
     }
 
     fn error_of(edit: impl FnOnce(&mut serde_json::Value)) -> String {
-        let mut json: serde_json::Value = serde_json::from_str(&describe(&scene())).unwrap();
+        let mut json: serde_json::Value =
+            serde_json::from_str(&describe(&scene())).unwrap();
         edit(&mut json);
         parse(&json.to_string()).unwrap_err().0
     }
@@ -205,9 +218,13 @@ mod tests {
 
     #[test]
     fn a_vector_of_four_numbers_names_its_field() {
-        let error = error_of(|j| j["spheres"][0]["center"] = serde_json::json!([1, 2, 3, 4]));
+        let error = error_of(|j| {
+            j["spheres"][0]["center"] = serde_json::json!([1, 2, 3, 4])
+        });
         assert!(
-            error.starts_with("spheres[0].center must be an array of 3 numbers (line 1 column"),
+            error.starts_with(
+                "spheres[0].center must be an array of 3 numbers (line 1 column"
+            ),
             "{error}"
         );
         let error = error_of(|j| j["camera"]["up"] = serde_json::json!([1, 2]));

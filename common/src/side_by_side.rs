@@ -1,20 +1,22 @@
 //! Following several paths side by side.
 //!
-//! A path is a chain: each ray starts where the last one hit, so a processor following one path
-//! spends much of its time waiting for the answer to the last scene query. Paths of the same
-//! pixel do not depend on each other, so following several of them in turn, one bounce of each,
-//! gives the processor independent work to do while it waits; and their rays, four at a time,
-//! fill the lanes of one SIMD query ([`Spheres::closest_of_four`](crate::Spheres::closest_of_four)).
-//! The light each path gathers is the same as if it were followed alone. The book's appendix on
-//! speed has the measurements.
+//! A path is a chain: each ray starts where the last one hit, so a processor
+//! following one path spends much of its time waiting for the answer to the last
+//! scene query. Paths of the same pixel do not depend on each other, so following
+//! several of them in turn, one bounce of each, gives the processor independent
+//! work to do while it waits; and their rays, four at a time, fill the lanes of one
+//! SIMD query ([`Spheres::closest_of_four`](crate::Spheres::closest_of_four)). The
+//! light each path gathers is the same as if it were followed alone. The book's
+//! appendix on speed has the measurements.
 
 use crate::hit::Hit;
 use crate::ray::Ray;
 use crate::rays;
 use crate::scene::Scene;
 
-/// How many paths to follow side by side, a multiple of four. Measured on the course's machine
-/// (figure 12, 512 x 512): 4 give 0.054 s per sample, 8 give 0.050, 16 give 0.043, 32 no better.
+/// How many paths to follow side by side, a multiple of four. Measured on the
+/// course's machine (figure 12, 512 x 512): 4 give 0.054 s per sample, 8 give
+/// 0.050, 16 give 0.043, 32 no better.
 pub const SIDE_BY_SIDE: usize = 16;
 
 /// A path that [`follow`] can advance, one bounce at a time.
@@ -22,15 +24,15 @@ pub trait Path {
     /// The ray the path goes on along, or `None` once it has ended.
     fn ray(&self) -> Option<Ray>;
 
-    /// What the path does at the hit its ray found (`None`: the ray left the scene): gather
-    /// light, and choose its next ray or end.
+    /// What the path does at the hit its ray found (`None`: the ray left the
+    /// scene): gather light, and choose its next ray or end.
     fn bounce(&mut self, scene: &Scene, hit: Option<Hit<'_>>);
 }
 
 // ANCHOR: follow
-/// Follows up to [`SIDE_BY_SIDE`] paths to their ends, a bounce of each in turn: the scene
-/// queries of all their rays, four at once (one per SIMD lane), then what each path does at its
-/// hit.
+/// Follows up to [`SIDE_BY_SIDE`] paths to their ends, a bounce of each in turn:
+/// the scene queries of all their rays, four at once (one per SIMD lane), then what
+/// each path does at its hit.
 ///
 /// # Panics
 ///
@@ -41,7 +43,8 @@ pub fn follow<P: Path>(scene: &Scene, paths: &mut [P]) {
         "1 to {SIDE_BY_SIDE} paths side by side"
     );
     let Some(first) = paths[0].ray() else { return };
-    // A lane without a path of its own repeats the first ray; its answer is not used.
+    // A lane without a path of its own repeats the first ray; its answer is not
+    // used.
     let mut rays = [first; SIDE_BY_SIDE];
     let mut going = [false; SIDE_BY_SIDE];
     loop {
@@ -70,8 +73,9 @@ pub fn follow<P: Path>(scene: &Scene, paths: &mut [P]) {
         }
         for (lane, path) in paths.iter_mut().enumerate() {
             if going[lane] {
-                let hit = closest[lane]
-                    .map(|(index, t)| Hit::on_sphere(&rays[lane], t, index, &scene.spheres[index]));
+                let hit = closest[lane].map(|(index, t)| {
+                    Hit::on_sphere(&rays[lane], t, index, &scene.spheres[index])
+                });
                 path.bounce(scene, hit);
             }
         }

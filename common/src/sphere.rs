@@ -11,7 +11,8 @@ use crate::ray::Ray;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Sphere {
-    /// A name for people reading the scene ("floor", "mirror"); the renderer ignores it.
+    /// A name for people reading the scene ("floor", "mirror"); the renderer
+    /// ignores it.
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub name: String,
     /// Centre of the sphere.
@@ -35,12 +36,13 @@ impl Sphere {
     }
 
     // ANCHOR: intersect
-    /// Distance along the ray to the nearest point of the sphere in front of the ray's origin,
-    /// or `None` if the ray misses it.
+    /// Distance along the ray to the nearest point of the sphere in front of the
+    /// ray's origin, or `None` if the ray misses it.
     ///
-    /// A point `o + t d` is on the sphere when `|o + t d - c|^2 = r^2`. With `|d| = 1` that is
-    /// `t^2 + 2 b t + k = 0`, where `b = <d, o - c>` and `k = |o - c|^2 - r^2`, whose roots are
-    /// `t = -b -+ sqrt(b^2 - k)`. The smaller positive root is the hit.
+    /// A point `o + t d` is on the sphere when `|o + t d - c|^2 = r^2`. With
+    /// `|d| = 1` that is `t^2 + 2 b t + k = 0`, where `b = <d, o - c>` and
+    /// `k = |o - c|^2 - r^2`, whose roots are `t = -b -+ sqrt(b^2 - k)`. The
+    /// smaller positive root is the hit.
     pub fn intersect(&self, ray: &Ray) -> Option<f64> {
         let oc = ray.origin - self.center;
         let b = ray.direction.dot(oc);
@@ -60,8 +62,8 @@ impl Sphere {
     // ANCHOR_END: intersect
 
     // ANCHOR: normal
-    /// The unit normal at `point` of the sphere, pointing outwards: the direction from the
-    /// centre to the point, `N = (P - C) / r`.
+    /// The unit normal at `point` of the sphere, pointing outwards: the direction
+    /// from the centre to the point, `N = (P - C) / r`.
     pub fn normal(&self, point: DVec3) -> DVec3 {
         (point - self.center) / self.radius
     }
@@ -119,7 +121,8 @@ mod tests {
 
     #[test]
     fn the_normal_is_a_unit_vector_away_from_the_centre() {
-        let sphere = Sphere::new("", DVec3::new(1.0, 2.0, 3.0), 4.0, Material::Mirror);
+        let sphere =
+            Sphere::new("", DVec3::new(1.0, 2.0, 3.0), 4.0, Material::Mirror);
         assert_eq!(sphere.normal(DVec3::new(1.0, 2.0, 7.0)), DVec3::Z);
         assert_eq!(sphere.normal(DVec3::new(-3.0, 2.0, 3.0)), DVec3::NEG_X);
     }

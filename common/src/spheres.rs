@@ -1,11 +1,13 @@
-//! The spheres of a scene, and the two questions the renderer asks of them: which one does a ray
-//! meet first, and does anything lie on a ray before a given distance.
+//! The spheres of a scene, and the two questions the renderer asks of them: which
+//! one does a ray meet first, and does anything lie on a ray before a given
+//! distance.
 //!
-//! These two queries are where a path tracer spends most of its time, so they are written for
-//! speed (the book's appendix on speed tells the story). The spheres are also kept packed four
-//! at a time, coordinate by coordinate ("structure of arrays"), and each query tests four spheres
-//! at once with no branch inside the group, which the compiler turns into SIMD instructions. The
-//! arithmetic is exactly that of [`Sphere::intersect`], operation for operation, so the packed
+//! These two queries are where a path tracer spends most of its time, so they are
+//! written for speed (the book's appendix on speed tells the story). The spheres
+//! are also kept packed four at a time, coordinate by coordinate ("structure of
+//! arrays"), and each query tests four spheres at once with no branch inside the
+//! group, which the compiler turns into SIMD instructions. The arithmetic is
+//! exactly that of [`Sphere::intersect`], operation for operation, so the packed
 //! queries give the same bits as testing the spheres one by one (a test checks it).
 
 use std::ops::Deref;
@@ -39,14 +41,16 @@ pub struct Spheres {
     outlooks: OnceLock<Outlooks>,
 }
 
-/// Four spheres, coordinate by coordinate. Unused lanes hold a sphere no ray can hit.
+/// Four spheres, coordinate by coordinate. Unused lanes hold a sphere no ray can
+/// hit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Group {
     x: Lanes,
     y: Lanes,
     z: Lanes,
     radius2: Lanes,
-    /// The index of each lane's sphere in the list, as a float (a lane of the same register).
+    /// The index of each lane's sphere in the list, as a float (a lane of the same
+    /// register).
     index: Lanes,
 }
 
@@ -92,14 +96,15 @@ impl Group {
 }
 
 /// For each lane, whether the sphere meets the segment `o + t a`, `0 < t < 1`, from
-/// `b = <a, o - c>`, `k = |o - c|^2 - r^2` and `a2 = |a|^2`: `Sphere::intersect`'s question for a
-/// segment, answered without square root or division.
+/// `b = <a, o - c>`, `k = |o - c|^2 - r^2` and `a2 = |a|^2`: `Sphere::intersect`'s
+/// question for a segment, answered without square root or division.
 ///
-/// The roots are `t = (-b -+ sqrt(disc)) / a2` with `disc = b^2 - a2 k`. With `m = -b - a2`, a root
-/// lies before the end of the segment when `m < 0` or `m^2 < disc` for the near root, and when
-/// `m < 0` and `disc < m^2` for the far one. The near root is the hit when the segment starts
-/// outside the sphere (`k > 0`) and the sphere is ahead (`b < 0`); the far one when it starts
-/// inside (`k <= 0`).
+/// The roots are `t = (-b -+ sqrt(disc)) / a2` with `disc = b^2 - a2 k`. With
+/// `m = -b - a2`, a root lies before the end of the segment when `m < 0` or
+/// `m^2 < disc` for the near root, and when `m < 0` and `disc < m^2` for the far
+/// one. The near root is the hit when the segment starts outside the sphere
+/// (`k > 0`) and the sphere is ahead (`b < 0`); the far one when it starts inside
+/// (`k <= 0`).
 #[inline(always)]
 fn crosses(b: Lanes, k: Lanes, a2: Lanes) -> Lanes {
     let discriminant = b * b - a2 * k;
@@ -108,14 +113,16 @@ fn crosses(b: Lanes, k: Lanes, a2: Lanes) -> Lanes {
     let zero = Lanes::ZERO;
     let before = m.simd_lt(zero);
     let ahead = b.simd_lt(zero);
-    let near_hit = ahead & discriminant.simd_ge(zero) & (before | m2.simd_lt(discriminant));
+    let near_hit =
+        ahead & discriminant.simd_ge(zero) & (before | m2.simd_lt(discriminant));
     let far_hit = (ahead | k.simd_lt(zero)) & before & discriminant.simd_lt(m2);
     k.simd_gt(zero).select(near_hit, far_hit)
 }
 
 impl Group {
-    /// For each sphere of the group, whether the ray meets it closer than `distance` (the
-    /// segment from the origin to `distance` along the unit direction).
+    /// For each sphere of the group, whether the ray meets it closer than
+    /// `distance` (the segment from the origin to `distance` along the unit
+    /// direction).
     #[inline(always)]
     fn closer_than(&self, ray: &Spread, distance: Lanes) -> Lanes {
         let [ox, oy, oz] = [
@@ -131,9 +138,9 @@ impl Group {
     }
 }
 
-/// Four spheres as seen from a fixed point (the light): the vector from each centre to the
-/// point, and its squared length minus the squared radius. Every shadow ray ends at the light,
-/// so these are the same for all of them and are computed once.
+/// Four spheres as seen from a fixed point (the light): the vector from each centre
+/// to the point, and its squared length minus the squared radius. Every shadow ray
+/// ends at the light, so these are the same for all of them and are computed once.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Outlook {
     x: Lanes,
@@ -153,8 +160,9 @@ impl Outlook {
         Outlook { x, y, z, k }
     }
 
-    /// Whether a sphere of the group crosses the segment from the point it is seen from to
-    /// that point plus `along` (`a2` the squared length of `along`, every value in each lane).
+    /// Whether a sphere of the group crosses the segment from the point it is seen
+    /// from to that point plus `along` (`a2` the squared length of `along`, every
+    /// value in each lane).
     #[inline(always)]
     fn crossed_by(&self, along: [Lanes; 3], a2: Lanes) -> bool {
         let b = along[0] * self.x + along[1] * self.y + along[2] * self.z;
@@ -184,8 +192,8 @@ fn pack(list: &[Sphere]) -> Vec<Group> {
     list.chunks(LANES)
         .enumerate()
         .map(|(group, chunk)| {
-            // Unused lanes: an infinitely negative squared radius makes the discriminant
-            // negative whatever the ray, so they are never hit.
+            // Unused lanes: an infinitely negative squared radius makes the
+            // discriminant negative whatever the ray, so they are never hit.
             let mut x = [0.0; LANES];
             let mut y = [0.0; LANES];
             let mut z = [0.0; LANES];
@@ -210,8 +218,8 @@ fn pack(list: &[Sphere]) -> Vec<Group> {
 
 impl Spheres {
     // ANCHOR: closest
-    /// Index and distance of the sphere the ray meets first, if any. Of spheres hit at exactly
-    /// the same distance, the first in the list wins.
+    /// Index and distance of the sphere the ray meets first, if any. Of spheres hit
+    /// at exactly the same distance, the first in the list wins.
     pub fn closest(&self, ray: &Ray) -> Option<(usize, f64)> {
         let spread = Spread::new(ray);
         // Lane by lane, the nearest distance so far and the index of its sphere.
@@ -223,9 +231,9 @@ impl Spheres {
             best_t = nearer.select(t, best_t);
             best_index = nearer.select(group.index, best_index);
         }
-        // Across the lanes, pair by pair: the nearer hit, or of two at the same distance, the
-        // sphere first in the list. Written without branches (`&`, `|` rather than `&&`, `||`),
-        // which random rays would mispredict.
+        // Across the lanes, pair by pair: the nearer hit, or of two at the same
+        // distance, the sphere first in the list. Written without branches (`&`,
+        // `|` rather than `&&`, `||`), which random rays would mispredict.
         let (t, index) = (best_t.to_array(), best_index.to_array());
         let pick = |(ta, ia): (f64, f64), (tb, ib): (f64, f64)| {
             let b_wins = (tb < ta) | ((tb == ta) & (ib < ia));
@@ -240,12 +248,13 @@ impl Spheres {
     // ANCHOR_END: closest
 
     // ANCHOR: closest_of_four
-    /// [`closest`](Self::closest) for four rays at once, one in each SIMD lane: every sphere is
-    /// tested against the four rays together. The same arithmetic, lane by lane, so the same
-    /// answers as four calls of `closest`.
+    /// [`closest`](Self::closest) for four rays at once, one in each SIMD lane:
+    /// every sphere is tested against the four rays together. The same arithmetic,
+    /// lane by lane, so the same answers as four calls of `closest`.
     pub fn closest_of_four(&self, rays: &[Ray; 4]) -> [Option<(usize, f64)>; 4] {
-        let lanes =
-            |f: fn(&Ray) -> f64| Lanes::from([f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3])]);
+        let lanes = |f: fn(&Ray) -> f64| {
+            Lanes::from([f(&rays[0]), f(&rays[1]), f(&rays[2]), f(&rays[3])])
+        };
         let (ox, oy, oz) = (
             lanes(|r| r.origin.x),
             lanes(|r| r.origin.y),
@@ -270,11 +279,12 @@ impl Spheres {
             let root = discriminant.fast_max(Lanes::ZERO).sqrt();
             let near = -b - root;
             let t = near.simd_gt(Lanes::ZERO).select(near, -b + root);
-            // A hit if the discriminant is not negative and the chosen root is ahead; strictly
-            // nearer than the best so far, so that of two spheres at the same distance the first
-            // one stays.
-            let nearer =
-                discriminant.simd_ge(Lanes::ZERO) & t.simd_gt(Lanes::ZERO) & t.simd_lt(best_t);
+            // A hit if the discriminant is not negative and the chosen root is
+            // ahead; strictly nearer than the best so far, so that of two spheres
+            // at the same distance the first one stays.
+            let nearer = discriminant.simd_ge(Lanes::ZERO)
+                & t.simd_gt(Lanes::ZERO)
+                & t.simd_lt(best_t);
             best_t = nearer.select(t, best_t);
             best_index = nearer.select(Lanes::splat(index as f64), best_index);
         }
@@ -286,10 +296,11 @@ impl Spheres {
     // ANCHOR_END: closest_of_four
 
     // ANCHOR: any_between
-    /// Whether a sphere crosses the segment between `light` and `point`: the question a shadow
-    /// ray from `point` asks, answered from the light's end. That end is the same for every
-    /// shadow ray, so its part of the work is done once, for the first light asked about, and
-    /// kept; any other light is seen afresh, group by group, without allocating.
+    /// Whether a sphere crosses the segment between `light` and `point`: the
+    /// question a shadow ray from `point` asks, answered from the light's end. That
+    /// end is the same for every shadow ray, so its part of the work is done once,
+    /// for the first light asked about, and kept; any other light is seen afresh,
+    /// group by group, without allocating.
     pub fn any_between(&self, light: DVec3, point: DVec3) -> bool {
         let (along, a2) = segment(light, point);
         let kept = self.outlooks.get_or_init(|| Outlooks {
@@ -306,8 +317,8 @@ impl Spheres {
     }
     // ANCHOR_END: any_between
 
-    /// Whether some sphere meets the ray at a distance less than `distance`. It stops at the
-    /// first group of spheres with such a hit.
+    /// Whether some sphere meets the ray at a distance less than `distance`. It
+    /// stops at the first group of spheres with such a hit.
     pub fn any_closer_than(&self, ray: &Ray, distance: f64) -> bool {
         let spread = Spread::new(ray);
         let distance = Lanes::splat(distance);
@@ -377,15 +388,19 @@ mod tests {
     fn random_spheres(rng: &mut PixelRng, count: usize) -> Vec<Sphere> {
         (0..count)
             .map(|_| {
-                let center = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 40.0 - 20.0;
+                let center =
+                    DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 40.0
+                        - 20.0;
                 Sphere::new("", center, 0.5 + 8.0 * rng.uniform(), Material::Mirror)
             })
             .collect()
     }
 
     fn random_ray(rng: &mut PixelRng) -> Ray {
-        let origin = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 60.0 - 30.0;
-        let direction = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) - 0.5;
+        let origin =
+            DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 60.0 - 30.0;
+        let direction =
+            DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) - 0.5;
         Ray::new(origin, direction.normalize())
     }
 
@@ -419,8 +434,9 @@ mod tests {
             let spheres = Spheres::from(random_spheres(&mut rng, count));
             for _ in 0..500 {
                 let rays = [0; 4].map(|_| random_ray(&mut rng));
-                let one_by_one =
-                    rays.map(|ray| spheres.closest(&ray).map(|(i, t)| (i, t.to_bits())));
+                let one_by_one = rays.map(|ray| {
+                    spheres.closest(&ray).map(|(i, t)| (i, t.to_bits()))
+                });
                 let at_once = spheres
                     .closest_of_four(&rays)
                     .map(|hit| hit.map(|(i, t)| (i, t.to_bits())));
@@ -454,7 +470,8 @@ mod tests {
 
     #[test]
     fn of_two_spheres_at_the_same_distance_the_first_wins() {
-        let sphere = Sphere::new("", DVec3::new(0.0, 0.0, -10.0), 1.0, Material::Mirror);
+        let sphere =
+            Sphere::new("", DVec3::new(0.0, 0.0, -10.0), 1.0, Material::Mirror);
         for count in [2, 5, 8] {
             let spheres = Spheres::from(vec![sphere.clone(); count]);
             let (index, _) = spheres

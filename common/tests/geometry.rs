@@ -4,7 +4,8 @@ use common::{Camera, DVec3, Material, PointLight, Ray, Scene, Sphere, Spheres};
 use proptest::prelude::*;
 
 fn vector(range: f64) -> impl Strategy<Value = DVec3> {
-    (-range..range, -range..range, -range..range).prop_map(|(x, y, z)| DVec3::new(x, y, z))
+    (-range..range, -range..range, -range..range)
+        .prop_map(|(x, y, z)| DVec3::new(x, y, z))
 }
 
 fn unit() -> impl Strategy<Value = DVec3> {
@@ -14,16 +15,19 @@ fn unit() -> impl Strategy<Value = DVec3> {
 }
 
 fn sphere() -> impl Strategy<Value = Sphere> {
-    (vector(100.0), 0.01f64..1000.0)
-        .prop_map(|(center, radius)| Sphere::new("", center, radius, Material::Mirror))
+    (vector(100.0), 0.01f64..1000.0).prop_map(|(center, radius)| {
+        Sphere::new("", center, radius, Material::Mirror)
+    })
 }
 
 fn ray() -> impl Strategy<Value = Ray> {
-    (vector(1000.0), unit()).prop_map(|(origin, direction)| Ray::new(origin, direction))
+    (vector(1000.0), unit())
+        .prop_map(|(origin, direction)| Ray::new(origin, direction))
 }
 
-/// The two roots of `t^2 + 2 b t + k = 0`, smaller first, by the formula that avoids
-/// cancellation (an independent check of `Sphere::intersect`), or `None` if there are none.
+/// The two roots of `t^2 + 2 b t + k = 0`, smaller first, by the formula that
+/// avoids cancellation (an independent check of `Sphere::intersect`), or `None` if
+/// there are none.
 fn roots(sphere: &Sphere, ray: &Ray) -> Option<(f64, f64)> {
     let oc = ray.origin - sphere.center;
     let b = ray.direction.dot(oc);
@@ -113,8 +117,9 @@ proptest! {
         let distance = to_light.length();
         prop_assume!(distance > 1e-6);
         let ray = Ray::new(point, to_light / distance);
-        // Decided from the light's end, the answer may differ only for a sphere whose surface
-        // passes within rounding error of either end of the segment, or touches it.
+        // Decided from the light's end, the answer may differ only for a sphere
+        // whose surface passes within rounding error of either end of the segment,
+        // or touches it.
         let ambiguous = spheres.iter().any(|s| {
             let near_end = |p: DVec3| ((p - s.center).length() - s.radius).abs() < 1e-9 * (1.0 + s.radius);
             let oc = point - s.center;

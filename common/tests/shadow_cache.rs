@@ -1,7 +1,9 @@
-//! The shadow query keeps what it computed for the first light, and asking about another light
-//! (an area light asks about many points) neither rebuilds that nor allocates.
+//! The shadow query keeps what it computed for the first light, and asking about
+//! another light (an area light asks about many points) neither rebuilds that nor
+//! allocates.
 
-// A global allocator can only be written with `unsafe`; this test needs one to count.
+// A global allocator can only be written with `unsafe`; this test needs one to
+// count.
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};

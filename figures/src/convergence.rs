@@ -1,5 +1,6 @@
-//! How chapter 8's estimate converges: the error of an image of n samples per pixel against a
-//! reference of many more, for n from 1 to 1000, and the plot of it beside `1 / sqrt(n)`.
+//! How chapter 8's estimate converges: the error of an image of n samples per pixel
+//! against a reference of many more, for n from 1 to 1000, and the plot of it
+//! beside `1 / sqrt(n)`.
 
 use std::path::Path;
 use std::time::Instant;
@@ -10,8 +11,8 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 use stage8_indirect::Stage8;
 
-/// Width and height of the images compared (smaller than the figures, so that the reference,
-/// with its many samples, takes under a minute).
+/// Width and height of the images compared (smaller than the figures, so that the
+/// reference, with its many samples, takes under a minute).
 pub const SIZE: u32 = 128;
 
 /// Samples per pixel of the reference.
@@ -25,7 +26,8 @@ pub const SERIES: [u32; 10] = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000];
 pub struct Convergence {
     /// Width and height of the images.
     pub size: u32,
-    /// Samples per pixel of the reference, rendered with another seed than the series.
+    /// Samples per pixel of the reference, rendered with another seed than the
+    /// series.
     pub reference_samples: u32,
     /// One point per sample count.
     pub points: Vec<Point>,
@@ -36,16 +38,16 @@ pub struct Convergence {
 pub struct Point {
     /// Samples per pixel.
     pub samples: u32,
-    /// Root mean square difference from the reference, over pixels and channels, in linear
-    /// radiance.
+    /// Root mean square difference from the reference, over pixels and channels, in
+    /// linear radiance.
     pub rms_error: f64,
     /// Render time of the image, seconds.
     pub seconds: f64,
 }
 
 impl Convergence {
-    /// The measurements as a Markdown table, with the error times `sqrt(n)`, which is constant
-    /// when the error falls as `1 / sqrt(n)`.
+    /// The measurements as a Markdown table, with the error times `sqrt(n)`, which
+    /// is constant when the error falls as `1 / sqrt(n)`.
     pub fn to_markdown(&self) -> String {
         let mut text = String::from(
             "| samples per pixel, n | RMS error | error x sqrt(n) | render time |\n|---|---|---|---|\n",
@@ -78,7 +80,8 @@ fn image(samples: u32, seed: u64, threads: usize) -> (Image, f64) {
     };
     let scene = stage.scene();
     let start = Instant::now();
-    let rendered = render(&stage, &scene, SIZE, SIZE, threads, &Watch::default()).expect("render");
+    let rendered = render(&stage, &scene, SIZE, SIZE, threads, &Watch::default())
+        .expect("render");
     (rendered.image, start.elapsed().as_secs_f64())
 }
 
@@ -124,8 +127,12 @@ pub fn measure(threads: usize, mut progress: impl FnMut(&str)) -> Convergence {
     }
 }
 
-/// Draws the measured errors on log-log axes, with the line `e1 / sqrt(n)` through the first.
-pub fn plot(convergence: &Convergence, path: &Path) -> Result<(), Box<dyn std::error::Error>> {
+/// Draws the measured errors on log-log axes, with the line `e1 / sqrt(n)` through
+/// the first.
+pub fn plot(
+    convergence: &Convergence,
+    path: &Path,
+) -> Result<(), Box<dyn std::error::Error>> {
     let points: Vec<(f64, f64)> = convergence
         .points
         .iter()
@@ -144,7 +151,10 @@ pub fn plot(convergence: &Convergence, path: &Path) -> Result<(), Box<dyn std::e
         .margin(16)
         .x_label_area_size(44)
         .y_label_area_size(64)
-        .build_cartesian_2d((1f64..1000f64).log_scale(), (y_low..y_high).log_scale())?;
+        .build_cartesian_2d(
+            (1f64..1000f64).log_scale(),
+            (y_low..y_high).log_scale(),
+        )?;
     chart
         .configure_mesh()
         .x_desc("samples per pixel, n")
@@ -154,8 +164,8 @@ pub fn plot(convergence: &Convergence, path: &Path) -> Result<(), Box<dyn std::e
         .map(|i| libm::pow(10.0, f64::from(i) / 10.0))
         .map(|n| (n, first / n.sqrt()))
         .collect();
-    // A wide pale band under the measured line, which follows it so closely that a thin one
-    // would be hidden.
+    // A wide pale band under the measured line, which follows it so closely that a
+    // thin one would be hidden.
     let band = RGBColor(255, 150, 150).stroke_width(8);
     chart
         .draw_series(LineSeries::new(line, band))?
@@ -164,7 +174,9 @@ pub fn plot(convergence: &Convergence, path: &Path) -> Result<(), Box<dyn std::e
     chart
         .draw_series(LineSeries::new(points.clone(), BLUE.stroke_width(2)))?
         .label("measured")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+        .legend(|(x, y)| {
+            PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2))
+        });
     chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))?;
     chart
         .configure_series_labels()

@@ -1,6 +1,7 @@
-//! The figures of the book: which stage makes each, with which arguments, and how to render
-//! them. The arguments are parsed by each stage's own command line ([`StageCommand`]), so a
-//! figure is exactly what `cargo run --release -p <stage> -- <arguments>` writes.
+//! The figures of the book: which stage makes each, with which arguments, and how
+//! to render them. The arguments are parsed by each stage's own command line
+//! ([`StageCommand`]), so a figure is exactly what
+//! `cargo run --release -p <stage> -- <arguments>` writes.
 
 pub mod convergence;
 pub mod diagrams;
@@ -23,7 +24,8 @@ pub struct Figure {
     pub stage: &'static str,
     /// Its arguments, after `cargo run --release -p <stage> --`.
     pub arguments: &'static str,
-    /// Quick enough (well under a second) for the tests to render again at full size.
+    /// Quick enough (well under a second) for the tests to render again at full
+    /// size.
     pub quick: bool,
 }
 
@@ -81,8 +83,8 @@ const fn extra(
     }
 }
 
-/// Every figure, in the book's order: the report's, this course's own, and the pictures of the
-/// chapters' classic mistakes.
+/// Every figure, in the book's order: the report's, this course's own, and the
+/// pictures of the chapters' classic mistakes.
 #[rustfmt::skip]
 pub const FIGURES: &[Figure] = &[
     extra("fig00-flat.png", "The step before lighting: a flat disc", "stage1_light", "--flat", true),
@@ -146,7 +148,8 @@ pub struct Rendered {
     pub gamma: f64,
     /// The hash of its 8-bit pixels.
     pub hash: String,
-    /// Render time, seconds (the rendering alone, as the stage's binary reports it).
+    /// Render time, seconds (the rendering alone, as the stage's binary reports
+    /// it).
     pub seconds: f64,
     /// Rays traced.
     pub rays: u64,
@@ -164,7 +167,8 @@ impl std::fmt::Display for FigureError {
 
 impl std::error::Error for FigureError {}
 
-/// Renders the figure on `threads` threads, as its stage's binary would with its arguments.
+/// Renders the figure on `threads` threads, as its stage's binary would with its
+/// arguments.
 pub fn render(figure: &Figure, threads: usize) -> Result<Rendered, FigureError> {
     let arguments: Vec<&str> = figure.arguments.split_whitespace().collect();
     stages::render(figure.stage, &arguments, threads)

@@ -1,12 +1,12 @@
-//! The book's listings as a reader sees them: an anchored part of a file, taken out of its
-//! `impl` block, is shown without the indentation it has there.
+//! The book's listings as a reader sees them: an anchored part of a file, taken out
+//! of its `impl` block, is shown without the indentation it has there.
 
-/// The widest line a listing may have, in characters: what the book's page shows without a
-/// scroll bar at its usual width.
+/// The widest line a listing may have, in characters: what the book's page shows
+/// without a scroll bar at its usual width.
 pub const MAX_COLUMNS: usize = 84;
 
-/// `markdown` with the lines of every fenced code block shifted left by their common
-/// indentation.
+/// `markdown` with the lines of every fenced code block shifted left by their
+/// common indentation.
 pub fn dedent_code_blocks(markdown: &str) -> String {
     let mut out = String::with_capacity(markdown.len());
     let mut block: Option<Vec<&str>> = None;
@@ -44,7 +44,9 @@ pub fn dedent(lines: &[&str]) -> String {
         .iter()
         .map(|line| line.get(indent..).filter(|_| !line.trim().is_empty()))
         .zip(lines)
-        .map(|(shifted, line)| shifted.unwrap_or(if line.ends_with('\n') { "\n" } else { "" }))
+        .map(|(shifted, line)| {
+            shifted.unwrap_or(if line.ends_with('\n') { "\n" } else { "" })
+        })
         .collect()
 }
 

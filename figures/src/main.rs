@@ -1,7 +1,7 @@
-//! `cargo run --release -p figures`: renders every figure of the book at 512 x 512 into
-//! `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`), the table of render
-//! times of chapter 8 (`times.md`), its convergence plot (`convergence.svg`), and the diagrams
-//! (`diagrams/*.svg`).
+//! `cargo run --release -p figures`: renders every figure of the book at 512 x 512
+//! into `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`),
+//! the table of render times of chapter 8 (`times.md`), its convergence plot
+//! (`convergence.svg`), and the diagrams (`diagrams/*.svg`).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -12,7 +12,8 @@ use figures::convergence;
 use figures::manifest::{Entry, Manifest};
 use figures::{FIGURES, cores, render};
 
-/// Renders the figures of the book, their manifest, and the convergence plot of chapter 8.
+/// Renders the figures of the book, their manifest, and the convergence plot of
+/// chapter 8.
 #[derive(Parser)]
 #[command(name = "figures", version)]
 struct Options {
@@ -20,7 +21,8 @@ struct Options {
     #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../book/src/figures"))]
     out: PathBuf,
 
-    /// Render only the figures with these file names (the others keep their manifest entries)
+    /// Render only the figures with these file names (the others keep their
+    /// manifest entries)
     #[arg(long, value_name = "FILE")]
     only: Vec<String>,
 
@@ -28,7 +30,8 @@ struct Options {
     #[arg(long)]
     no_convergence: bool,
 
-    /// Write only the diagrams (`diagrams/*.svg`, well under a second), not the figures
+    /// Write only the diagrams (`diagrams/*.svg`, well under a second), not the
+    /// figures
     #[arg(long)]
     diagrams_only: bool,
 }
@@ -67,7 +70,8 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
     let threads = cores();
     let mut entries = Vec::new();
     for figure in FIGURES {
-        let wanted = options.only.is_empty() || options.only.iter().any(|f| f == figure.file);
+        let wanted = options.only.is_empty()
+            || options.only.iter().any(|f| f == figure.file);
         if !wanted {
             if let Some(entry) = previous
                 .as_ref()

@@ -1,5 +1,6 @@
-//! The manifest of the figures: what each is, the command that makes it, the hash of its
-//! pixels and its render time. Written by `cargo run --release -p figures`, read by the tests.
+//! The manifest of the figures: what each is, the command that makes it, the hash
+//! of its pixels and its render time. Written by `cargo run --release -p figures`,
+//! read by the tests.
 
 use serde::{Deserialize, Serialize};
 

@@ -1,6 +1,6 @@
-//! The one list of the course's stages. The figures, the snapshot tests, the thread tests and
-//! the tests of the fast engines all go through it, so a new stage is one line here (and its
-//! figures in [`FIGURES`](crate::FIGURES)).
+//! The one list of the course's stages. The figures, the snapshot tests, the thread
+//! tests and the tests of the fast engines all go through it, so a new stage is one
+//! line here (and its figures in [`FIGURES`](crate::FIGURES)).
 
 use std::time::Instant;
 
@@ -17,8 +17,9 @@ use crate::{FigureError, Rendered};
 pub struct StageEntry {
     /// The crate's name, which is also its binary's.
     pub name: &'static str,
-    /// Whether the stage runs a faster engine than its chapter's code by default, in which case
-    /// `--plain` runs the chapter's code and must give the same pixels.
+    /// Whether the stage runs a faster engine than its chapter's code by default,
+    /// in which case `--plain` runs the chapter's code and must give the same
+    /// pixels.
     pub fast_engine: bool,
     render: fn(&[&str], usize) -> Result<Rendered, FigureError>,
     describe: fn() -> Result<Scene, FigureError>,
@@ -26,9 +27,13 @@ pub struct StageEntry {
 }
 
 impl StageEntry {
-    /// Renders the stage with `arguments` (as after `cargo run -p <stage> --`) on `threads`
-    /// threads.
-    pub fn render(&self, arguments: &[&str], threads: usize) -> Result<Rendered, FigureError> {
+    /// Renders the stage with `arguments` (as after `cargo run -p <stage> --`) on
+    /// `threads` threads.
+    pub fn render(
+        &self,
+        arguments: &[&str],
+        threads: usize,
+    ) -> Result<Rendered, FigureError> {
         (self.render)(arguments, threads)
     }
 
@@ -74,12 +79,17 @@ pub fn find(name: &str) -> Result<&'static StageEntry, FigureError> {
 }
 
 /// Renders stage `name` with `arguments` on `threads` threads.
-pub fn render(name: &str, arguments: &[&str], threads: usize) -> Result<Rendered, FigureError> {
+pub fn render(
+    name: &str,
+    arguments: &[&str],
+    threads: usize,
+) -> Result<Rendered, FigureError> {
     find(name)?.render(arguments, threads)
 }
 
 fn accepts<C: StageCommand>(arguments: &[&str]) -> bool {
-    let args = std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
+    let args =
+        std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
     C::try_parse_from(args).is_ok()
 }
 
@@ -95,11 +105,15 @@ fn render_with<C: StageCommand>(
     arguments: &[&str],
     threads: usize,
 ) -> Result<Rendered, FigureError> {
-    let args = std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
-    let command = C::try_parse_from(args).map_err(|e| FigureError(e.to_string()))?;
+    let args =
+        std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
+    let command =
+        C::try_parse_from(args).map_err(|e| FigureError(e.to_string()))?;
     let (stage, common) = (command.stage(), command.common());
     let scene = match &common.scene {
-        Some(path) => scene_file::load(path).map_err(|e| FigureError(e.to_string()))?,
+        Some(path) => {
+            scene_file::load(path).map_err(|e| FigureError(e.to_string()))?
+        }
         None => stage.scene(),
     };
     let start = Instant::now();

@@ -1,6 +1,6 @@
-//! Limits of the system the binary runs on: memory, file size, who may replace a file. Each is
-//! met with one line and exit code 1, before rendering where it can be known then, and with
-//! nothing left behind.
+//! Limits of the system the binary runs on: memory, file size, who may replace a
+//! file. Each is met with one line and exit code 1, before rendering where it can
+//! be known then, and with nothing left behind.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -8,7 +8,8 @@ use std::time::{Duration, Instant};
 
 use super::listing;
 
-/// Runs `binary args` in `folder` through `sh -c`, after the shell commands `setup` (limits).
+/// Runs `binary args` in `folder` through `sh -c`, after the shell commands `setup`
+/// (limits).
 fn run_limited(setup: &str, binary: &str, folder: &Path, args: &[&str]) -> Output {
     Command::new("sh")
         .arg("-c")
@@ -30,8 +31,9 @@ fn one_error_line(output: &Output, code: i32, says: &str, shown: &str) {
     );
 }
 
-/// The largest image under a memory limit too small for it: refused before rendering (so at
-/// once), for each format with its own need. Linux only (`ulimit -v`).
+/// The largest image under a memory limit too small for it: refused before
+/// rendering (so at once), for each format with its own need. Linux only
+/// (`ulimit -v`).
 pub fn check_memory_limits(binary: &str) {
     if !cfg!(target_os = "linux") {
         return;
@@ -63,8 +65,9 @@ pub fn check_memory_limits(binary: &str) {
     }
 }
 
-/// A file-size limit hit while writing (as a full disk would be): the file system's own error,
-/// not the encoder's ("Format error ..."), the old file kept, no temporary file left.
+/// A file-size limit hit while writing (as a full disk would be): the file system's
+/// own error, not the encoder's ("Format error ..."), the old file kept, no
+/// temporary file left.
 pub fn check_file_too_large(binary: &str) {
     if !cfg!(unix) {
         return;
@@ -72,9 +75,11 @@ pub fn check_file_too_large(binary: &str) {
     for name in ["out.png", "out.bmp", "out.exr"] {
         let folder = tempfile::tempdir().expect("temporary folder");
         std::fs::write(folder.path().join(name), "previous").expect("old file");
-        // SIGXFSZ ignored, so that the write fails with EFBIG instead of killing the process.
+        // SIGXFSZ ignored, so that the write fails with EFBIG instead of killing
+        // the process.
         let args = ["--width", "128", "--height", "128", "-o", name];
-        let output = run_limited("trap '' XFSZ; ulimit -f 1", binary, folder.path(), &args);
+        let output =
+            run_limited("trap '' XFSZ; ulimit -f 1", binary, folder.path(), &args);
         one_error_line(
             &output,
             1,
@@ -95,7 +100,8 @@ pub fn check_permissions_kept(binary: &str) {
         let folder = tempfile::tempdir().expect("temporary folder");
         let path = folder.path().join("out.png");
         std::fs::write(&path, "previous").expect("old file");
-        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o600)).expect("chmod");
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o600))
+            .expect("chmod");
         let output = super::run_in(
             binary,
             folder.path(),
@@ -111,8 +117,9 @@ pub fn check_permissions_kept(binary: &str) {
     let _ = binary;
 }
 
-/// A file of someone else in a sticky folder (like /tmp) cannot be replaced by a rename: said
-/// before rendering. Needs root, to make the files and run the binary as `nobody`.
+/// A file of someone else in a sticky folder (like /tmp) cannot be replaced by a
+/// rename: said before rendering. Needs root, to make the files and run the binary
+/// as `nobody`.
 pub fn check_sticky_folder(binary: &str) {
     #[cfg(target_os = "linux")]
     {
@@ -127,7 +134,8 @@ pub fn check_sticky_folder(binary: &str) {
         std::fs::set_permissions(folder.path(), open).expect("chmod");
         let sticky = folder.path().join("shared");
         std::fs::create_dir(&sticky).expect("folder");
-        std::fs::set_permissions(&sticky, std::fs::Permissions::from_mode(0o1777)).expect("chmod");
+        std::fs::set_permissions(&sticky, std::fs::Permissions::from_mode(0o1777))
+            .expect("chmod");
         std::fs::write(sticky.join("x.png"), "root's file").expect("file");
         let start = Instant::now();
         let output = Command::new("setpriv")

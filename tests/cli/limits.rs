@@ -1,5 +1,5 @@
-//! Scenes that JSON accepts but the arithmetic of the stages cannot render: each is refused
-//! before rendering, with exit code 2 and the field named.
+//! Scenes that JSON accepts but the arithmetic of the stages cannot render: each is
+//! refused before rendering, with exit code 2 and the field named.
 
 use serde_json::{Value, json};
 
@@ -8,10 +8,12 @@ use super::{Case, edited};
 /// One refused scene per limit, made from the stage's own scene (`--describe`).
 pub fn cases(scene: &str) -> Vec<Case> {
     let bad_scene = |says: &str, edit: &dyn Fn(&mut Value)| {
-        Case::new(&["--scene", "s.json"], 2, says).with_file("s.json", &edited(scene, edit))
+        Case::new(&["--scene", "s.json"], 2, says)
+            .with_file("s.json", &edited(scene, edit))
     };
     vec![
-        // A light exactly on a surface point that the camera sees: 0 / 0 in the direct light.
+        // A light exactly on a surface point that the camera sees: 0 / 0 in the
+        // direct light.
         bad_scene(
             "light.position must not lie on the surface of spheres[0]",
             &|j| {
@@ -46,7 +48,8 @@ pub fn cases(scene: &str) -> Vec<Case> {
         bad_scene("camera.up must not be parallel", &|j| {
             let eye = vector(&j["camera"]["position"]);
             let target = vector(&j["camera"]["look_at"]);
-            j["camera"]["up"] = json!([0, 1, 2].map(|i| 3.0 * (target[i] - eye[i])));
+            j["camera"]["up"] =
+                json!([0, 1, 2].map(|i| 3.0 * (target[i] - eye[i])));
         }),
         bad_scene("camera.look_at must be at least 1e-6 away", &|j| {
             let mut eye = vector(&j["camera"]["position"]);
@@ -58,7 +61,8 @@ pub fn cases(scene: &str) -> Vec<Case> {
             &|j| j["spheres"][0]["center"] = json!([1.0, 2.0, 3.0, 4.0]),
         ),
         bad_scene("unknown field `albedo`", &|j| {
-            j["spheres"][0]["material"] = json!({ "type": "mirror", "albedo": [1, 1, 1] })
+            j["spheres"][0]["material"] =
+                json!({ "type": "mirror", "albedo": [1, 1, 1] })
         }),
         bad_scene("unknown field `ior`", &|j| {
             j["spheres"][0]["material"] = json!({ "type": "mirror", "ior": 1.5 })

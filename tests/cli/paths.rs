@@ -1,4 +1,5 @@
-//! Paths that cannot take the image, found before rendering: each is refused at once.
+//! Paths that cannot take the image, found before rendering: each is refused at
+//! once.
 
 use super::Case;
 
@@ -40,8 +41,9 @@ pub fn cases() -> Vec<Case> {
         ));
     }
     if cfg!(target_os = "linux") {
-        // Reading a process's own memory at offset 0 fails with EIO, even for root: a file that
-        // is there but cannot be read, which is the system's failure (exit 1).
+        // Reading a process's own memory at offset 0 fails with EIO, even for root:
+        // a file that is there but cannot be read, which is the system's failure
+        // (exit 1).
         cases.push(Case::new(
             &["--scene", "/proc/self/mem"],
             1,

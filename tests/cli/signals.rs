@@ -1,5 +1,6 @@
-//! Signals: a render stopped while it runs, or while its file is being written, keeps the
-//! previous file, leaves nothing behind and exits with 128 + the signal's number.
+//! Signals: a render stopped while it runs, or while its file is being written,
+//! keeps the previous file, leaves nothing behind and exits with 128 + the signal's
+//! number.
 
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -16,12 +17,18 @@ pub fn exit_code(signal: &str) -> i32 {
     }
 }
 
-/// Starts a render over an existing `out.<extension>` and sends it `signal` as soon as its
-/// temporary file appears, that is while the image is being encoded and written. Checks that
-/// it then exits with the signal's code and one line, that the old file is untouched and that
-/// no temporary file is left. `render` must take long enough to write for the signal to come
-/// before the rename (a 4096 x 4096 BMP takes a quarter of a second or more).
-pub fn interrupt_while_writing(binary: &str, render: &[&str], extension: &str, signal: &str) {
+/// Starts a render over an existing `out.<extension>` and sends it `signal` as soon
+/// as its temporary file appears, that is while the image is being encoded and
+/// written. Checks that it then exits with the signal's code and one line, that the
+/// old file is untouched and that no temporary file is left. `render` must take
+/// long enough to write for the signal to come before the rename (a 4096 x 4096 BMP
+/// takes a quarter of a second or more).
+pub fn interrupt_while_writing(
+    binary: &str,
+    render: &[&str],
+    extension: &str,
+    signal: &str,
+) {
     let folder = tempfile::tempdir().expect("temporary folder");
     let name = format!("out.{extension}");
     let previous = b"the previous figure".to_vec();
@@ -73,13 +80,19 @@ pub fn interrupt_while_writing(binary: &str, render: &[&str], extension: &str, s
     assert_eq!(listing(folder.path()), vec![name], "files left behind");
 }
 
-/// Starts a long render over an existing `out.png`, sends it `signal` after half a second, and
-/// checks that it stops within two seconds, that `out.png` is untouched and that nothing else
-/// was left in the folder. Returns the exit code and stderr (`None` if killed by the signal).
-pub fn interrupt(binary: &str, long_render: &[&str], signal: &str) -> (Option<i32>, String) {
+/// Starts a long render over an existing `out.png`, sends it `signal` after half a
+/// second, and checks that it stops within two seconds, that `out.png` is untouched
+/// and that nothing else was left in the folder. Returns the exit code and stderr
+/// (`None` if killed by the signal).
+pub fn interrupt(
+    binary: &str,
+    long_render: &[&str],
+    signal: &str,
+) -> (Option<i32>, String) {
     let folder = tempfile::tempdir().expect("temporary folder");
     let previous = b"the previous figure".to_vec();
-    std::fs::write(folder.path().join("out.png"), &previous).expect("previous file");
+    std::fs::write(folder.path().join("out.png"), &previous)
+        .expect("previous file");
     let mut child = Command::new(binary)
         .args(long_render)
         .args(["-o", "out.png"])
@@ -110,8 +123,11 @@ pub fn interrupt(binary: &str, long_render: &[&str], signal: &str) -> (Option<i3
         std::thread::sleep(Duration::from_millis(10));
     };
     let mut stderr = String::new();
-    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
-        .expect("read stderr");
+    std::io::Read::read_to_string(
+        &mut child.stderr.take().expect("stderr"),
+        &mut stderr,
+    )
+    .expect("read stderr");
     assert_eq!(
         std::fs::read(folder.path().join("out.png")).expect("out.png"),
         previous,

@@ -1,5 +1,6 @@
-//! Standard output and standard error that cannot be written: a full device, a reader that has
-//! gone. None of them may make a binary panic or abort; a written image stays written.
+//! Standard output and standard error that cannot be written: a full device, a
+//! reader that has gone. None of them may make a binary panic or abort; a written
+//! image stays written.
 
 use std::io::Read;
 use std::path::Path;
@@ -14,7 +15,13 @@ fn args(list: &[&str]) -> Vec<String> {
 }
 
 /// Runs `binary` in `folder` with stdout and stderr as given.
-fn run_with(binary: &str, folder: &Path, args: &[String], stdout: Stdio, stderr: Stdio) -> Output {
+fn run_with(
+    binary: &str,
+    folder: &Path,
+    args: &[String],
+    stdout: Stdio,
+    stderr: Stdio,
+) -> Output {
     Command::new(binary)
         .args(args)
         .current_dir(folder)
@@ -28,7 +35,8 @@ fn full() -> Stdio {
     Stdio::from(std::fs::File::create("/dev/full").expect("/dev/full"))
 }
 
-/// Checks every case of a stream that cannot be written (Linux: they need `/dev/full`).
+/// Checks every case of a stream that cannot be written (Linux: they need
+/// `/dev/full`).
 pub fn check_streams(binary: &str) {
     if !Path::new("/dev/full").exists() {
         return;
@@ -37,14 +45,16 @@ pub fn check_streams(binary: &str) {
     let at = folder.path();
     let small = args(&["--width", "8", "--height", "6", "-o", "p.png"]);
 
-    // A full standard output after the render: exit 1, the image is there all the same.
+    // A full standard output after the render: exit 1, the image is there all the
+    // same.
     let output = run_with(binary, at, &small, full(), Stdio::piped());
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(1), "stdout full: {stderr}");
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
     assert!(
-        stderr.contains("cannot write to standard output (the image p.png was written)")
-            && stderr.contains("No space left on device"),
+        stderr.contains(
+            "cannot write to standard output (the image p.png was written)"
+        ) && stderr.contains("No space left on device"),
         "{stderr}"
     );
     assert_eq!(
@@ -54,7 +64,8 @@ pub fn check_streams(binary: &str) {
     );
     assert_eq!(listing(at), vec!["p.png".to_string()]);
 
-    // A full stderr with a usage error, and --help or --describe into a full stdout.
+    // A full stderr with a usage error, and --help or --describe into a full
+    // stdout.
     for (list, code) in [
         (&["--width", "0"][..], 2),
         (&["--help"][..], 1),
@@ -80,10 +91,11 @@ pub fn check_streams(binary: &str) {
     check_closed_pipes(binary, at);
 }
 
-/// A reader that goes away: after one byte of a long `--describe`, and before a render ends.
+/// A reader that goes away: after one byte of a long `--describe`, and before a
+/// render ends.
 fn check_closed_pipes(binary: &str, at: &Path) {
-    // Some 1500 spheres: well over a pipe's 64 kB, so the writer is still writing when the
-    // reader leaves.
+    // Some 1500 spheres: well over a pipe's 64 kB, so the writer is still writing
+    // when the reader leaves.
     let scene = edited(&describe(binary), |j| {
         let first = j["spheres"][0].clone();
         let spheres: Vec<Value> = (0..1500)
@@ -139,7 +151,9 @@ fn check_closed_pipes(binary: &str, at: &Path) {
 /// The width and height in a PNG file's header, if it is one.
 pub fn png_size(path: &Path) -> Option<(u32, u32)> {
     let bytes = std::fs::read(path).ok()?;
-    let number = |at: usize| Some(u32::from_be_bytes(bytes.get(at..at + 4)?.try_into().ok()?));
+    let number = |at: usize| {
+        Some(u32::from_be_bytes(bytes.get(at..at + 4)?.try_into().ok()?))
+    };
     (bytes.get(1..4) == Some(b"PNG")).then_some(())?;
     Some((number(16)?, number(20)?))
 }

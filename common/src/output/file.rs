@@ -1,9 +1,9 @@
 //! The temporary file, the encoder's thread and the final rename.
 //!
-//! The encoder runs on a thread of its own while this one watches for a stop request, so that a
-//! stop does not wait for a write that does not return: the temporary file is removed (which
-//! needs the disk to answer) and the caller told, and the thread, if it is stuck, ends with the
-//! process.
+//! The encoder runs on a thread of its own while this one watches for a stop
+//! request, so that a stop does not wait for a write that does not return: the
+//! temporary file is removed (which needs the disk to answer) and the caller told,
+//! and the thread, if it is stuck, ends with the process.
 
 use std::fs::{self, File};
 use std::io::{self, BufWriter, Seek, SeekFrom, Write};
@@ -16,9 +16,13 @@ use super::{Pixels, WriteError, folder_of};
 /// How often a stop request is looked for while the encoder works.
 const POLL: Duration = Duration::from_millis(20);
 
-/// Writes `pixels` to a temporary file beside `path`, then renames it over `path`, unless `stop`
-/// says otherwise first.
-pub fn write(path: &Path, pixels: Pixels, stop: fn() -> bool) -> Result<(), WriteError> {
+/// Writes `pixels` to a temporary file beside `path`, then renames it over `path`,
+/// unless `stop` says otherwise first.
+pub fn write(
+    path: &Path,
+    pixels: Pixels,
+    stop: fn() -> bool,
+) -> Result<(), WriteError> {
     let previous = fs::metadata(path).ok().map(|m| m.permissions());
     let mut builder = tempfile::Builder::new();
     builder.prefix(".partial-").suffix(".tmp");
@@ -46,7 +50,9 @@ pub fn write(path: &Path, pixels: Pixels, stop: fn() -> bool) -> Result<(), Writ
                 outcome?;
                 break;
             }
-            Err(RecvTimeoutError::Timeout) if stop() => return Err(WriteError::Stopped),
+            Err(RecvTimeoutError::Timeout) if stop() => {
+                return Err(WriteError::Stopped);
+            }
             Err(RecvTimeoutError::Timeout) => {}
             Err(RecvTimeoutError::Disconnected) => {
                 return Err(WriteError::Io(io::Error::other(
@@ -55,7 +61,8 @@ pub fn write(path: &Path, pixels: Pixels, stop: fn() -> bool) -> Result<(), Writ
             }
         }
     }
-    // The last moment to change one's mind: after the rename the new image is in place.
+    // The last moment to change one's mind: after the rename the new image is in
+    // place.
     if stop() {
         return Err(WriteError::Stopped);
     }
@@ -66,7 +73,11 @@ pub fn write(path: &Path, pixels: Pixels, stop: fn() -> bool) -> Result<(), Writ
 }
 
 /// Encodes into the file and makes it durable; on failure, the cause that matters.
-fn encode(file: File, pixels: &Pixels, stop: fn() -> bool) -> Result<(), WriteError> {
+fn encode(
+    file: File,
+    pixels: &Pixels,
+    stop: fn() -> bool,
+) -> Result<(), WriteError> {
     let file = encode_into(file, pixels, stop)?;
     file.sync_all()?;
     Ok(())
@@ -97,13 +108,14 @@ pub(super) fn encode_into<W: Write + Seek>(
     match encoded {
         Ok(()) => Ok(sink.inner),
         Err(_) if sink.stopped => Err(WriteError::Stopped),
-        // The encoder may have wrapped the file's error in one of its own ("Format error ...");
-        // the file's own error says what happened.
+        // The encoder may have wrapped the file's error in one of its own ("Format
+        // error ..."); the file's own error says what happened.
         Err(error) => Err(WriteError::Io(sink.failure.take().unwrap_or(error))),
     }
 }
 
-/// The file, refusing to go on once a stop is requested, and keeping the first error it gave.
+/// The file, refusing to go on once a stop is requested, and keeping the first
+/// error it gave.
 struct Watched<W> {
     inner: W,
     stop: fn() -> bool,

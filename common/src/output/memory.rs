@@ -1,8 +1,9 @@
 //! The memory a render and its file need, checked before the render starts.
 //!
-//! The image is 12 bytes a pixel (three `f32`). Writing an 8-bit file (PNG, BMP) adds 3 bytes a
-//! pixel for the display values; writing EXR encodes the image's own buffer. The encoders add a
-//! few megabytes of their own, which [`ENCODER_MARGIN`] covers with room to spare.
+//! The image is 12 bytes a pixel (three `f32`). Writing an 8-bit file (PNG, BMP)
+//! adds 3 bytes a pixel for the display values; writing EXR encodes the image's own
+//! buffer. The encoders add a few megabytes of their own, which [`ENCODER_MARGIN`]
+//! covers with room to spare.
 
 use super::Format;
 
@@ -19,8 +20,9 @@ pub fn need(width: u32, height: u32, format: Format) -> u64 {
     pixels * per_pixel + ENCODER_MARGIN
 }
 
-/// Whether `bytes` can be had now: they are asked for, and given back at once. Under a limit on
-/// the process's memory (`ulimit -v`), this fails when the render and its encoding would.
+/// Whether `bytes` can be had now: they are asked for, and given back at once.
+/// Under a limit on the process's memory (`ulimit -v`), this fails when the render
+/// and its encoding would.
 pub fn available(bytes: u64) -> bool {
     let Ok(bytes) = usize::try_from(bytes) else {
         return false;

@@ -1,4 +1,5 @@
-//! The image in the form a file format encodes: 8-bit display values, or the linear floats.
+//! The image in the form a file format encodes: 8-bit display values, or the linear
+//! floats.
 
 use std::io::{Seek, Write};
 
@@ -7,8 +8,8 @@ use image::{ImageBuffer, ImageFormat, ImageResult, Rgb};
 use super::Format;
 use crate::image::Image;
 
-/// An image ready for its encoder; it owns its buffer, so that it can be encoded on a thread of
-/// its own.
+/// An image ready for its encoder; it owns its buffer, so that it can be encoded on
+/// a thread of its own.
 #[derive(Debug)]
 pub struct Pixels {
     width: u32,
@@ -25,8 +26,9 @@ enum Data {
     Linear(Vec<f32>),
 }
 
-/// The memory an encoding needs besides the image, allocated before the render so that a lack
-/// of it is known before the render: the display values of an 8-bit file, 3 bytes a pixel.
+/// The memory an encoding needs besides the image, allocated before the render so
+/// that a lack of it is known before the render: the display values of an 8-bit
+/// file, 3 bytes a pixel.
 #[derive(Debug)]
 pub struct Reserved {
     format: Format,
@@ -34,8 +36,8 @@ pub struct Reserved {
 }
 
 impl Reserved {
-    /// The buffers for a `width` x `height` image written as `format`, or the number of bytes
-    /// they need if they cannot be allocated.
+    /// The buffers for a `width` x `height` image written as `format`, or the
+    /// number of bytes they need if they cannot be allocated.
     pub fn new(width: u32, height: u32, format: Format) -> Result<Reserved, usize> {
         let mut display = Vec::new();
         if format != Format::Exr {
@@ -54,10 +56,15 @@ impl Reserved {
 }
 
 impl Pixels {
-    /// The image, taken, ready to be encoded for a display of `gamma` in the format `reserved`
-    /// was made for. An EXR file uses the image's own buffer; an 8-bit one the reserved bytes.
-    /// The error is the number of bytes needed if more had to be allocated and could not be.
-    pub fn new(image: Image, reserved: Reserved, gamma: f64) -> Result<Pixels, usize> {
+    /// The image, taken, ready to be encoded for a display of `gamma` in the format
+    /// `reserved` was made for. An EXR file uses the image's own buffer; an 8-bit
+    /// one the reserved bytes. The error is the number of bytes needed if more had
+    /// to be allocated and could not be.
+    pub fn new(
+        image: Image,
+        reserved: Reserved,
+        gamma: f64,
+    ) -> Result<Pixels, usize> {
         let (width, height) = (image.width(), image.height());
         let format = reserved.format;
         let data = match format {
@@ -76,8 +83,13 @@ impl Pixels {
         })
     }
 
-    /// [`Pixels::new`] for an image that stays with its owner (a copy of its floats for EXR).
-    pub fn copied(image: &Image, format: Format, gamma: f64) -> Result<Pixels, usize> {
+    /// [`Pixels::new`] for an image that stays with its owner (a copy of its floats
+    /// for EXR).
+    pub fn copied(
+        image: &Image,
+        format: Format,
+        gamma: f64,
+    ) -> Result<Pixels, usize> {
         let data = match format {
             Format::Png | Format::Bmp => Data::Display(image.try_to_rgb8(gamma)?),
             Format::Exr => {

@@ -1,4 +1,5 @@
-//! Whether an output path can be written, found out before a long render rather than after it.
+//! Whether an output path can be written, found out before a long render rather
+//! than after it.
 
 use std::fmt;
 use std::fs;
@@ -7,14 +8,15 @@ use std::path::Path;
 
 use super::{Format, folder_of};
 
-/// The longest file name most file systems take, in bytes (Linux's and macOS's `NAME_MAX`).
+/// The longest file name most file systems take, in bytes (Linux's and macOS's
+/// `NAME_MAX`).
 pub const MAX_NAME_BYTES: usize = 255;
 
 /// Why an output path cannot be written.
 #[derive(Debug, PartialEq, Eq)]
 pub enum TargetError {
-    /// The path itself is wrong: no format, a folder, a folder that does not exist, a name too
-    /// long. The command must change.
+    /// The path itself is wrong: no format, a folder, a folder that does not exist,
+    /// a name too long. The command must change.
     Wrong(String),
     /// The path is right but the system will not let the file be written there.
     Refused(String),
@@ -28,18 +30,22 @@ impl fmt::Display for TargetError {
     }
 }
 
-/// Checks that an image can be written at `path`, and returns the format its extension asks
-/// for. Creates and removes a probe file in the folder; writes nothing else.
+/// Checks that an image can be written at `path`, and returns the format its
+/// extension asks for. Creates and removes a probe file in the folder; writes
+/// nothing else.
 pub fn check(path: &Path) -> Result<Format, TargetError> {
     let shown = path.display();
-    let wrong = |why: String| Err(TargetError::Wrong(format!("--output {shown}: {why}")));
+    let wrong =
+        |why: String| Err(TargetError::Wrong(format!("--output {shown}: {why}")));
     let format = match Format::from_path(path) {
         Ok(format) => format,
         Err(unknown) => return wrong(unknown.to_string()),
     };
     let text = path.as_os_str().as_encoded_bytes();
     if text.ends_with(b"/") || text.ends_with(b"/.") || path.file_name().is_none() {
-        return wrong("ends with '/', so it names a folder, not a file".to_string());
+        return wrong(
+            "ends with '/', so it names a folder, not a file".to_string(),
+        );
     }
     let name_bytes = path.file_name().map_or(0, |name| name.len());
     if name_bytes > MAX_NAME_BYTES {
@@ -50,7 +56,9 @@ pub fn check(path: &Path) -> Result<Format, TargetError> {
     let folder = folder_of(path);
     match fs::metadata(folder) {
         Ok(meta) if meta.is_dir() => {}
-        Ok(_) => return wrong(format!("{} is a file, not a folder", folder.display())),
+        Ok(_) => {
+            return wrong(format!("{} is a file, not a folder", folder.display()));
+        }
         Err(e) => return Err(folder_error(path, folder, e)),
     }
     let existing = match fs::metadata(path) {
@@ -68,7 +76,11 @@ pub fn check(path: &Path) -> Result<Format, TargetError> {
         .prefix(".probe-")
         .tempfile_in(folder)
         .map_err(|e| {
-            TargetError::Refused(format!("cannot write in {}: {}", folder.display(), e))
+            TargetError::Refused(format!(
+                "cannot write in {}: {}",
+                folder.display(),
+                e
+            ))
         })?;
     if let Some(existing) = existing {
         replaceable(path, folder, &existing, probe.path())?;
@@ -88,7 +100,10 @@ fn folder_error(path: &Path, folder: &Path, error: std::io::Error) -> TargetErro
             let file = first_file_on_the_way(folder);
             TargetError::Wrong(format!(
                 "--output {shown}: {} is a file, not a folder",
-                file.map_or_else(|| folder.display().to_string(), |f| f.display().to_string())
+                file.map_or_else(
+                    || folder.display().to_string(),
+                    |f| f.display().to_string()
+                )
             ))
         }
         ErrorKind::InvalidFilename => TargetError::Wrong(format!(
@@ -98,7 +113,8 @@ fn folder_error(path: &Path, folder: &Path, error: std::io::Error) -> TargetErro
     }
 }
 
-/// The first ancestor of `folder`, from the root down, that exists and is not a folder.
+/// The first ancestor of `folder`, from the root down, that exists and is not a
+/// folder.
 fn first_file_on_the_way(folder: &Path) -> Option<&Path> {
     let mut ancestors: Vec<&Path> = folder
         .ancestors()
@@ -115,8 +131,9 @@ fn first_file_on_the_way(folder: &Path) -> Option<&Path> {
     None
 }
 
-/// Whether an existing file may be replaced by a rename: not, in a sticky folder (like /tmp),
-/// when it belongs to someone else than the user, who owns neither it nor the folder.
+/// Whether an existing file may be replaced by a rename: not, in a sticky folder
+/// (like /tmp), when it belongs to someone else than the user, who owns neither it
+/// nor the folder.
 #[cfg(unix)]
 fn replaceable(
     path: &Path,
@@ -126,7 +143,9 @@ fn replaceable(
 ) -> Result<(), TargetError> {
     use std::os::unix::fs::MetadataExt;
     const STICKY: u32 = 0o1000;
-    let (Ok(folder_meta), Ok(probe_meta)) = (fs::metadata(folder), fs::metadata(probe)) else {
+    let (Ok(folder_meta), Ok(probe_meta)) =
+        (fs::metadata(folder), fs::metadata(probe))
+    else {
         return Ok(());
     };
     // The probe was made by this process: its owner is who we write as.
@@ -188,7 +207,9 @@ mod tests {
             ("x.jpg", "unknown extension"),
         ] {
             match error_in(root, path) {
-                TargetError::Wrong(why) => assert!(why.contains(says), "{path}: {why}"),
+                TargetError::Wrong(why) => {
+                    assert!(why.contains(says), "{path}: {why}")
+                }
                 other => panic!("{path}: {other:?}"),
             }
         }

@@ -1,11 +1,14 @@
 //! Why a run failed, and the exit code that says so.
 //!
-//! - 2: the command or the scene is wrong (an option, a value, the scene's content, an output
-//!   path that cannot name a new image file, a scene path that names no file); change them.
-//! - 1: they are right, but the system could not do it: a file that cannot be read or written
-//!   (permission, a read or write error, a full disk), not enough memory, no threads.
-//! - 128 + the signal's number: stopped by SIGHUP (129), SIGINT (130) or SIGTERM (143); and
-//!   141 (as for SIGPIPE) when standard output was closed by its reader.
+//! - 2: the command or the scene is wrong (an option, a value, the scene's
+//!   content, an output path that cannot name a new image file, a scene path that
+//!   names no file); change them.
+//! - 1: they are right, but the system could not do it: a file that cannot be
+//!   read or written (permission, a read or write error, a full disk), not enough
+//!   memory, no threads.
+//! - 128 + the signal's number: stopped by SIGHUP (129), SIGINT (130) or SIGTERM
+//!   (143); and 141 (as for SIGPIPE) when standard output was closed by its
+//!   reader.
 
 use super::stop::Signal;
 
@@ -22,7 +25,8 @@ pub enum Failure {
     StdoutClosed,
 }
 
-/// The exit code of a run whose standard output was closed, as if SIGPIPE had ended it.
+/// The exit code of a run whose standard output was closed, as if SIGPIPE had ended
+/// it.
 pub const STDOUT_CLOSED: u8 = 128 + 13;
 
 impl Failure {

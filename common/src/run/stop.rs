@@ -1,10 +1,11 @@
 //! Stop requests: Ctrl-C (SIGINT), SIGTERM and SIGHUP.
 //!
-//! Until [`watch`] is called a signal has its default effect, which ends the process at once;
-//! that is right while nothing has been written yet (reading the scene, even from a terminal or
-//! a pipe that never ends). From [`watch`] on, a signal only sets a flag: the render stops at the
-//! next pixel, the encoding at its next write, and the run abandons the temporary file, keeps the
-//! previous image and exits with `128 + the signal's number`.
+//! Until [`watch`] is called a signal has its default effect, which ends the
+//! process at once; that is right while nothing has been written yet (reading the
+//! scene, even from a terminal or a pipe that never ends). From [`watch`] on, a
+//! signal only sets a flag: the render stops at the next pixel, the encoding at its
+//! next write, and the run abandons the temporary file, keeps the previous image
+//! and exits with `128 + the signal's number`.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
@@ -66,7 +67,8 @@ pub fn watch() -> std::io::Result<()> {
     {
         use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
         for number in [SIGHUP, SIGINT, SIGTERM] {
-            // The number first, then the flag: whoever sees the flag finds the number set.
+            // The number first, then the flag: whoever sees the flag finds the
+            // number set.
             signal_hook::flag::register_usize(number, &SIGNAL, number as usize)?;
             signal_hook::flag::register(number, &REQUESTED)?;
         }
@@ -77,7 +79,10 @@ pub fn watch() -> std::io::Result<()> {
 /// The signal that asked to stop, if one did.
 pub fn requested() -> Option<Signal> {
     if REQUESTED.load(Ordering::SeqCst) {
-        Some(Signal::from_number(SIGNAL.load(Ordering::SeqCst)).unwrap_or(Signal::Interrupt))
+        Some(
+            Signal::from_number(SIGNAL.load(Ordering::SeqCst))
+                .unwrap_or(Signal::Interrupt),
+        )
     } else {
         None
     }

@@ -1,15 +1,16 @@
 //! Standard output and standard error, written without ever panicking.
 //!
-//! `println!` panics when standard output cannot be written (a closed pipe, a full device), and
-//! a release build aborts on a panic. Here a closed pipe becomes [`Failure::StdoutClosed`] and
-//! any other error a message; an error line that cannot be printed is dropped.
+//! `println!` panics when standard output cannot be written (a closed pipe, a full
+//! device), and a release build aborts on a panic. Here a closed pipe becomes
+//! [`Failure::StdoutClosed`] and any other error a message; an error line that
+//! cannot be printed is dropped.
 
 use std::io::{self, ErrorKind, Write};
 
 use super::failure::Failure;
 
-/// Prints `text` and a newline on standard output. `context` says, on failure, what was being
-/// printed ("the scene", or that the image was written all the same).
+/// Prints `text` and a newline on standard output. `context` says, on failure, what
+/// was being printed ("the scene", or that the image was written all the same).
 pub fn print(text: &str, context: &str) -> Result<(), Failure> {
     let mut out = io::stdout().lock();
     match out

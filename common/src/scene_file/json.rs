@@ -1,4 +1,5 @@
-//! The JSON text of a scene: vectors on one line when printed, and errors in words when read.
+//! The JSON text of a scene: vectors on one line when printed, and errors in words
+//! when read.
 
 /// The fields of a scene that hold a vector of three numbers.
 const VECTORS: [&str; 5] = ["position", "look_at", "up", "center", "albedo"];
@@ -11,7 +12,8 @@ pub fn message(path: &str, error: &serde_json::Error) -> String {
     }
     let field = path.rsplit('.').next().unwrap_or(path);
     if VECTORS.contains(&field)
-        && (text.starts_with("trailing characters") || text.starts_with("invalid length"))
+        && (text.starts_with("trailing characters")
+            || text.starts_with("invalid length"))
     {
         let at = match (error.line(), error.column()) {
             (0, _) => String::new(),
@@ -22,8 +24,8 @@ pub fn message(path: &str, error: &serde_json::Error) -> String {
     format!("{path}: {text}")
 }
 
-/// Rewrites `[\n  1.0,\n  2.0\n]` as `[1.0, 2.0]` wherever an array holds only numbers, and
-/// leaves the text of strings as it is.
+/// Rewrites `[\n  1.0,\n  2.0\n]` as `[1.0, 2.0]` wherever an array holds only
+/// numbers, and leaves the text of strings as it is.
 pub fn inline_number_arrays(pretty: &str) -> String {
     let mut out = String::with_capacity(pretty.len());
     let mut rest = pretty;
@@ -37,9 +39,11 @@ pub fn inline_number_arrays(pretty: &str) -> String {
             rest = &after[end..];
             continue;
         }
-        match after.find(|c: char| !(c.is_ascii_digit() || " \n,.-+eE".contains(c))) {
+        match after.find(|c: char| !(c.is_ascii_digit() || " \n,.-+eE".contains(c)))
+        {
             Some(close) if after.as_bytes()[close] == b']' => {
-                let items: Vec<&str> = after[..close].split(',').map(str::trim).collect();
+                let items: Vec<&str> =
+                    after[..close].split(',').map(str::trim).collect();
                 out.push('[');
                 out.push_str(&items.join(", "));
                 out.push(']');
@@ -55,7 +59,8 @@ pub fn inline_number_arrays(pretty: &str) -> String {
     out
 }
 
-/// Where a JSON string whose opening quote has been read ends: just after its closing quote.
+/// Where a JSON string whose opening quote has been read ends: just after its
+/// closing quote.
 fn string_end(text: &str) -> usize {
     let mut escaped = false;
     for (index, c) in text.char_indices() {

@@ -1,11 +1,12 @@
 //! What JSON cannot say is wrong: the ranges a scene's numbers must lie in.
 //!
-//! The limits keep every accepted scene within what the arithmetic of the stages handles, so
-//! that every pixel is finite and every camera ray distinct (the property test of
-//! `tests/scenes.rs` checks it on mutated scenes). Coordinates of at most `1e6` keep squares and
-//! products far from the range of `f64`; a radius of at least `1e-3` keeps `1 / r` and the
-//! normal `(P - C) / r` meaningful; a light at least `1e-6` from every surface, with a power of
-//! at most `1e12`, bounds its `power / d^2` by `1e24`.
+//! The limits keep every accepted scene within what the arithmetic of the stages
+//! handles, so that every pixel is finite and every camera ray distinct (the
+//! property test of `tests/scenes.rs` checks it on mutated scenes). Coordinates of
+//! at most `1e6` keep squares and products far from the range of `f64`; a radius of
+//! at least `1e-3` keeps `1 / r` and the normal `(P - C) / r` meaningful; a light
+//! at least `1e-6` from every surface, with a power of at most `1e12`, bounds its
+//! `power / d^2` by `1e24`.
 
 use std::fmt;
 
@@ -15,13 +16,15 @@ use super::SceneError;
 use crate::material::Material;
 use crate::scene::Scene;
 
-/// The largest coordinate of a position (camera, light, sphere centre), in either direction.
+/// The largest coordinate of a position (camera, light, sphere centre), in either
+/// direction.
 pub const MAX_COORDINATE: f64 = 1e6;
 /// The smallest sphere radius.
 pub const MIN_RADIUS: f64 = 1e-3;
-/// The smallest sphere radius as a fraction of the scene's size (the diagonal of the box that
-/// holds the camera and every sphere). A normal `(P - C) / r` computed for a ray from as far
-/// as `D` is a unit vector only to within about `(D / r)^2 * 1e-16`: 1e-8 at this limit.
+/// The smallest sphere radius as a fraction of the scene's size (the diagonal of
+/// the box that holds the camera and every sphere). A normal `(P - C) / r` computed
+/// for a ray from as far as `D` is a unit vector only to within about
+/// `(D / r)^2 * 1e-16`: 1e-8 at this limit.
 pub const MIN_RADIUS_FRACTION: f64 = 1e-4;
 /// The largest sphere radius.
 pub const MAX_RADIUS: f64 = 1e6;
@@ -35,15 +38,18 @@ pub const MAX_FOV_DEGREES: f64 = 179.0;
 pub const MIN_IOR: f64 = 0.01;
 /// The largest refractive index.
 pub const MAX_IOR: f64 = 100.0;
-/// The shortest distance from the camera to the point it looks at, and the shortest `up`.
+/// The shortest distance from the camera to the point it looks at, and the shortest
+/// `up`.
 pub const MIN_CAMERA_LENGTH: f64 = 1e-6;
-/// How close the light may come to a sphere's surface: this fraction of the radius, and never
-/// less than this distance. On the surface the light's `1 / d^2` has no value.
+/// How close the light may come to a sphere's surface: this fraction of the radius,
+/// and never less than this distance. On the surface the light's `1 / d^2` has no
+/// value.
 pub const LIGHT_CLEARANCE: f64 = 1e-6;
 /// The most bounces a scene may ask for; each one is a level of recursion.
 pub const MAX_BOUNCES: u32 = 64;
 
-/// Checks the scene's numbers against the limits above, naming the first field out of them.
+/// Checks the scene's numbers against the limits above, naming the first field out
+/// of them.
 pub fn validate(scene: &Scene) -> Result<(), SceneError> {
     camera(scene)?;
     let light = &scene.light;
@@ -106,7 +112,9 @@ fn material(field: &str, material: &Material) -> Result<(), SceneError> {
                 if !(0.0..=1.0).contains(&value) {
                     return fail(
                         &format!("{field}.albedo"),
-                        &format!("must have every channel from 0 to 1 ({channel} is {value})"),
+                        &format!(
+                            "must have every channel from 0 to 1 ({channel} is {value})"
+                        ),
                         albedo.to_array(),
                     );
                 }
@@ -114,28 +122,32 @@ fn material(field: &str, material: &Material) -> Result<(), SceneError> {
             Ok(())
         }
         Material::Mirror => Ok(()),
-        Material::Glass { ior } => within(&format!("{field}.ior"), ior, MIN_IOR, MAX_IOR, "100"),
+        Material::Glass { ior } => {
+            within(&format!("{field}.ior"), ior, MIN_IOR, MAX_IOR, "100")
+        }
     }
 }
 
-/// The diagonal of the box that holds the camera's position and every sphere: no ray starts
-/// farther than that from a sphere's centre.
+/// The diagonal of the box that holds the camera's position and every sphere: no
+/// ray starts farther than that from a sphere's centre.
 fn size(scene: &Scene) -> f64 {
     let eye = scene.camera.position;
-    let (low, high) = scene
-        .spheres
-        .iter()
-        .fold((eye, eye), |(low, high), sphere| {
-            let reach = DVec3::splat(sphere.radius);
-            (
-                low.min(sphere.center - reach),
-                high.max(sphere.center + reach),
-            )
-        });
+    let (low, high) =
+        scene
+            .spheres
+            .iter()
+            .fold((eye, eye), |(low, high), sphere| {
+                let reach = DVec3::splat(sphere.radius);
+                (
+                    low.min(sphere.center - reach),
+                    high.max(sphere.center + reach),
+                )
+            });
     (high - low).length()
 }
 
-/// The camera: positions in range, a view direction, an `up` not along it, a field of view.
+/// The camera: positions in range, a view direction, an `up` not along it, a field
+/// of view.
 fn camera(scene: &Scene) -> Result<(), SceneError> {
     let camera = &scene.camera;
     position("camera.position", camera.position)?;
@@ -172,7 +184,11 @@ fn camera(scene: &Scene) -> Result<(), SceneError> {
     )
 }
 
-fn fail<T: fmt::Debug>(field: &str, rule: &str, value: T) -> Result<(), SceneError> {
+fn fail<T: fmt::Debug>(
+    field: &str,
+    rule: &str,
+    value: T,
+) -> Result<(), SceneError> {
     Err(SceneError(format!("{field} {rule}, got {value:?}")))
 }
 
@@ -189,7 +205,13 @@ fn position(field: &str, value: DVec3) -> Result<(), SceneError> {
 }
 
 /// `low <= value <= high`, where `high` reads `high_text` in the message.
-fn within(field: &str, value: f64, low: f64, high: f64, high_text: &str) -> Result<(), SceneError> {
+fn within(
+    field: &str,
+    value: f64,
+    low: f64,
+    high: f64,
+    high_text: &str,
+) -> Result<(), SceneError> {
     if (low..=high).contains(&value) {
         Ok(())
     } else {
@@ -266,10 +288,13 @@ mod tests {
             Sphere::new("marble", DVec3::ZERO, 0.15, Material::Mirror),
         ]
         .into();
-        // The box runs from -1940 to 0.15 in x and from -940 to 940 in y and z: 3291 across.
+        // The box runs from -1940 to 0.15 in x and from -940 to 940 in y and z:
+        // 3291 across.
         let message = validate(&scene).unwrap_err().0;
         assert!(
-            message.starts_with("spheres[1].radius must be at least 1e-4 of the scene's size"),
+            message.starts_with(
+                "spheres[1].radius must be at least 1e-4 of the scene's size"
+            ),
             "{message}"
         );
         let mut spheres = scene.spheres.to_vec();
@@ -324,7 +349,8 @@ mod tests {
         }
         let radius = |r: f64| {
             let mut scene = scene();
-            scene.spheres = vec![Sphere::new("", DVec3::ZERO, r, Material::Mirror)].into();
+            scene.spheres =
+                vec![Sphere::new("", DVec3::ZERO, r, Material::Mirror)].into();
             validate(&scene).map_err(|e| e.0)
         };
         for r in [1e-310, 0.0, 9.9e-4, 1.1e6] {
@@ -336,7 +362,9 @@ mod tests {
         }
         let ior = |ior: f64| {
             let mut scene = scene();
-            scene.spheres = vec![Sphere::new("", DVec3::ZERO, 1.0, Material::Glass { ior })].into();
+            scene.spheres =
+                vec![Sphere::new("", DVec3::ZERO, 1.0, Material::Glass { ior })]
+                    .into();
             validate(&scene).map_err(|e| e.0)
         };
         assert!(
@@ -354,10 +382,13 @@ mod tests {
             scene.light.position = position;
             validate(&scene).map_err(|e| e.0)
         };
-        // The point of the ball the camera sees at the centre of the image, and nearly there.
+        // The point of the ball the camera sees at the centre of the image, and
+        // nearly there.
         let message = on(DVec3::new(0.0, 0.0, 10.0)).unwrap_err();
         assert!(
-            message.starts_with("light.position must not lie on the surface of spheres[0]"),
+            message.starts_with(
+                "light.position must not lie on the surface of spheres[0]"
+            ),
             "{message}"
         );
         assert!(on(DVec3::new(0.0, 0.0, 10.0 + 5e-6)).is_err());

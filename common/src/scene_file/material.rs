@@ -1,9 +1,10 @@
 //! A material as a scene file spells it.
 //!
-//! [`Material::Mirror`] has no fields, and serde does not apply `deny_unknown_fields` to a unit
-//! variant of an internally tagged enum: `{"type": "mirror", "albedo": ...}` would be taken
-//! without a word. Here the mirror is a variant with no fields, which refuses any, and
-//! [`Material`] is read through this type (`#[serde(from = ...)]`).
+//! [`Material::Mirror`] has no fields, and serde does not apply
+//! `deny_unknown_fields` to a unit variant of an internally tagged enum:
+//! `{"type": "mirror", "albedo": ...}` would be taken without a word. Here the
+//! mirror is a variant with no fields, which refuses any, and [`Material`] is read
+//! through this type (`#[serde(from = ...)]`).
 
 use glam::DVec3;
 use serde::Deserialize;

@@ -6,9 +6,9 @@ use std::path::Path;
 
 use super::LoadError;
 
-/// The largest scene file read, in bytes (1 MiB): some thousands of spheres, far more than a
-/// scene without an acceleration structure can render in a reasonable time. Reading stops
-/// there, so that `--scene /dev/zero` fails at once.
+/// The largest scene file read, in bytes (1 MiB): some thousands of spheres, far
+/// more than a scene without an acceleration structure can render in a reasonable
+/// time. Reading stops there, so that `--scene /dev/zero` fails at once.
 pub const MAX_SCENE_BYTES: u64 = 1 << 20;
 
 /// The text of the scene file at `path`.
@@ -18,13 +18,18 @@ pub fn text(path: &Path) -> Result<String, LoadError> {
         let why = match e.kind() {
             ErrorKind::NotFound => "no such file".to_string(),
             ErrorKind::IsADirectory => "it is a folder, not a file".to_string(),
-            ErrorKind::NotADirectory => "a part of the path is a file, not a folder".to_string(),
-            ErrorKind::InvalidFilename => "the path is too long for the file system".to_string(),
+            ErrorKind::NotADirectory => {
+                "a part of the path is a file, not a folder".to_string()
+            }
+            ErrorKind::InvalidFilename => {
+                "the path is too long for the file system".to_string()
+            }
             _ => e.to_string(),
         };
         let message = format!("cannot read scene file {name}: {why}");
         match e.kind() {
-            // The path names no file that could hold a scene: the command must change.
+            // The path names no file that could hold a scene: the command must
+            // change.
             ErrorKind::NotFound
             | ErrorKind::IsADirectory
             | ErrorKind::NotADirectory
@@ -105,7 +110,8 @@ mod tests {
     #[cfg(target_os = "linux")]
     #[test]
     fn a_file_whose_bytes_cannot_be_read_is_the_systems_failure() {
-        // Reading a process's memory at offset 0 fails with an I/O error, even for root.
+        // Reading a process's memory at offset 0 fails with an I/O error, even for
+        // root.
         let error = text(Path::new("/proc/self/mem")).unwrap_err();
         assert!(
             matches!(&error, LoadError::Unreadable(why) if why.contains("cannot read scene file")),

@@ -1,7 +1,8 @@
-//! `cargo run -p figures --bin book_check [BOOK]`: checks a built book (default `book/book`)
-//! reads correctly offline. Every resource its pages and stylesheets load (scripts,
-//! stylesheets, images, fonts) must be a file of the book itself: nothing from another host,
-//! nothing missing. Links the reader may follow (`<a href>`) are not loads and are not checked.
+//! `cargo run -p figures --bin book_check [BOOK]`: checks a built book (default
+//! `book/book`) reads correctly offline. Every resource its pages and stylesheets
+//! load (scripts, stylesheets, images, fonts) must be a file of the book itself:
+//! nothing from another host, nothing missing. Links the reader may follow
+//! (`<a href>`) are not loads and are not checked.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -10,7 +11,9 @@ fn main() -> ExitCode {
     let book = std::env::args_os()
         .nth(1)
         .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../book/book"));
+        .unwrap_or_else(|| {
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../book/book")
+        });
     if !book.join("index.html").is_file() {
         eprintln!(
             "error: {} holds no built book (run mdbook build book)",
@@ -35,7 +38,8 @@ fn main() -> ExitCode {
             loads += 1;
             let shown = file.strip_prefix(&book).unwrap_or(file).display();
             if is_external(&reference) {
-                problems.push(format!("{shown}: loads {reference} from another host"));
+                problems
+                    .push(format!("{shown}: loads {reference} from another host"));
             } else if !is_local_file(file, &reference) {
                 problems.push(format!(
                     "{shown}: loads {reference}, which is not in the book"
@@ -75,7 +79,8 @@ fn collect(folder: &Path, files: &mut Vec<PathBuf>) {
     }
 }
 
-/// What an HTML page loads: `src` of any element, `href` of `<link>`, `url(...)` in styles.
+/// What an HTML page loads: `src` of any element, `href` of `<link>`, `url(...)` in
+/// styles.
 fn html_loads(text: &str) -> Vec<String> {
     let mut loads = Vec::new();
     for (start, _) in text.match_indices('<') {
@@ -107,7 +112,10 @@ fn css_loads(text: &str) -> Vec<String> {
         let rest = &text[start + 4..];
         if let Some(end) = rest.find(')') {
             let value = rest[..end].trim().trim_matches(|c| c == '"' || c == '\'');
-            if !value.starts_with("data:") && !value.starts_with('#') && !value.is_empty() {
+            if !value.starts_with("data:")
+                && !value.starts_with('#')
+                && !value.is_empty()
+            {
                 loads.push(value.to_string());
             }
         }
@@ -133,7 +141,9 @@ fn attribute(tag: &str, name: &str) -> Option<String> {
             let value = after[1..].trim_start();
             let quote = value.chars().next()?;
             if quote == '"' || quote == '\'' {
-                return value[1..].find(quote).map(|end| value[1..=end].to_string());
+                return value[1..]
+                    .find(quote)
+                    .map(|end| value[1..=end].to_string());
             }
         }
         search = &search[at + name.len()..];
@@ -143,7 +153,9 @@ fn attribute(tag: &str, name: &str) -> Option<String> {
 
 fn is_external(reference: &str) -> bool {
     let lower = reference.to_ascii_lowercase();
-    lower.starts_with("http:") || lower.starts_with("https:") || lower.starts_with("//")
+    lower.starts_with("http:")
+        || lower.starts_with("https:")
+        || lower.starts_with("//")
 }
 
 fn is_local_file(page: &Path, reference: &str) -> bool {

@@ -1,7 +1,8 @@
-//! An mdBook preprocessor (`book/book.toml`, `[preprocessor.dedent]`): shows every listing
-//! without the indentation it has in its source file, so a method taken out of its `impl` block
-//! starts at the left margin. mdBook runs it as `dedent supports <renderer>`, then with the book
-//! as JSON on standard input, and reads the book back on standard output.
+//! An mdBook preprocessor (`book/book.toml`, `[preprocessor.dedent]`): shows every
+//! listing without the indentation it has in its source file, so a method taken out
+//! of its `impl` block starts at the left margin. mdBook runs it as
+//! `dedent supports <renderer>`, then with the book as JSON on standard input, and
+//! reads the book back on standard output.
 
 use std::io::Read;
 use std::process::ExitCode;
@@ -23,7 +24,9 @@ fn main() -> ExitCode {
         _ => None,
     };
     let Some(mut book) = book else {
-        eprintln!("error: dedent: expected [context, book] as JSON on standard input");
+        eprintln!(
+            "error: dedent: expected [context, book] as JSON on standard input"
+        );
         return ExitCode::FAILURE;
     };
     dedent_chapters(&mut book);

@@ -1,11 +1,12 @@
-//! `cargo run --release -p figures --bin speed`: the time of one pass over the image of each
-//! stage's own figure at 512 x 512, the chapter's plain code beside the fast engine where a stage
-//! has one, measured in one run, alternating the two. Writes the table to
-//! `book/src/figures/speed.md` (Appendix A) and prints it.
+//! `cargo run --release -p figures --bin speed`: the time of one pass over the
+//! image of each stage's own figure at 512 x 512, the chapter's plain code beside
+//! the fast engine where a stage has one, measured in one run, alternating the two.
+//! Writes the table to `book/src/figures/speed.md` (Appendix A) and prints it.
 //!
-//! A pass is one path per pixel: the time of a render divided by its samples per pixel. Each
-//! measurement is the median of `--repeat` renders; the machine is shared, so the two engines
-//! are measured in turn, render after render, rather than one after the other.
+//! A pass is one path per pixel: the time of a render divided by its samples per
+//! pixel. Each measurement is the median of `--repeat` renders; the machine is
+//! shared, so the two engines are measured in turn, render after render, rather
+//! than one after the other.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -21,7 +22,8 @@ struct Options {
     #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=100))]
     repeat: u32,
 
-    /// Samples per pixel for the stages that take them (a pass is a render over them)
+    /// Samples per pixel for the stages that take them (a pass is a render over
+    /// them)
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=1000))]
     samples: u32,
 
@@ -50,8 +52,8 @@ fn main() -> ExitCode {
     }
 }
 
-/// Seconds per pass of `stage` with `arguments`, for each of the `engines` (extra arguments),
-/// rendered in turn `repeat` times; the median of each.
+/// Seconds per pass of `stage` with `arguments`, for each of the `engines` (extra
+/// arguments), rendered in turn `repeat` times; the median of each.
 fn passes(
     stage: &StageEntry,
     arguments: &[&str],
@@ -63,7 +65,8 @@ fn passes(
     let mut times = vec![Vec::new(); engines.len()];
     for _ in 0..repeat {
         for (engine, extra) in engines.iter().enumerate() {
-            let all: Vec<&str> = arguments.iter().chain(extra.iter()).copied().collect();
+            let all: Vec<&str> =
+                arguments.iter().chain(extra.iter()).copied().collect();
             let rendered = stage.render(&all, threads)?;
             times[engine].push(rendered.seconds / f64::from(samples));
         }

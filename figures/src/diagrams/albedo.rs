@@ -1,6 +1,6 @@
-//! Chapter 3: albedo per channel. White light, (1, 1, 1), arrives at two walls of the room;
-//! each scatters back, in every direction and channel by channel, its albedo times what
-//! arrives (`stage3_colors::albedo_of`).
+//! Chapter 3: albedo per channel. White light, (1, 1, 1), arrives at two walls of
+//! the room; each scatters back, in every direction and channel by channel, its
+//! albedo times what arrives (`stage3_colors::albedo_of`).
 
 use common::DVec3;
 use common::glam::DVec2;
@@ -24,7 +24,8 @@ const CHANNELS: [(&str, Colour); 3] = [
 /// Height of a bar of 1.
 pub const BAR: f64 = 110.0;
 
-/// An albedo as an 8-bit colour, the way chapter 3's image writes it (linear, no gamma).
+/// An albedo as an 8-bit colour, the way chapter 3's image writes it (linear, no
+/// gamma).
 fn swatch(albedo: DVec3) -> Colour {
     let byte = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
     Colour(byte(albedo.x), byte(albedo.y), byte(albedo.z))
@@ -71,8 +72,8 @@ pub fn draw() -> String {
             &format!("{name} wall"),
             &LABEL.anchor(Anchor::Middle).bold(),
         );
-        // The wall, its colour under its surface; the white light in, and the light scattered
-        // back in every direction above the surface.
+        // The wall, its colour under its surface; the white light in, and the light
+        // scattered back in every direction above the surface.
         svg.rect(
             DVec2::new(left + 30.0, surface),
             DVec2::new(panel - 60.0, 22.0),

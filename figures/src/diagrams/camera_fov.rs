@@ -1,6 +1,6 @@
-//! Chapter 1: the camera seen from above: the field of view, the image plane's distance
-//! `W / (2 tan(fov/2))`, and the rays through the centres of a row of pixels, from
-//! `Camera::course()`'s rays for an image 8 pixels wide.
+//! Chapter 1: the camera seen from above: the field of view, the image plane's
+//! distance `W / (2 tan(fov/2))`, and the rays through the centres of a row of
+//! pixels, from `Camera::course()`'s rays for an image 8 pixels wide.
 
 use common::Camera;
 use common::glam::{DVec2, DVec3};
@@ -22,9 +22,11 @@ pub fn draw() -> String {
     let wf = f64::from(w);
     let d = plane_distance(&camera, w);
     let rays = camera.rays(w, h);
-    // From above: the camera's x to the right, its forward direction (-z) up the page.
+    // From above: the camera's x to the right, its forward direction (-z) up the
+    // page.
     let top = |v: DVec3| DVec2::new(v.x, -v.z);
-    let reach = |u: f64| top(rays.through(u, f64::from(h) / 2.0).direction) * (REACH * d);
+    let reach =
+        |u: f64| top(rays.through(u, f64::from(h) / 2.0).direction) * (REACH * d);
 
     let height = 470.0;
     let half = wf / 2.0 * REACH;
@@ -43,10 +45,16 @@ pub fn draw() -> String {
         svg.arrow(eye, view.at(reach(u)), &RAY.width(1.6));
     }
     // The edges of the field of view and the axis.
-    svg.id("edge-left")
-        .line(eye, view.at(reach(0.0)), &Pen::solid(INK, 2.0).dashed());
-    svg.id("edge-right")
-        .line(eye, view.at(reach(wf)), &Pen::solid(INK, 2.0).dashed());
+    svg.id("edge-left").line(
+        eye,
+        view.at(reach(0.0)),
+        &Pen::solid(INK, 2.0).dashed(),
+    );
+    svg.id("edge-right").line(
+        eye,
+        view.at(reach(wf)),
+        &Pen::solid(INK, 2.0).dashed(),
+    );
     svg.id("axis").line(
         eye,
         view.at(DVec2::new(0.0, REACH * d)),
@@ -100,7 +108,8 @@ pub fn draw() -> String {
 
     // D from the eye to the plane, on a dimension line to the left.
     let side = -wf / 2.0 - 0.8;
-    let (near, far) = (view.at(DVec2::new(side, 0.0)), view.at(DVec2::new(side, d)));
+    let (near, far) =
+        (view.at(DVec2::new(side, 0.0)), view.at(DVec2::new(side, d)));
     svg.line(near, far, &THIN);
     for end in [near, far] {
         svg.line(
@@ -128,7 +137,8 @@ pub fn draw() -> String {
         &Pen::solid(INK, 1.8),
     );
     svg.text(
-        eye + radius * super::svg::on_page(quarter - half_fov / 2.0) + DVec2::new(10.0, 4.0),
+        eye + radius * super::svg::on_page(quarter - half_fov / 2.0)
+            + DVec2::new(10.0, 4.0),
         &format!("fov/2 = {}°", camera.fov_degrees / 2.0),
         &LABEL,
     );

@@ -1,5 +1,6 @@
-//! Chapter 1: the eye, the grid of pixels in front of it, and the ray through one pixel's
-//! centre, from `Camera::course()` and its `through_pixel`, for an image of 8 x 6 pixels.
+//! Chapter 1: the eye, the grid of pixels in front of it, and the ray through one
+//! pixel's centre, from `Camera::course()` and its `through_pixel`, for an image of
+//! 8 x 6 pixels.
 
 use common::glam::{DVec2, DVec3};
 use common::{Camera, Ray};
@@ -27,8 +28,8 @@ pub fn pixel_ray() -> Ray {
     Camera::course().rays(w, h).through_pixel(PIXEL.0, PIXEL.1)
 }
 
-/// An oblique view of the camera's frame (x right, y up, looking down -z), from the right and
-/// above, onto the page.
+/// An oblique view of the camera's frame (x right, y up, looking down -z), from the
+/// right and above, onto the page.
 fn project(p: DVec3) -> DVec2 {
     let (forward, right, up) = (-p.z, p.x, p.y);
     let (sin_yaw, cos_yaw) = libm::sincos(40f64.to_radians());
@@ -47,7 +48,8 @@ pub fn draw() -> String {
     let (wf, hf) = (f64::from(w), f64::from(h));
     let d = plane_distance(&camera, w);
     let ray = pixel_ray();
-    // In the camera's frame, with the eye at the origin: where the ray crosses the plane z = -D.
+    // In the camera's frame, with the eye at the origin: where the ray crosses the
+    // plane z = -D.
     let crossing = ray.direction * (d / -ray.direction.z);
     let beyond = crossing * 1.9;
     let on_plane = |x: f64, y: f64| DVec3::new(x, y, -d);
@@ -103,7 +105,8 @@ pub fn draw() -> String {
     let outline: Vec<DVec2> = corners.iter().map(|&c| at(c)).collect();
     svg.polygon(&outline, "none", Some(&OUTLINE));
 
-    // The axis to the middle of the plane, and its length on a dimension line below.
+    // The axis to the middle of the plane, and its length on a dimension line
+    // below.
     svg.line(
         at(DVec3::ZERO),
         at(on_plane(0.0, 0.0)),

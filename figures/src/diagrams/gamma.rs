@@ -1,6 +1,6 @@
-//! Chapter 7: the gamma curves. A display shows a value `v` as about `v^2.2`; chapter 7 writes
-//! `v^(1/2.2)` instead of `v` (`common::encode::channel` with `stage7_gamma::GAMMA`), so what is
-//! shown is `v` again.
+//! Chapter 7: the gamma curves. A display shows a value `v` as about `v^2.2`;
+//! chapter 7 writes `v^(1/2.2)` instead of `v` (`common::encode::channel` with
+//! `stage7_gamma::GAMMA`), so what is shown is `v` again.
 
 use common::encode::channel;
 use common::glam::DVec2;
@@ -92,8 +92,8 @@ pub fn draw() -> String {
     let written = f64::from(channel(EXAMPLE as f32, GAMMA)) / 255.0;
     let shown = display(EXAMPLE);
     let dotted = THIN.dotted().width(2.0);
-    // Up to the encoding, across to the diagonal (the written value becomes the display's
-    // input), down to the display's curve, and across to what is shown.
+    // Up to the encoding, across to the diagonal (the written value becomes the
+    // display's input), down to the display's curve, and across to what is shown.
     let steps = [
         plot_point(EXAMPLE, 0.0),
         plot_point(EXAMPLE, written),

@@ -1,7 +1,8 @@
 //! Chapter 8: cosine-weighted directions. Two hundred directions drawn by
 //! `stage8_indirect::cosine_direction` about the normal N = z, from one seeded
-//! `common::random::PixelRng` stream, seen from the side (with the density `cos θ / π` as a
-//! polar curve) and from above, where they fall evenly over the disc.
+//! `common::random::PixelRng` stream, seen from the side (with the density
+//! `cos θ / π` as a polar curve) and from above, where they fall evenly over the
+//! disc.
 
 use common::DVec3;
 use common::glam::DVec2;
@@ -96,8 +97,11 @@ pub fn draw() -> String {
     );
     svg.circle(c, RADIUS, Some(&Pen::solid(GREY, 1.4)), "none");
     for (k, d) in all.iter().enumerate() {
-        svg.id(&format!("top-{k}"))
-            .dot(c + RADIUS * DVec2::new(d.x, -d.y), 2.6, BLUE);
+        svg.id(&format!("top-{k}")).dot(
+            c + RADIUS * DVec2::new(d.x, -d.y),
+            2.6,
+            BLUE,
+        );
     }
     svg.dot(c, 4.0, NORMAL.colour);
     svg.text(
@@ -107,7 +111,9 @@ pub fn draw() -> String {
     );
     svg.text(
         DVec2::new(WIDTH / 2.0, height - 14.0),
-        &format!("{COUNT} directions from cosine\\_direction, one seeded PixelRng stream"),
+        &format!(
+            "{COUNT} directions from cosine\\_direction, one seeded PixelRng stream"
+        ),
         &NOTE.anchor(Anchor::Middle),
     );
     svg.finish()

@@ -1,7 +1,8 @@
-//! The book's diagrams, drawn as SVG by the project's own code: each from the functions and
-//! numbers the chapters use (the camera's rays, `Sphere::intersect`, `reflect`, `refract`,
-//! `cosine_direction`, a path traced through chapter 8's scene), so a change to the code that
-//! changes a diagram shows in the test that compares them with the committed files.
+//! The book's diagrams, drawn as SVG by the project's own code: each from the
+//! functions and numbers the chapters use (the camera's rays, `Sphere::intersect`,
+//! `reflect`, `refract`, `cosine_direction`, a path traced through chapter 8's
+//! scene), so a change to the code that changes a diagram shows in the test that
+//! compares them with the committed files.
 
 pub mod albedo;
 pub mod camera_fov;
@@ -112,8 +113,8 @@ pub const DIAGRAMS: [Diagram; 12] = [
     },
 ];
 
-/// Writes every diagram into `folder/diagrams/`, creating it if needed; returns the files
-/// written.
+/// Writes every diagram into `folder/diagrams/`, creating it if needed; returns the
+/// files written.
 pub fn write_all(folder: &Path) -> std::io::Result<Vec<String>> {
     let out = folder.join(FOLDER);
     std::fs::create_dir_all(&out)?;

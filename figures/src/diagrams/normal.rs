@@ -1,20 +1,22 @@
-//! Chapter 1: the normal at a hit, `N = (P - C) / r` (`Sphere::normal`), and the angle θ between
-//! it and the direction `l` to the light, whose cosine the irradiance takes; in the plane of the
-//! eye, the sphere's centre and the light of chapter 1's scene.
+//! Chapter 1: the normal at a hit, `N = (P - C) / r` (`Sphere::normal`), and the
+//! angle θ between it and the direction `l` to the light, whose cosine the
+//! irradiance takes; in the plane of the eye, the sphere's centre and the light of
+//! chapter 1's scene.
 
 use common::glam::{DVec2, DVec3};
 use common::{Ray, Sphere};
 
 use super::style::{
-    INK, LABEL, NORMAL, NOTE, ORANGE, OUTLINE, RAY, SPHERE_FILL, THIN, TO_LIGHT, WIDTH,
+    INK, LABEL, NORMAL, NOTE, ORANGE, OUTLINE, RAY, SPHERE_FILL, THIN, TO_LIGHT,
+    WIDTH,
 };
 use super::svg::{Anchor, Pen, Svg, View, on_page};
 
 /// The caption.
 pub const CAPTION: &str = "The normal at the hit P is N = (P − C) / r, of length 1; the light arrives at the angle θ from it, and cos θ = ⟨l, N⟩";
 
-/// Where the drawn camera ray meets the sphere: at this angle around the centre, in the
-/// drawing's plane, from the direction of the eye.
+/// Where the drawn camera ray meets the sphere: at this angle around the centre, in
+/// the drawing's plane, from the direction of the eye.
 const AROUND_DEGREES: f64 = 62.0;
 
 /// The drawn geometry, in the scene's coordinates.
@@ -32,7 +34,8 @@ pub struct Geometry {
     pub light: DVec3,
 }
 
-/// The plane's two axes: from the centre towards the eye, and the light's direction across.
+/// The plane's two axes: from the centre towards the eye, and the light's direction
+/// across.
 fn axes(sphere: &Sphere, eye: DVec3, light: DVec3) -> (DVec3, DVec3) {
     let towards_eye = (eye - sphere.center).normalize();
     let l = light - sphere.center;
@@ -40,8 +43,8 @@ fn axes(sphere: &Sphere, eye: DVec3, light: DVec3) -> (DVec3, DVec3) {
     (towards_eye, across)
 }
 
-/// Chapter 1's sphere and light, and a ray from the eye, in the plane of the three, that meets
-/// the sphere on the side of the light.
+/// Chapter 1's sphere and light, and a ray from the eye, in the plane of the three,
+/// that meets the sphere on the side of the light.
 pub fn geometry() -> Geometry {
     let scene = stage1_light::scene();
     let sphere = scene.spheres[0].clone();

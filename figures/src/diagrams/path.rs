@@ -1,7 +1,8 @@
 //! Chapter 8: one path of chapter 8's estimate, traced through its scene
-//! (`stage8_indirect::scene()`, `Scene::hit`, `direct_light`, `cosine_direction`) exactly as
-//! `stage8_indirect::radiance` traces it, seen from above: at each diffuse hit the shadow ray
-//! to the light and the path's weight so far, the product of the albedos met before.
+//! (`stage8_indirect::scene()`, `Scene::hit`, `direct_light`, `cosine_direction`)
+//! exactly as `stage8_indirect::radiance` traces it, seen from above: at each
+//! diffuse hit the shadow ray to the light and the path's weight so far, the
+//! product of the albedos met before.
 
 use common::glam::{DVec2, DVec3};
 use common::random::PixelRng;
@@ -12,7 +13,8 @@ use stage6_refraction::through_glass;
 use stage8_indirect::cosine_direction;
 
 use super::style::{
-    GLASS_FILL, GREY, INK, LABEL, NOTE, ORANGE, OUTLINE, RAY, SPHERE_FILL, TO_LIGHT, WIDTH,
+    GLASS_FILL, GREY, INK, LABEL, NOTE, ORANGE, OUTLINE, RAY, SPHERE_FILL,
+    TO_LIGHT, WIDTH,
 };
 use super::svg::{Anchor, Font, Pen, Svg, View};
 
@@ -49,12 +51,13 @@ pub struct Path {
     pub ray: Ray,
     /// Every hit, in order.
     pub steps: Vec<Step>,
-    /// The sum of `weight * direct` over the hits: what `stage8_indirect::radiance` returns.
+    /// The sum of `weight * direct` over the hits: what `stage8_indirect::radiance`
+    /// returns.
     pub radiance: DVec3,
 }
 
-/// Traces the path of sample `sample` of pixel (x, y) as `stage8_indirect::radiance` does
-/// (without Russian roulette), recording each hit.
+/// Traces the path of sample `sample` of pixel (x, y) as
+/// `stage8_indirect::radiance` does (without Russian roulette), recording each hit.
 pub fn trace(scene: &Scene, x: u32, y: u32, sample: u32) -> Path {
     let camera_ray = scene.camera.rays(IMAGE, IMAGE).through_pixel(x, y);
     let mut rng = PixelRng::new(0, x, y, sample);
@@ -95,7 +98,9 @@ pub fn trace(scene: &Scene, x: u32, y: u32, sample: u32) -> Path {
                 point + EPSILON * normal,
                 reflect(ray.direction, normal),
             )),
-            Material::Glass { ior } => Some(through_glass(&ray, &hit, ior, EPSILON)),
+            Material::Glass { ior } => {
+                Some(through_glass(&ray, &hit, ior, EPSILON))
+            }
             _ => None,
         };
         steps.push(step);
@@ -146,8 +151,8 @@ pub fn draw() -> String {
     let at = |p: DVec3| view.at(top(p));
     let mut svg = Svg::new(WIDTH, height, CAPTION);
 
-    // The room: the sections of its four walls at the camera's height; the spheres on the
-    // floor.
+    // The room: the sections of its four walls at the camera's height; the spheres
+    // on the floor.
     for wall in scene
         .spheres
         .iter()
@@ -159,7 +164,11 @@ pub fn draw() -> String {
         let span = libm::asin(62.0 / wall.radius);
         let arc: Vec<DVec2> = (0..=24)
             .map(|k| a0 - span + 2.0 * span * f64::from(k) / 24.0)
-            .map(|a| view.at(centre + wall.radius * DVec2::new(libm::cos(a), libm::sin(a))))
+            .map(|a| {
+                view.at(
+                    centre + wall.radius * DVec2::new(libm::cos(a), libm::sin(a))
+                )
+            })
             .collect();
         svg.polyline(&arc, &OUTLINE);
         let label = view.at(centre + (wall.radius - 4.5) * towards_room);
@@ -221,8 +230,12 @@ pub fn draw() -> String {
     }
     for (k, step) in path.steps.iter().enumerate() {
         let p = at(step.point);
-        svg.id(&format!("hit-{k}"))
-            .circle(p, 13.0, Some(&Pen::solid(INK, 1.6)), "white");
+        svg.id(&format!("hit-{k}")).circle(
+            p,
+            13.0,
+            Some(&Pen::solid(INK, 1.6)),
+            "white",
+        );
         svg.text(
             p + DVec2::new(0.0, 6.0),
             &format!("{}", k + 1),

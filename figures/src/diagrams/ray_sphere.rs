@@ -1,10 +1,13 @@
-//! Chapter 1: a camera ray meeting the centre sphere, with both roots of the quadratic, from
-//! `Sphere::intersect` and the same `b` and `k`; and a ray that misses.
+//! Chapter 1: a camera ray meeting the centre sphere, with both roots of the
+//! quadratic, from `Sphere::intersect` and the same `b` and `k`; and a ray that
+//! misses.
 
 use common::glam::{DVec2, DVec3};
 use common::{Camera, Ray, Sphere};
 
-use super::style::{BLUE, GREY, INK, LABEL, NOTE, OUTLINE, RAY, RED, SPHERE_FILL, THIN, WIDTH};
+use super::style::{
+    BLUE, GREY, INK, LABEL, NOTE, OUTLINE, RAY, RED, SPHERE_FILL, THIN, WIDTH,
+};
 use super::svg::{Anchor, Pen, Svg, View};
 
 /// The caption.
@@ -13,11 +16,12 @@ pub const CAPTION: &str = "A camera ray meets the sphere where t² + 2bt + k = 0
 /// The image size whose pixels give the rays.
 pub const IMAGE: u32 = 512;
 
-/// The pixel whose ray hits the sphere, and one whose ray misses it (row 256, the middle).
+/// The pixel whose ray hits the sphere, and one whose ray misses it (row 256, the
+/// middle).
 pub const PIXELS: [(u32, u32); 2] = [(304, 256), (380, 256)];
 
-/// Both roots of a ray's quadratic with a sphere, computed as `Sphere::intersect` computes them,
-/// or `None` when `b^2 - k < 0`.
+/// Both roots of a ray's quadratic with a sphere, computed as `Sphere::intersect`
+/// computes them, or `None` when `b^2 - k < 0`.
 pub fn roots(sphere: &Sphere, ray: &Ray) -> Option<(f64, f64)> {
     let oc = ray.origin - sphere.center;
     let b = ray.direction.dot(oc);
@@ -44,8 +48,8 @@ pub fn draw() -> String {
     let Some((t1, t2)) = roots(&sphere, &ray) else {
         unreachable!("the first ray hits the sphere")
     };
-    // The plane of the eye, the centre and the ray: the eye-to-centre axis to the right, the
-    // ray's sideways direction up.
+    // The plane of the eye, the centre and the ray: the eye-to-centre axis to the
+    // right, the ray's sideways direction up.
     let o = ray.origin;
     let forward = (sphere.center - o).normalize();
     let side = (ray.direction - ray.direction.dot(forward) * forward).normalize();
@@ -62,8 +66,12 @@ pub fn draw() -> String {
     let mut svg = Svg::new(WIDTH, height, CAPTION);
 
     let centre = at(sphere.center);
-    svg.id("sphere")
-        .circle(centre, view.len(sphere.radius), Some(&OUTLINE), SPHERE_FILL);
+    svg.id("sphere").circle(
+        centre,
+        view.len(sphere.radius),
+        Some(&OUTLINE),
+        SPHERE_FILL,
+    );
     svg.dot(centre, 3.5, INK);
     svg.text(
         centre + DVec2::new(-10.0, 8.0),
@@ -83,7 +91,8 @@ pub fn draw() -> String {
         &NOTE.anchor(Anchor::End),
     );
 
-    // Where the ray passes closest to the centre, t = -b, and the two roots either side of it.
+    // Where the ray passes closest to the centre, t = -b, and the two roots either
+    // side of it.
     let middle = ray.at((t1 + t2) / 2.0);
     svg.line(at(middle), centre, &THIN.dotted().width(2.0));
     svg.id("ray").arrow(at(o), end(&ray, 78.0), &RAY);

@@ -1,11 +1,14 @@
-//! Chapter 5: reflection on the mirror sphere, `r = i - 2 <i, N> N` (`stage5_mirror::reflect`),
-//! for a camera ray of chapter 5's image, drawn in its plane of incidence.
+//! Chapter 5: reflection on the mirror sphere, `r = i - 2 <i, N> N`
+//! (`stage5_mirror::reflect`), for a camera ray of chapter 5's image, drawn in its
+//! plane of incidence.
 
 use common::glam::{DVec2, DVec3};
 use common::{Ray, Scene};
 use stage5_mirror::reflect;
 
-use super::style::{BLUE, GREY, INK, LABEL, NORMAL, NOTE, OUTLINE, RAY, SPHERE_FILL, THIN, WIDTH};
+use super::style::{
+    BLUE, GREY, INK, LABEL, NORMAL, NOTE, OUTLINE, RAY, SPHERE_FILL, THIN, WIDTH,
+};
 use super::svg::{Anchor, Pen, Svg, View, on_page};
 
 /// The caption.
@@ -30,7 +33,8 @@ pub struct Geometry {
     pub reflected: DVec3,
 }
 
-/// The camera ray through [`PIXEL`] of Figure 6, its hit on the mirror and its reflection.
+/// The camera ray through [`PIXEL`] of Figure 6, its hit on the mirror and its
+/// reflection.
 pub fn geometry() -> Geometry {
     let scene: Scene = stage5_mirror::scene();
     let ray: Ray = scene
@@ -91,7 +95,8 @@ pub fn draw() -> String {
         &NOTE.anchor(Anchor::Middle),
     );
 
-    // The construction: i carried on through the surface, then -2 <i, N> N up to r's tip.
+    // The construction: i carried on through the surface, then -2 <i, N> N up to
+    // r's tip.
     let through = view.at(length * i);
     svg.line(p, through, &THIN.dashed());
     svg.arrow(

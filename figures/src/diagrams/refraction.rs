@@ -1,7 +1,8 @@
-//! Chapter 6: refraction by Snell's law (`stage6_refraction::refract`, index 1.3). A ray
-//! entering the glass bends towards the normal; rays leaving it from a point inside bend away,
-//! graze the surface at the critical angle, and beyond it are totally reflected
-//! (`refract` gives `None`, and `stage5_mirror::reflect` the ray that goes on).
+//! Chapter 6: refraction by Snell's law (`stage6_refraction::refract`, index 1.3).
+//! A ray entering the glass bends towards the normal; rays leaving it from a point
+//! inside bend away, graze the surface at the critical angle, and beyond it are
+//! totally reflected (`refract` gives `None`, and `stage5_mirror::reflect` the ray
+//! that goes on).
 
 use common::glam::{DVec2, DVec3};
 use stage5_mirror::reflect;
@@ -16,12 +17,12 @@ pub const CAPTION: &str = "Snell's law, n₁ sin θ₁ = n₂ sin θ₂, with gl
 /// The angle of the ray entering the glass, degrees.
 pub const ENTERING: f64 = 45.0;
 
-/// The angles of the rays leaving the glass from a point inside, degrees: below the critical
-/// angle, and beyond it.
+/// The angles of the rays leaving the glass from a point inside, degrees: below the
+/// critical angle, and beyond it.
 pub const LEAVING: [f64; 2] = [30.0, 65.0];
 
-/// The unit direction, in the plane (y up), that crosses the horizontal surface going right at
-/// `degrees` from the normal, downwards (`down`) or upwards.
+/// The unit direction, in the plane (y up), that crosses the horizontal surface
+/// going right at `degrees` from the normal, downwards (`down`) or upwards.
 fn heading(degrees: f64, down: bool) -> DVec3 {
     let (sin, cos) = libm::sincos(degrees.to_radians());
     DVec3::new(sin, if down { -cos } else { cos }, 0.0)
@@ -32,9 +33,9 @@ pub fn critical_degrees() -> f64 {
     libm::asin(1.0 / IOR).to_degrees()
 }
 
-/// The direction that goes on from the surface (normal `n`, facing the ray), for a ray of
-/// direction `i` going from index `n1` to `n2`: refracted, or reflected when `refract` has no
-/// answer.
+/// The direction that goes on from the surface (normal `n`, facing the ray), for a
+/// ray of direction `i` going from index `n1` to `n2`: refracted, or reflected when
+/// `refract` has no answer.
 pub fn goes_on(i: DVec3, n: DVec3, n1: f64, n2: f64) -> (DVec3, bool) {
     match refract(i, n, n1 / n2) {
         Some(t) => (t, true),
@@ -52,8 +53,8 @@ fn angle(v: DVec2) -> f64 {
     libm::atan2(-v.y, v.x)
 }
 
-/// Marks the angle between two page directions from `p` with an arc, and a label at `label_at`
-/// from `p`, ending there when `end` (else starting there).
+/// Marks the angle between two page directions from `p` with an arc, and a label at
+/// `label_at` from `p`, ending there when `end` (else starting there).
 fn mark(
     svg: &mut Svg,
     p: DVec2,
@@ -142,7 +143,8 @@ pub fn draw() -> String {
         &NOTE.anchor(Anchor::End),
     );
 
-    // Bottom: three rays leaving the glass, at 30°, at the critical angle and at 65°.
+    // Bottom: three rays leaving the glass, at 30°, at the critical angle and at
+    // 65°.
     let surface = 400.0;
     svg.rect(
         DVec2::new(0.0, surface),

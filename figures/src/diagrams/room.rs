@@ -1,11 +1,14 @@
-//! Chapter 2: the room of huge spheres seen from above (the section at the camera's height,
-//! y = 0), the camera's field of view, and one camera ray that meets two spheres: each sphere's
-//! `intersect` gives a distance, and the closest wins (`Scene::hit`).
+//! Chapter 2: the room of huge spheres seen from above (the section at the camera's
+//! height, y = 0), the camera's field of view, and one camera ray that meets two
+//! spheres: each sphere's `intersect` gives a distance, and the closest wins
+//! (`Scene::hit`).
 
 use common::glam::{DVec2, DVec3};
 use common::{Ray, Scene};
 
-use super::style::{BLUE, INK, LABEL, NOTE, OUTLINE, RAY, RED, SPHERE_FILL, WALL_FILL, WIDTH};
+use super::style::{
+    BLUE, INK, LABEL, NOTE, OUTLINE, RAY, RED, SPHERE_FILL, WALL_FILL, WIDTH,
+};
 use super::svg::{Anchor, Pen, Svg, View};
 
 /// The caption.
@@ -17,7 +20,8 @@ pub const IMAGE: u32 = 512;
 /// The pixel whose ray is followed (row 256, the middle).
 pub const PIXEL: (u32, u32) = (226, 256);
 
-/// What each sphere's `intersect` gives for the ray: its name and distance, nearest first.
+/// What each sphere's `intersect` gives for the ray: its name and distance, nearest
+/// first.
 pub fn hits(scene: &Scene, ray: &Ray) -> Vec<(String, f64)> {
     let mut all: Vec<(String, f64)> = scene
         .spheres
@@ -52,11 +56,13 @@ pub fn draw() -> String {
     let at = |p: DVec3| view.at(top(p));
     let mut svg = Svg::new(WIDTH, height, CAPTION);
 
-    // The walls: the caps of the spheres that cross this section, filled on their inside.
+    // The walls: the caps of the spheres that cross this section, filled on their
+    // inside.
     for sphere in scene.spheres.iter().filter(|s| s.radius > 100.0) {
         let centre = top(sphere.center);
-        let half_height =
-            (sphere.radius * sphere.radius - sphere.center.y * sphere.center.y).max(0.0);
+        let half_height = (sphere.radius * sphere.radius
+            - sphere.center.y * sphere.center.y)
+            .max(0.0);
         if half_height == 0.0 || sphere.center.y != 0.0 {
             continue; // the floor and the ceiling do not reach the camera's height
         }
@@ -78,7 +84,8 @@ pub fn draw() -> String {
         let mid = view.at(centre + (r - 9.0) * towards_room);
         let across = DVec2::new(-towards_room.y, towards_room.x);
         let turn = libm::atan2(across.y, across.x);
-        let turn = if across.x < -1e-9 || (across.x.abs() < 1e-9 && across.y < 0.0) {
+        let turn = if across.x < -1e-9 || (across.x.abs() < 1e-9 && across.y < 0.0)
+        {
             turn + std::f64::consts::PI
         } else {
             turn
@@ -88,7 +95,11 @@ pub fn draw() -> String {
             turn,
             &format!(
                 "{}: centre ({}, {}, {}), r = {}",
-                sphere.name, sphere.center.x, sphere.center.y, sphere.center.z, sphere.radius
+                sphere.name,
+                sphere.center.x,
+                sphere.center.y,
+                sphere.center.z,
+                sphere.radius
             ),
             &NOTE.anchor(Anchor::Middle),
         );
@@ -108,7 +119,8 @@ pub fn draw() -> String {
         &LABEL.anchor(Anchor::Middle),
     );
 
-    // The field of view: the rays through the image's left and right edges, to their walls.
+    // The field of view: the rays through the image's left and right edges, to
+    // their walls.
     let rays = scene.camera.rays(IMAGE, IMAGE);
     let eye = scene.camera.position;
     let mut angles = Vec::new();

@@ -1,13 +1,15 @@
-//! Chapter 4: shadow acne, magnified. A real hit point of Figure 4 on the centre sphere, found
-//! by tracing the figure's rays: computed a rounding error below the surface, its shadow ray
-//! (from `P`) meets its own sphere at once; the one from `P + ε N` reaches the light.
+//! Chapter 4: shadow acne, magnified. A real hit point of Figure 4 on the centre
+//! sphere, found by tracing the figure's rays: computed a rounding error below the
+//! surface, its shadow ray (from `P`) meets its own sphere at once; the one from
+//! `P + ε N` reaches the light.
 
 use common::glam::{DVec2, DVec3};
 use common::{Ray, Scene};
 use stage4_shadows::{EPSILON, light_visible};
 
 use super::style::{
-    GREEN, GREY, INK, LABEL, NORMAL, NOTE, OUTLINE, RED, SPHERE_FILL, TO_LIGHT, WIDTH,
+    GREEN, GREY, INK, LABEL, NORMAL, NOTE, OUTLINE, RED, SPHERE_FILL, TO_LIGHT,
+    WIDTH,
 };
 use super::svg::{Anchor, Font, Pen, Svg};
 
@@ -34,8 +36,9 @@ pub struct Acne {
     pub to_light: DVec3,
 }
 
-/// The first pixel of Figure 4, row by row, whose ray meets the centre sphere facing the light
-/// at a point that the shadow ray from `P` finds in shadow and the one from `P + ε N` lit.
+/// The first pixel of Figure 4, row by row, whose ray meets the centre sphere
+/// facing the light at a point that the shadow ray from `P` finds in shadow and the
+/// one from `P + ε N` lit.
 pub fn acne() -> Acne {
     let scene: Scene = stage4_shadows::scene();
     let rays = scene.camera.rays(IMAGE, IMAGE);
@@ -49,7 +52,9 @@ pub fn acne() -> Acne {
             if hit.name != centre.name || to_light.dot(hit.normal) <= 0.0 {
                 continue;
             }
-            if light_visible(&scene, &hit, 0.0) || !light_visible(&scene, &hit, EPSILON) {
+            if light_visible(&scene, &hit, 0.0)
+                || !light_visible(&scene, &hit, EPSILON)
+            {
                 continue;
             }
             let shadow = Ray::new(hit.point, to_light);
@@ -81,7 +86,8 @@ pub fn draw() -> String {
     let mut svg = Svg::new(WIDTH, height, CAPTION);
     let panel = WIDTH / 2.0;
     let surface = 250.0;
-    // The light's direction, at its true angle from the normal; the rest is magnified.
+    // The light's direction, at its true angle from the normal; the rest is
+    // magnified.
     let cos = acne.to_light.dot(acne.normal);
     let sin = (1.0 - cos * cos).sqrt();
     let towards_light = DVec2::new(sin, -cos);
@@ -94,7 +100,8 @@ pub fn draw() -> String {
             title,
             &LABEL.anchor(Anchor::Middle).bold(),
         );
-        // The sphere's surface, locally flat at this magnification, its inside below.
+        // The sphere's surface, locally flat at this magnification, its inside
+        // below.
         svg.rect(
             DVec2::new(left + 14.0, surface),
             DVec2::new(panel - 28.0, 110.0),
@@ -157,8 +164,11 @@ pub fn draw() -> String {
                 "P + εN",
                 &LABEL.anchor(Anchor::End),
             );
-            svg.id("shadow-1")
-                .arrow(origin, origin + 190.0 * towards_light, &TO_LIGHT);
+            svg.id("shadow-1").arrow(
+                origin,
+                origin + 190.0 * towards_light,
+                &TO_LIGHT,
+            );
             svg.text(
                 DVec2::new(left + panel / 2.0, 74.0),
                 "reaches the light: lit",

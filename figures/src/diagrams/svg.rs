@@ -1,9 +1,11 @@
-//! A small SVG writer: lines, arrows, circles, arcs, polygons and text labels, built as a string.
+//! A small SVG writer: lines, arrows, circles, arcs, polygons and text labels,
+//! built as a string.
 //!
-//! Coordinates are SVG user units (x to the right, y down) inside a `viewBox` of the picture's
-//! size, so the picture scales with the page. Every number is printed with two decimals at most
-//! (trailing zeros dropped, never `-0`), so the same drawing gives the same bytes on every
-//! machine. [`View`] maps a diagram's own coordinates (y up) onto the picture.
+//! Coordinates are SVG user units (x to the right, y down) inside a `viewBox` of
+//! the picture's size, so the picture scales with the page. Every number is printed
+//! with two decimals at most (trailing zeros dropped, never `-0`), so the same
+//! drawing gives the same bytes on every machine. [`View`] maps a diagram's own
+//! coordinates (y up) onto the picture.
 
 use std::fmt::Write;
 
@@ -130,8 +132,8 @@ pub struct Svg {
 }
 
 impl Svg {
-    /// An empty picture of `width` x `height` user units on a white background; `title` is
-    /// what a screen reader says of it.
+    /// An empty picture of `width` x `height` user units on a white background;
+    /// `title` is what a screen reader says of it.
     pub fn new(width: f64, height: f64, title: &str) -> Self {
         let mut svg = Svg {
             width,
@@ -198,7 +200,8 @@ impl Svg {
         let along = (b - a) / length;
         let across = along.perp();
         let base = b - head * along;
-        // The line stops inside the head, so its round cap does not show past the tip.
+        // The line stops inside the head, so its round cap does not show past the
+        // tip.
         self.line(a, b - 0.6 * head * along, pen);
         let half = 0.38 * head;
         self.polygon(
@@ -223,7 +226,12 @@ impl Svg {
     }
 
     /// A closed polygon filled with `fill` and outlined with `pen` if given.
-    pub fn polygon(&mut self, points: &[DVec2], fill: &str, pen: Option<&Pen>) -> &mut Self {
+    pub fn polygon(
+        &mut self,
+        points: &[DVec2],
+        fill: &str,
+        pen: Option<&Pen>,
+    ) -> &mut Self {
         self.open("polygon");
         let _ = write!(
             self.body,
@@ -240,7 +248,13 @@ impl Svg {
     }
 
     /// An axis-aligned rectangle from its top-left corner and size.
-    pub fn rect(&mut self, corner: DVec2, size: DVec2, fill: &str, pen: Option<&Pen>) -> &mut Self {
+    pub fn rect(
+        &mut self,
+        corner: DVec2,
+        size: DVec2,
+        fill: &str,
+        pen: Option<&Pen>,
+    ) -> &mut Self {
         let points = [
             corner,
             corner + DVec2::new(size.x, 0.0),
@@ -250,8 +264,15 @@ impl Svg {
         self.polygon(&points, fill, pen)
     }
 
-    /// A circle of centre `c` and radius `r`, outlined with `pen` and filled with `fill`.
-    pub fn circle(&mut self, c: DVec2, r: f64, pen: Option<&Pen>, fill: &str) -> &mut Self {
+    /// A circle of centre `c` and radius `r`, outlined with `pen` and filled with
+    /// `fill`.
+    pub fn circle(
+        &mut self,
+        c: DVec2,
+        r: f64,
+        pen: Option<&Pen>,
+        fill: &str,
+    ) -> &mut Self {
         self.open("circle");
         let _ = write!(
             self.body,
@@ -273,9 +294,17 @@ impl Svg {
         self.circle(c, r, None, &colour.to_string())
     }
 
-    /// An arc of the circle of centre `c` and radius `r`, from the angle `from` to the angle
-    /// `to` (radians, counter-clockwise as seen on the page, 0 pointing right).
-    pub fn arc(&mut self, c: DVec2, r: f64, from: f64, to: f64, pen: &Pen) -> &mut Self {
+    /// An arc of the circle of centre `c` and radius `r`, from the angle `from` to
+    /// the angle `to` (radians, counter-clockwise as seen on the page, 0 pointing
+    /// right).
+    pub fn arc(
+        &mut self,
+        c: DVec2,
+        r: f64,
+        from: f64,
+        to: f64,
+        pen: &Pen,
+    ) -> &mut Self {
         let start = c + r * on_page(from);
         let end = c + r * on_page(to);
         let large = u8::from((to - from).abs() > std::f64::consts::PI);
@@ -297,14 +326,21 @@ impl Svg {
         self
     }
 
-    /// A text label at `p` (its baseline). In `label`, `_x` or `_{xy}` writes a subscript,
-    /// `^x` or `^{xy}` a superscript, and `\_` an underscore.
+    /// A text label at `p` (its baseline). In `label`, `_x` or `_{xy}` writes a
+    /// subscript, `^x` or `^{xy}` a superscript, and `\_` an underscore.
     pub fn text(&mut self, p: DVec2, label: &str, font: &Font) -> &mut Self {
         self.text_turned(p, 0.0, label, font)
     }
 
-    /// A text label at `p`, turned by `angle` radians (counter-clockwise on the page) about it.
-    pub fn text_turned(&mut self, p: DVec2, angle: f64, label: &str, font: &Font) -> &mut Self {
+    /// A text label at `p`, turned by `angle` radians (counter-clockwise on the
+    /// page) about it.
+    pub fn text_turned(
+        &mut self,
+        p: DVec2,
+        angle: f64,
+        label: &str,
+        font: &Font,
+    ) -> &mut Self {
         self.open("text");
         let anchor = match font.anchor {
             Anchor::Start => "start",
@@ -351,12 +387,14 @@ impl Svg {
     }
 }
 
-/// The unit vector at angle `a` (counter-clockwise on the page) in page coordinates (y down).
+/// The unit vector at angle `a` (counter-clockwise on the page) in page coordinates
+/// (y down).
 pub fn on_page(a: f64) -> DVec2 {
     DVec2::new(libm::cos(a), -libm::sin(a))
 }
 
-/// A number with at most two decimals, trailing zeros dropped, and no negative zero.
+/// A number with at most two decimals, trailing zeros dropped, and no negative
+/// zero.
 pub fn num(x: f64) -> String {
     let mut text = format!("{x:.2}");
     if text.contains('.') {
@@ -388,7 +426,8 @@ pub fn escape(text: &str) -> String {
 
 /// The label's text, with its sub- and superscripts as shifted, smaller `tspan`s.
 fn rich_text(label: &str, size: f64) -> String {
-    // Split into runs of (baseline shift, text): 0 for plain text, +1 sub, -1 superscript.
+    // Split into runs of (baseline shift, text): 0 for plain text, +1 sub, -1
+    // superscript.
     let mut runs: Vec<(i8, String)> = vec![(0, String::new())];
     let mut chars = label.chars().peekable();
     while let Some(c) = chars.next() {
@@ -440,8 +479,8 @@ fn rich_text(label: &str, size: f64) -> String {
     out
 }
 
-/// A map from a diagram's own coordinates (x to the right, y up) onto the picture: uniform
-/// scale, y flipped.
+/// A map from a diagram's own coordinates (x to the right, y up) onto the picture:
+/// uniform scale, y flipped.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct View {
     /// Picture units per diagram unit.
@@ -451,8 +490,8 @@ pub struct View {
 }
 
 impl View {
-    /// The view that puts the diagram's rectangle `[min, max]` into the picture's rectangle of
-    /// top-left `corner` and `size`, as large as fits, centred.
+    /// The view that puts the diagram's rectangle `[min, max]` into the picture's
+    /// rectangle of top-left `corner` and `size`, as large as fits, centred.
     pub fn fit(min: DVec2, max: DVec2, corner: DVec2, size: DVec2) -> Self {
         let span = max - min;
         let scale = (size.x / span.x).min(size.y / span.y);
@@ -460,7 +499,10 @@ impl View {
         let left_top = corner + (size - used) / 2.0;
         View {
             scale,
-            origin: DVec2::new(left_top.x - min.x * scale, left_top.y + max.y * scale),
+            origin: DVec2::new(
+                left_top.x - min.x * scale,
+                left_top.y + max.y * scale,
+            ),
         }
     }
 

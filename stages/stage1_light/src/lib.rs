@@ -1,9 +1,10 @@
 //! # Chapter 1: light
 //!
-//! A ray leaves the camera through each pixel. Where it meets the sphere, the pixel shows the
-//! light that the surface sends back towards the camera: the radiance. This chapter's surface is
-//! white and diffuse, lit by one point light (Figure 1). With `--flat`, the pixel is simply white
-//! wherever the ray hits, which is the step before any lighting.
+//! A ray leaves the camera through each pixel. Where it meets the sphere, the pixel
+//! shows the light that the surface sends back towards the camera: the radiance.
+//! This chapter's surface is white and diffuse, lit by one point light (Figure 1).
+//! With `--flat`, the pixel is simply white wherever the ray hits, which is the
+//! step before any lighting.
 
 mod mistakes;
 mod options;

@@ -1,5 +1,6 @@
-//! Chapter 1's classic mistakes, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong". None of this is the chapter's code: each is its listing with one thing wrong.
+//! Chapter 1's classic mistakes, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong". None of this is the chapter's code: each is its listing with
+//! one thing wrong.
 
 use std::f64::consts::PI;
 
@@ -11,10 +12,12 @@ use common::{DVec3, Ray, Scene};
 pub enum Mistake {
     /// Irradiance without the cosine: every point lit as if it faced the light
     NoCosine,
-    /// The report's formula as the pixel, without the 1/pi of the BRDF: pi times too bright
+    /// The report's formula as the pixel, without the 1/pi of the BRDF: pi times
+    /// too bright
     NoPi,
-    /// The camera ray's direction left unnormalised (its length is about 443 pixels), so the
-    /// ray-sphere equation, which assumes a unit direction, gives wrong distances
+    /// The camera ray's direction left unnormalised (its length is about 443
+    /// pixels), so the ray-sphere equation, which assumes a unit direction, gives
+    /// wrong distances
     UnnormalisedRay,
 }
 
@@ -36,9 +39,10 @@ impl Mistake {
                 DVec3::splat(crate::irradiance(&scene.light, hit.point, hit.normal))
             }
             Mistake::UnnormalisedRay => {
-                // The direction before `normalize()`: the camera's formula gives a vector
-                // whose length is the image plane's distance, W / (2 tan(30 degrees)) = 443.4
-                // at the course's 512 pixels, and a little more off the centre.
+                // The direction before `normalize()`: the camera's formula gives a
+                // vector whose length is the image plane's distance, W / (2 tan(30
+                // degrees)) = 443.4 at the course's 512 pixels, and a little more
+                // off the centre.
                 let long = Ray {
                     origin: ray.origin,
                     direction: ray.direction * 443.4,
@@ -46,7 +50,9 @@ impl Mistake {
                 let Some(hit) = scene.hit(&long) else {
                     return DVec3::ZERO;
                 };
-                DVec3::splat(crate::irradiance(&scene.light, hit.point, hit.normal) / PI)
+                DVec3::splat(
+                    crate::irradiance(&scene.light, hit.point, hit.normal) / PI,
+                )
             }
         }
     }

@@ -1,4 +1,5 @@
-//! The command line of `stage1_light`: the options every stage shares, and this chapter's own.
+//! The command line of `stage1_light`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{Mistake, Stage1};
 use clap::Parser;
@@ -7,8 +8,8 @@ use common::cli::StageCommand;
 
 /// Chapter 1, light: the centre sphere lit by a point light (Figure 1).
 ///
-/// Run with no options to render Figure 1 to stage1_light.png; --flat draws the white disc
-/// before lighting.
+/// Run with no options to render Figure 1 to stage1_light.png; --flat draws the
+/// white disc before lighting.
 #[derive(Parser)]
 #[command(name = "stage1_light", version)]
 pub struct Options {

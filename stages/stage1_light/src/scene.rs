@@ -2,8 +2,8 @@
 
 use common::{Camera, DVec3, Material, PointLight, Scene, Sphere};
 
-/// The light's power. It sets the exposure: the point of the sphere that faces the light comes
-/// out just below white.
+/// The light's power. It sets the exposure: the point of the sphere that faces the
+/// light comes out just below white.
 pub const POWER: f64 = 5.0e4;
 
 // ANCHOR: scene
@@ -13,7 +13,8 @@ pub fn scene() -> Scene {
         position: DVec3::new(-10.0, 20.0, 40.0),
         power: POWER,
     };
-    let white = Material::Diffuse { albedo: DVec3::ONE }; // this chapter has no colours yet
+    // White: this chapter has no colours yet.
+    let white = Material::Diffuse { albedo: DVec3::ONE };
     let sphere = Sphere::new("centre", DVec3::ZERO, 10.0, white);
     Scene::new(Camera::course(), light, vec![sphere])
 }

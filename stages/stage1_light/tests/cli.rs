@@ -1,8 +1,8 @@
 //! The `stage1_light` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
-    unshadable,
+    Case, check_default_run, check_describe_round_trip, check_failures,
+    common_cases, describe, unshadable,
 };
 use serde_json::json;
 
@@ -33,7 +33,8 @@ fn full_streams_closed_pipes_and_system_limits_are_met_without_a_panic() {
     course_tests::cli::check_environment(BINARY);
 }
 
-/// Long enough to write (a 4096 x 4096 BMP) for a signal to arrive before the rename.
+/// Long enough to write (a 4096 x 4096 BMP) for a signal to arrive before the
+/// rename.
 const BIG: &[&str] = &["--flat", "--width", "4096", "--height", "4096"];
 
 #[test]
@@ -43,7 +44,9 @@ fn ctrl_c_while_the_file_is_written_keeps_the_old_one() {
 
 #[test]
 fn sigterm_while_the_file_is_written_keeps_the_old_one() {
-    course_tests::cli::signals::interrupt_while_writing(BINARY, BIG, "bmp", "-TERM");
+    course_tests::cli::signals::interrupt_while_writing(
+        BINARY, BIG, "bmp", "-TERM",
+    );
 }
 
 #[test]

@@ -1,9 +1,10 @@
 //! # Chapter 2: several spheres
 //!
-//! The centre sphere now stands in a room. There are no planes in this course, only spheres: the
-//! walls, floor and ceiling are six huge spheres, of which the camera sees only the near caps,
-//! nearly flat. A ray may pass through several spheres; the one it meets first is the one seen
-//! (the closest hit, `Scene::closest_hit` in `common`). Shading is still chapter 1's (Figure 2).
+//! The centre sphere now stands in a room. There are no planes in this course, only
+//! spheres: the walls, floor and ceiling are six huge spheres, of which the camera
+//! sees only the near caps, nearly flat. A ray may pass through several spheres;
+//! the one it meets first is the one seen (the closest hit, `Scene::closest_hit` in
+//! `common`). Shading is still chapter 1's (Figure 2).
 
 mod mistakes;
 mod options;

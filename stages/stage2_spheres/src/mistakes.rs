@@ -1,5 +1,5 @@
-//! Chapter 2's classic mistake, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's listing with one thing wrong.
+//! Chapter 2's classic mistake, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's listing with one thing wrong.
 
 use clap::ValueEnum;
 use common::{DVec3, Hit, Ray, Scene};
@@ -19,14 +19,16 @@ impl Mistake {
                 let Some(hit) = first_hit(scene, ray) else {
                     return DVec3::ZERO;
                 };
-                let irradiance = stage1_light::irradiance(&scene.light, hit.point, hit.normal);
+                let irradiance =
+                    stage1_light::irradiance(&scene.light, hit.point, hit.normal);
                 DVec3::splat(irradiance / std::f64::consts::PI)
             }
         }
     }
 }
 
-/// The hit on the first sphere of the list that the ray meets, wherever the others are.
+/// The hit on the first sphere of the list that the ray meets, wherever the others
+/// are.
 fn first_hit<'a>(scene: &'a Scene, ray: &Ray) -> Option<Hit<'a>> {
     common::rays::count();
     scene

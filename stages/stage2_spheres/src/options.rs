@@ -1,11 +1,13 @@
-//! The command line of `stage2_spheres`: the options every stage shares, and this chapter's own.
+//! The command line of `stage2_spheres`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{Mistake, Stage2};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::StageCommand;
 
-/// Chapter 2, several spheres: the centre sphere in a room of huge spheres (Figure 2).
+/// Chapter 2, several spheres: the centre sphere in a room of huge spheres (Figure
+/// 2).
 ///
 /// Run with no options to render Figure 2 to stage2_spheres.png.
 #[derive(Parser)]

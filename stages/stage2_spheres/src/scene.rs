@@ -2,13 +2,15 @@
 
 use common::{DVec3, Material, PointLight, Scene, Sphere};
 
-/// The light's power, lower than chapter 1's: the white floor comes close to the light.
+/// The light's power, lower than chapter 1's: the white floor comes close to the
+/// light.
 pub const POWER: f64 = 3.0e4;
 
 // ANCHOR: room
-/// The six walls of the room, white. Each is a sphere of radius 940 (990 for the floor) whose
-/// centre is 1000 away from the middle of the room, so its surface passes 60 units from the
-/// middle (10 below it for the floor, where the centre sphere rests).
+/// The six walls of the room, white. Each is a sphere of radius 940 (990 for the
+/// floor) whose centre is 1000 away from the middle of the room, so its surface
+/// passes 60 units from the middle (10 below it for the floor, where the centre
+/// sphere rests).
 pub fn room() -> Vec<Sphere> {
     let white = Material::Diffuse { albedo: DVec3::ONE };
     vec![
@@ -65,7 +67,8 @@ mod tests {
     #[test]
     fn the_centre_sphere_rests_on_the_floor() {
         let scene = scene();
-        let find = |name: &str| scene.spheres.iter().find(|s| s.name == name).unwrap();
+        let find =
+            |name: &str| scene.spheres.iter().find(|s| s.name == name).unwrap();
         let (centre, floor) = (find("centre"), find("floor"));
         assert_eq!(
             floor.center.y + floor.radius,

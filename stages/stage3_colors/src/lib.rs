@@ -1,8 +1,8 @@
 //! # Chapter 3: colours
 //!
-//! Each sphere gets an albedo: the fraction of the light it sends back, per colour channel. The
-//! white diffuse surface of chapter 1 had a BRDF of `1 / pi`; a coloured one has `albedo / pi`
-//! (Figure 3).
+//! Each sphere gets an albedo: the fraction of the light it sends back, per colour
+//! channel. The white diffuse surface of chapter 1 had a BRDF of `1 / pi`; a
+//! coloured one has `albedo / pi` (Figure 3).
 
 mod mistakes;
 mod options;

@@ -1,5 +1,5 @@
-//! Chapter 3's classic mistake, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's listing with one thing wrong.
+//! Chapter 3's classic mistake, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's listing with one thing wrong.
 
 use std::f64::consts::PI;
 
@@ -10,8 +10,8 @@ use stage1_light::irradiance;
 /// A mistake of chapter 3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// Colours from 0 to 255 instead of 0 to 1: every surface sends back up to 255 times the
-    /// light it receives
+    /// Colours from 0 to 255 instead of 0 to 1: every surface sends back up to 255
+    /// times the light it receives
     Albedo255,
 }
 
@@ -26,7 +26,8 @@ impl Mistake {
                 let Material::Diffuse { albedo } = *hit.material else {
                     return DVec3::ZERO;
                 };
-                255.0 * albedo / PI * irradiance(&scene.light, hit.point, hit.normal)
+                255.0 * albedo / PI
+                    * irradiance(&scene.light, hit.point, hit.normal)
             }
         }
     }

@@ -1,4 +1,5 @@
-//! The command line of `stage3_colors`: the options every stage shares, and this chapter's own.
+//! The command line of `stage3_colors`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{Mistake, Stage3};
 use clap::Parser;

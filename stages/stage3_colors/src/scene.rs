@@ -2,7 +2,8 @@
 
 use common::{DVec3, Material, PointLight, Scene, Sphere};
 
-/// The light's power: brighter than chapter 2's, because coloured surfaces send back less.
+/// The light's power: brighter than chapter 2's, because coloured surfaces send
+/// back less.
 pub const POWER: f64 = 5.0e4;
 
 // ANCHOR: albedo

@@ -6,14 +6,15 @@ use common::{DVec3, Material, Ray, Scene};
 use stage1_light::irradiance;
 
 // ANCHOR: radiance
-/// Radiance towards the camera from the first surface the ray meets: the diffuse BRDF,
-/// `albedo / pi`, times the irradiance from the light.
+/// Radiance towards the camera from the first surface the ray meets: the diffuse
+/// BRDF, `albedo / pi`, times the irradiance from the light.
 pub fn radiance(scene: &Scene, ray: &Ray) -> DVec3 {
     let Some(hit) = scene.hit(ray) else {
         return DVec3::ZERO;
     };
     let Material::Diffuse { albedo } = *hit.material else {
-        return DVec3::ZERO; // not shaded here: `Stage::shades` refuses such scenes up front
+        // Not shaded here: `Stage::shades` refuses such scenes up front.
+        return DVec3::ZERO;
     };
     albedo / PI * irradiance(&scene.light, hit.point, hit.normal)
 }

@@ -1,8 +1,8 @@
 //! The `stage3_colors` binary as a user runs it.
 
 use course_tests::cli::{
-    check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
-    unshadable,
+    check_default_run, check_describe_round_trip, check_failures, common_cases,
+    describe, unshadable,
 };
 use serde_json::json;
 

@@ -1,12 +1,14 @@
 //! # Chapter 4: cast shadows
 //!
-//! A point is lit only if the light can see it. From the hit point, a shadow ray goes towards the
-//! light; if it meets a sphere before reaching the light, the point is in shadow (Figure 5).
+//! A point is lit only if the light can see it. From the hit point, a shadow ray
+//! goes towards the light; if it meets a sphere before reaching the light, the
+//! point is in shadow (Figure 5).
 //!
-//! The shadow ray must not start exactly on the surface: the computed hit point lies a rounding
-//! error above or below it, and from below, the shadow ray hits its own surface at once. Half the
-//! points then shadow themselves, which is the speckle of Figure 4 (`--epsilon 0`). Starting the
-//! shadow ray at `P + epsilon N`, a little above the surface, removes it.
+//! The shadow ray must not start exactly on the surface: the computed hit point
+//! lies a rounding error above or below it, and from below, the shadow ray hits its
+//! own surface at once. Half the points then shadow themselves, which is the
+//! speckle of Figure 4 (`--epsilon 0`). Starting the shadow ray at `P + epsilon N`,
+//! a little above the surface, removes it.
 
 mod mistakes;
 mod options;
@@ -20,8 +22,9 @@ pub use stage3_colors::scene;
 
 use common::{CameraRays, DVec3, Material, Scene, Stage};
 
-/// The default offset of the shadow ray's origin, in scene units (the centre sphere's radius
-/// is 10): far above the rounding error of a hit point, far below anything one can see.
+/// The default offset of the shadow ray's origin, in scene units (the centre
+/// sphere's radius is 10): far above the rounding error of a hit point, far below
+/// anything one can see.
 pub const EPSILON: f64 = 1e-4;
 
 /// The stage: Figure 5, or Figure 4 with `epsilon` 0.

@@ -1,6 +1,6 @@
-//! Chapter 4's classic mistake, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's listing with one thing wrong. (Its other one, the shadow ray without
-//! the offset, is Figure 4 itself: `--epsilon 0`.)
+//! Chapter 4's classic mistake, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's listing with one thing wrong. (Its other one,
+//! the shadow ray without the offset, is Figure 4 itself: `--epsilon 0`.)
 
 use std::f64::consts::PI;
 
@@ -10,8 +10,9 @@ use common::{DVec3, Hit, Material, Ray, Scene};
 /// A mistake of chapter 4.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// The shadow ray sent along P - L, the report's slip: away from the light, so it finds
-    /// what lies behind the point instead of what stands between it and the light
+    /// The shadow ray sent along P - L, the report's slip: away from the light, so
+    /// it finds what lies behind the point instead of what stands between it and
+    /// the light
     ReversedShadowRay,
 }
 

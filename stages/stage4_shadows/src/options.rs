@@ -1,14 +1,16 @@
-//! The command line of `stage4_shadows`: the options every stage shares, and this chapter's own.
+//! The command line of `stage4_shadows`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{EPSILON, Mistake, Stage4};
 use clap::{Args, Parser};
 use common::cli::StageCommand;
 use common::cli::{self, CommonArgs};
 
-/// Chapter 4, cast shadows: a shadow ray towards the light from each point (Figure 5).
+/// Chapter 4, cast shadows: a shadow ray towards the light from each point (Figure
+/// 5).
 ///
-/// Run with no options to render Figure 5 to stage4_shadows.png; --epsilon 0 renders the
-/// speckled Figure 4.
+/// Run with no options to render Figure 5 to stage4_shadows.png; --epsilon 0
+/// renders the speckled Figure 4.
 #[derive(Parser)]
 #[command(name = "stage4_shadows", version)]
 pub struct Options {
@@ -43,8 +45,9 @@ impl StageCommand for Options {
 /// The offset of the rays that leave a surface: an option of chapters 4 to 8.
 #[derive(Args, Clone, Copy, Debug)]
 pub struct Offset {
-    /// How far from a surface, along its normal, the rays that leave it start (shadow rays, then
-    /// reflected and refracted ones); 0 gives the speckle of Figure 4
+    /// How far from a surface, along its normal, the rays that leave it start
+    /// (shadow rays, then reflected and refracted ones); 0 gives the speckle of
+    /// Figure 4
     #[arg(long, default_value_t = EPSILON, allow_negative_numbers = true, value_parser = cli::offset)]
     pub epsilon: f64,
 }

@@ -5,34 +5,44 @@ use std::f64::consts::PI;
 use common::{DVec3, Hit, Material, Ray, Scene};
 
 // ANCHOR: light_visible
-/// Whether the light is in sight from the hit. A shadow ray leaves the point towards the light
-/// (along `L - P`), starting a little above the surface, at `P + epsilon N`; the light is in
-/// sight unless the ray meets something before reaching it.
+/// Whether the light is in sight from the hit. A shadow ray leaves the point
+/// towards the light (along `L - P`), starting a little above the surface, at
+/// `P + epsilon N`; the light is in sight unless the ray meets something before
+/// reaching it.
 pub fn light_visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {
     let origin = hit.point + epsilon * hit.normal;
     let to_light = scene.light.position - origin;
     let distance = to_light.length();
     let shadow_ray = Ray::new(origin, to_light / distance);
     match scene.hit(&shadow_ray) {
-        Some(blocker) => blocker.t >= distance, // what it meets lies beyond the light
+        // What it meets lies beyond the light.
+        Some(blocker) => blocker.t >= distance,
         None => true,
     }
 }
 // ANCHOR_END: light_visible
 
 // ANCHOR: direct_light
-/// Radiance that a diffuse surface of the given albedo sends back from the point light:
-/// `albedo / pi` times the irradiance `I / (4 pi d^2) <l, N>`, or black when the light is behind
-/// the surface or hidden from it.
-pub fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DVec3 {
+/// Radiance that a diffuse surface of the given albedo sends back from the point
+/// light: `albedo / pi` times the irradiance `I / (4 pi d^2) <l, N>`, or black when
+/// the light is behind the surface or hidden from it.
+pub fn direct_light(
+    scene: &Scene,
+    hit: &Hit,
+    albedo: DVec3,
+    epsilon: f64,
+) -> DVec3 {
     let light = &scene.light;
     let to_light = light.position - hit.point;
     let d2 = to_light.length_squared();
-    let cos = to_light.dot(hit.normal) / d2.sqrt(); // <l, N>, l the unit vector to the light
+    // <l, N>, l the unit vector to the light.
+    let cos = to_light.dot(hit.normal) / d2.sqrt();
     if cos <= 0.0 || !light_visible(scene, hit, epsilon) {
-        return DVec3::ZERO; // facing away from the light, or in the shadow of something
+        // Facing away from the light, or in the shadow of something.
+        return DVec3::ZERO;
     }
-    albedo * (light.power * cos / (4.0 * PI * PI * d2)) // albedo / pi * I / (4 pi d^2) * cos
+    // albedo / pi * I / (4 pi d^2) * cos
+    albedo * (light.power * cos / (4.0 * PI * PI * d2))
 }
 // ANCHOR_END: direct_light
 
@@ -43,7 +53,8 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64) -> DVec3 {
         return DVec3::ZERO;
     };
     let Material::Diffuse { albedo } = *hit.material else {
-        return DVec3::ZERO; // not shaded here: `Stage::shades` refuses such scenes up front
+        // Not shaded here: `Stage::shades` refuses such scenes up front.
+        return DVec3::ZERO;
     };
     direct_light(scene, &hit, albedo, epsilon)
 }
@@ -59,7 +70,8 @@ mod tests {
     }
 
     fn floor_hit_below_the_sphere(scene: &Scene) -> Hit<'_> {
-        // The floor point straight below the centre sphere, on the far side from the light.
+        // The floor point straight below the centre sphere, on the far side from
+        // the light.
         let ray = Ray::new(DVec3::new(3.0, -9.5, 3.0), DVec3::NEG_Y);
         scene.hit(&ray).unwrap()
     }
@@ -82,7 +94,8 @@ mod tests {
         assert!(visible(&scene, &hit, EPSILON));
         let lit = radiance(&scene, &ray, EPSILON);
         let before = stage3_colors::radiance(&scene, &ray);
-        // Lit points are as in chapter 3, to rounding (the constants are grouped differently).
+        // Lit points are as in chapter 3, to rounding (the constants are grouped
+        // differently).
         assert!(
             (lit - before).length() < 1e-12 * before.length(),
             "{lit} vs {before}"
@@ -92,8 +105,8 @@ mod tests {
 
     #[test]
     fn without_the_offset_many_lit_points_shadow_themselves() {
-        // The speckle of Figure 4: sample lit points of the centre sphere and count how many
-        // find their own surface in the way of the light.
+        // The speckle of Figure 4: sample lit points of the centre sphere and count
+        // how many find their own surface in the way of the light.
         let scene = stage3_colors::scene();
         let (mut lit, mut self_shadowed) = (0, 0);
         for i in 0..400 {

@@ -1,8 +1,8 @@
 //! The `stage4_shadows` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
-    unshadable,
+    Case, check_default_run, check_describe_round_trip, check_failures,
+    common_cases, describe, unshadable,
 };
 use serde_json::json;
 

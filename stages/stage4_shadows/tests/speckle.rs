@@ -1,18 +1,20 @@
-//! Where the speckle of Figure 4 falls, and why: the book's claims about it, measured.
+//! Where the speckle of Figure 4 falls, and why: the book's claims about it,
+//! measured.
 //!
-//! Without the offset, a lit point shadows itself when its computed position lands inside its
-//! own sphere: `k = |P - C|^2 - r^2 < 0`, and the shadow ray then meets the sphere's far side at
-//! a tiny distance. On the centre sphere (radius 10) that is a coin flip, about half the points.
-//! On the huge spheres (radius 940 and 990), `|P - C|^2` is near 10^6, where doubles are 1.2e-10
-//! apart: `k` is often exactly 0 (the point is "on" the sphere, and does not shadow itself), and
-//! when it is negative, `b^2 - k` often rounds to `b^2`, so the far root is exactly 0, not a hit.
-//! About a fifth of their points turn black.
+//! Without the offset, a lit point shadows itself when its computed position lands
+//! inside its own sphere: `k = |P - C|^2 - r^2 < 0`, and the shadow ray then meets
+//! the sphere's far side at a tiny distance. On the centre sphere (radius 10) that
+//! is a coin flip, about half the points. On the huge spheres (radius 940 and 990),
+//! `|P - C|^2` is near 10^6, where doubles are 1.2e-10 apart: `k` is often exactly
+//! 0 (the point is "on" the sphere, and does not shadow itself), and when it is
+//! negative, `b^2 - k` often rounds to `b^2`, so the far root is exactly 0, not a
+//! hit. About a fifth of their points turn black.
 
 use common::{Ray, Stage};
 use stage4_shadows::Stage4;
 
-/// For the lit points of sphere `name` in Figure 4's view: how many face the light, how many
-/// have `k < 0`, how many `k == 0`, and how many shadow themselves.
+/// For the lit points of sphere `name` in Figure 4's view: how many face the light,
+/// how many have `k < 0`, how many `k == 0`, and how many shadow themselves.
 fn rounding_of(name: &str) -> (u32, u32, u32, u32) {
     let scene = Stage4::default().scene();
     let sphere = scene
@@ -32,7 +34,8 @@ fn rounding_of(name: &str) -> (u32, u32, u32, u32) {
                 continue;
             }
             facing += 1;
-            let k = (hit.point - sphere.center).length_squared() - sphere.radius * sphere.radius;
+            let k = (hit.point - sphere.center).length_squared()
+                - sphere.radius * sphere.radius;
             inside += u32::from(k < 0.0);
             on += u32::from(k == 0.0);
             let shadow_ray = Ray::new(hit.point, to_light / to_light.length());

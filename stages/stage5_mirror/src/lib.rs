@@ -1,9 +1,10 @@
 //! # Chapter 5: a mirror
 //!
-//! A mirror has no colour of its own: it shows what lies in the reflected direction. Where a ray
-//! hits the mirror sphere, a new ray leaves the hit point in the direction `r = i - 2 <i, N> N`,
-//! and the pixel takes the radiance that ray brings back. That ray may hit the mirror again, so
-//! shading becomes recursive, bounded by the scene's number of bounces (Figure 6).
+//! A mirror has no colour of its own: it shows what lies in the reflected
+//! direction. Where a ray hits the mirror sphere, a new ray leaves the hit point in
+//! the direction `r = i - 2 <i, N> N`, and the pixel takes the radiance that ray
+//! brings back. That ray may hit the mirror again, so shading becomes recursive,
+//! bounded by the scene's number of bounces (Figure 6).
 
 mod mistakes;
 mod options;
@@ -52,7 +53,9 @@ impl Stage for Stage5 {
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         let ray = camera.through_pixel(x, y);
         match self.mistake {
-            Some(mistake) => mistake.radiance(scene, &ray, self.epsilon, scene.bounces),
+            Some(mistake) => {
+                mistake.radiance(scene, &ray, self.epsilon, scene.bounces)
+            }
             None => radiance(scene, &ray, self.epsilon, scene.bounces),
         }
     }

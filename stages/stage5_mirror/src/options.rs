@@ -1,4 +1,5 @@
-//! The command line of `stage5_mirror`: the options every stage shares, and this chapter's own.
+//! The command line of `stage5_mirror`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{Mistake, Stage5};
 use clap::Parser;

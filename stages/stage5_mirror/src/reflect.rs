@@ -3,9 +3,10 @@
 use common::DVec3;
 
 // ANCHOR: reflect
-/// The direction of a ray of direction `i` reflected by a surface of unit normal `n`:
-/// `i - 2 <i, n> n`. The part of `i` along the normal changes sign, the rest is kept, so the
-/// reflected ray leaves at the angle it came in, and it stays a unit vector.
+/// The direction of a ray of direction `i` reflected by a surface of unit normal
+/// `n`: `i - 2 <i, n> n`. The part of `i` along the normal changes sign, the rest
+/// is kept, so the reflected ray leaves at the angle it came in, and it stays a
+/// unit vector.
 pub fn reflect(i: DVec3, n: DVec3) -> DVec3 {
     i - 2.0 * i.dot(n) * n
 }
@@ -22,14 +23,18 @@ mod tests {
             for j in 1..6 {
                 let azimuth = f64::from(i) * 0.5;
                 let down = f64::from(j) * 0.3;
-                all.push(DVec3::new(libm::cos(azimuth), -down, libm::sin(azimuth)).normalize());
+                all.push(
+                    DVec3::new(libm::cos(azimuth), -down, libm::sin(azimuth))
+                        .normalize(),
+                );
             }
         }
         all
     }
 
     #[test]
-    fn reflection_keeps_the_angle_with_the_normal_and_stays_in_the_plane_of_incidence() {
+    fn reflection_keeps_the_angle_with_the_normal_and_stays_in_the_plane_of_incidence()
+     {
         let n = DVec3::new(0.3, 1.0, -0.2).normalize();
         for i in directions() {
             if i.dot(n) >= 0.0 {

@@ -1,13 +1,14 @@
 //! # Chapter 6: a glass sphere
 //!
-//! Light that enters glass bends towards the normal, and bends back on the way out (Snell's law,
-//! `n1 sin(theta1) = n2 sin(theta2)`). A ray that hits the glass sphere goes on in the refracted
-//! direction, through the sphere and out of it, and the pixel takes what it finds there: the
-//! room, upside down, as through a lens (Figure 7).
+//! Light that enters glass bends towards the normal, and bends back on the way out
+//! (Snell's law, `n1 sin(theta1) = n2 sin(theta2)`). A ray that hits the glass
+//! sphere goes on in the refracted direction, through the sphere and out of it, and
+//! the pixel takes what it finds there: the room, upside down, as through a lens
+//! (Figure 7).
 //!
-//! Leaving the glass at a grazing angle, there is no refracted direction: the square root in the
-//! formula has a negative argument. The light is then reflected entirely, inside the glass (total
-//! internal reflection), and so is our ray.
+//! Leaving the glass at a grazing angle, there is no refracted direction: the
+//! square root in the formula has a negative argument. The light is then reflected
+//! entirely, inside the glass (total internal reflection), and so is our ray.
 
 mod mistakes;
 mod options;
@@ -31,7 +32,8 @@ use stage4_shadows::EPSILON;
 /// The stage: Figure 7.
 #[derive(Clone, Copy, Debug)]
 pub struct Stage6 {
-    /// How far from the surface secondary rays (shadow, reflected, refracted) start.
+    /// How far from the surface secondary rays (shadow, reflected, refracted)
+    /// start.
     pub epsilon: f64,
     /// Put an air bubble inside the glass sphere, where light is totally reflected.
     pub bubble: bool,
@@ -70,13 +72,22 @@ impl Stage for Stage6 {
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         let ray = camera.through_pixel(x, y);
         match self.mistake {
-            Some(mistake) => mistake.radiance(scene, &ray, self.epsilon, scene.bounces),
+            Some(mistake) => {
+                mistake.radiance(scene, &ray, self.epsilon, scene.bounces)
+            }
             None => radiance(scene, &ray, self.epsilon, scene.bounces),
         }
     }
 
-    /// How many camera rays reach the glass, and how many are totally reflected in it.
-    fn summary(&self, scene: &Scene, width: u32, height: u32, _elapsed: Duration) -> String {
+    /// How many camera rays reach the glass, and how many are totally reflected in
+    /// it.
+    fn summary(
+        &self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        _elapsed: Duration,
+    ) -> String {
         let counts = count_reflections(scene, width, height, self.epsilon);
         format!(
             " ({} camera rays reach glass, {} of them totally reflected inside it)",

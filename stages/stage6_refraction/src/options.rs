@@ -1,4 +1,5 @@
-//! The command line of `stage6_refraction`: the options every stage shares, and this chapter's own.
+//! The command line of `stage6_refraction`: the options every stage shares, and
+//! this chapter's own.
 
 use crate::{Mistake, Stage6};
 use clap::Parser;
@@ -6,7 +7,8 @@ use common::cli::CommonArgs;
 use common::cli::StageCommand;
 use stage4_shadows::Offset;
 
-/// Chapter 6, a glass sphere: the room upside down through refracting glass (Figure 7).
+/// Chapter 6, a glass sphere: the room upside down through refracting glass (Figure
+/// 7).
 ///
 /// Run with no options to render Figure 7 to stage6_refraction.png.
 #[derive(Parser)]
@@ -20,8 +22,8 @@ pub struct Options {
     #[command(flatten)]
     pub offset: Offset,
 
-    /// Put an air bubble (radius 6) inside the glass sphere: light inside the glass that meets
-    /// the bubble beyond the critical angle is totally reflected
+    /// Put an air bubble (radius 6) inside the glass sphere: light inside the glass
+    /// that meets the bubble beyond the critical angle is totally reflected
     #[arg(long)]
     pub bubble: bool,
 

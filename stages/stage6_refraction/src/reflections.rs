@@ -1,5 +1,6 @@
-//! Counting total internal reflections: which camera rays, followed through glass and mirrors
-//! as the chapter follows them, meet a glass surface beyond the critical angle.
+//! Counting total internal reflections: which camera rays, followed through glass
+//! and mirrors as the chapter follows them, meet a glass surface beyond the
+//! critical angle.
 
 use common::{CameraRays, Material, Ray, Scene};
 use stage5_mirror::reflect;
@@ -18,9 +19,15 @@ pub struct Reflections {
     pub reflections: u64,
 }
 
-/// Follows the camera ray of every pixel of a `width` x `height` image through glass and
-/// mirrors, as [`radiance`](crate::radiance) does, and counts what it meets.
-pub fn count_reflections(scene: &Scene, width: u32, height: u32, epsilon: f64) -> Reflections {
+/// Follows the camera ray of every pixel of a `width` x `height` image through
+/// glass and mirrors, as [`radiance`](crate::radiance) does, and counts what it
+/// meets.
+pub fn count_reflections(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    epsilon: f64,
+) -> Reflections {
     let camera: CameraRays = scene.camera.rays(width, height);
     let mut counts = Reflections::default();
     for y in 0..height {
@@ -35,7 +42,8 @@ pub fn count_reflections(scene: &Scene, width: u32, height: u32, epsilon: f64) -
     counts
 }
 
-/// The total internal reflections along one path, or `None` if it never reaches glass.
+/// The total internal reflections along one path, or `None` if it never reaches
+/// glass.
 fn along(scene: &Scene, mut ray: Ray, epsilon: f64) -> Option<u64> {
     let (mut glass, mut reflections) = (false, 0);
     for _ in 0..scene.bounces {
@@ -48,7 +56,8 @@ fn along(scene: &Scene, mut ray: Ray, epsilon: f64) -> Option<u64> {
             Material::Glass { ior } => {
                 glass = true;
                 let eta = if hit.outside { 1.0 / ior } else { ior };
-                reflections += u64::from(refract(ray.direction, hit.normal, eta).is_none());
+                reflections +=
+                    u64::from(refract(ray.direction, hit.normal, eta).is_none());
                 through_glass(&ray, &hit, ior, epsilon)
             }
             _ => break,

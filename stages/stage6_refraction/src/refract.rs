@@ -3,18 +3,20 @@
 use common::DVec3;
 
 // ANCHOR: refract
-/// The direction of a ray of unit direction `i` refracted at a surface of unit normal `n`
-/// (facing the incoming ray, `<i, n> < 0`), where `eta = n1 / n2` is the ratio of the index the
-/// ray leaves to the index it enters. `None` when there is no refracted ray: total internal
-/// reflection.
+/// The direction of a ray of unit direction `i` refracted at a surface of unit
+/// normal `n` (facing the incoming ray, `<i, n> < 0`), where `eta = n1 / n2` is the
+/// ratio of the index the ray leaves to the index it enters. `None` when there is
+/// no refracted ray: total internal reflection.
 ///
-/// The refracted direction has a tangent part `eta (i - <i, n> n)`, the incoming one scaled,
-/// and a normal part `-sqrt(1 - eta^2 (1 - <i, n>^2)) n` that makes it a unit vector.
+/// The refracted direction has a tangent part `eta (i - <i, n> n)`, the incoming
+/// one scaled, and a normal part `-sqrt(1 - eta^2 (1 - <i, n>^2)) n` that makes it
+/// a unit vector.
 pub fn refract(i: DVec3, n: DVec3, eta: f64) -> Option<DVec3> {
     let cos_i = i.dot(n);
     let sin2_t = eta * eta * (1.0 - cos_i * cos_i); // sin^2 of the refracted angle
     if sin2_t > 1.0 {
-        return None; // sin(theta2) would exceed 1: the light is reflected, not refracted
+        // sin(theta2) would exceed 1: the light is reflected, not refracted.
+        return None;
     }
     Some(eta * (i - cos_i * n) - (1.0 - sin2_t).sqrt() * n)
 }
@@ -55,7 +57,10 @@ mod tests {
                     snell.abs() < 1e-12,
                     "n1 sin1 - n2 sin2 = {snell} at {step} degrees"
                 );
-                assert!(t.dot(n) < 0.0, "the refracted ray goes through the surface");
+                assert!(
+                    t.dot(n) < 0.0,
+                    "the refracted ray goes through the surface"
+                );
                 let plane = i.cross(n);
                 assert!(
                     t.dot(plane).abs() < 1e-12,

@@ -3,11 +3,13 @@
 use common::{Material, Scene, Sphere};
 use stage5_mirror::on_the_floor;
 
-/// The refractive index of the glass sphere: 1.3, the report's rounding of water's 1.333.
+/// The refractive index of the glass sphere: 1.3, the report's rounding of water's
+/// 1.333.
 pub const IOR: f64 = 1.3;
 
 // ANCHOR: scene
-/// The glass sphere: the size of the others, on the floor to the right of the centre sphere.
+/// The glass sphere: the size of the others, on the floor to the right of the
+/// centre sphere.
 pub fn glass_sphere() -> Sphere {
     Sphere::new(
         "glass",
@@ -30,8 +32,9 @@ pub fn scene() -> Scene {
 // ANCHOR_END: scene
 
 // ANCHOR: bubble
-/// An air bubble inside the glass sphere, at its centre. Seen from the glass around it, its
-/// surface has glass outside (1.3) and air inside (1): a relative index of 1 / 1.3.
+/// An air bubble inside the glass sphere, at its centre. Seen from the glass around
+/// it, its surface has glass outside (1.3) and air inside (1): a relative index of
+/// 1 / 1.3.
 pub fn air_bubble() -> Sphere {
     Sphere::new(
         "bubble",

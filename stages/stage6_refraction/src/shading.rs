@@ -7,9 +7,9 @@ use stage5_mirror::reflect;
 use crate::refract::refract;
 
 // ANCHOR: through_glass
-/// The ray that goes on from a hit on glass: refracted through the surface, or reflected when it
-/// meets the surface beyond the critical angle (total internal reflection). It starts on the
-/// side it goes on.
+/// The ray that goes on from a hit on glass: refracted through the surface, or
+/// reflected when it meets the surface beyond the critical angle (total internal
+/// reflection). It starts on the side it goes on.
 pub fn through_glass(ray: &Ray, hit: &Hit, ior: f64, epsilon: f64) -> Ray {
     // Entering, the ray goes from air (1) into glass (ior); leaving, the other way.
     let eta = if hit.outside { 1.0 / ior } else { ior };
@@ -22,15 +22,22 @@ pub fn through_glass(ray: &Ray, hit: &Hit, ior: f64, epsilon: f64) -> Ray {
 // ANCHOR_END: through_glass
 
 // ANCHOR: radiance
-/// Radiance towards the ray's origin from what it meets: direct light on a diffuse surface; on a
-/// mirror, what the reflected ray brings; through glass, what the refracted ray brings.
-pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DVec3 {
+/// Radiance towards the ray's origin from what it meets: direct light on a diffuse
+/// surface; on a mirror, what the reflected ray brings; through glass, what the
+/// refracted ray brings.
+pub fn radiance(
+    scene: &Scene,
+    ray: &Ray,
+    epsilon: f64,
+    bounces_left: u32,
+) -> DVec3 {
     let Some(hit) = scene.hit(ray) else {
         return DVec3::ZERO;
     };
     match *hit.material {
         Material::Diffuse { albedo } => direct_light(scene, &hit, albedo, epsilon),
-        _ if bounces_left == 0 => DVec3::ZERO, // no bounce left: the path brings back no light
+        // No bounce left: the path brings back no light.
+        _ if bounces_left == 0 => DVec3::ZERO,
         Material::Mirror => {
             let direction = reflect(ray.direction, hit.normal);
             let reflected = Ray::new(hit.point + epsilon * hit.normal, direction);
@@ -40,7 +47,8 @@ pub fn radiance(scene: &Scene, ray: &Ray, epsilon: f64, bounces_left: u32) -> DV
             let next = through_glass(ray, &hit, ior, epsilon);
             radiance(scene, &next, epsilon, bounces_left - 1)
         }
-        _ => DVec3::ZERO, // not shaded here: `Stage::shades` refuses such scenes up front
+        // Not shaded here: `Stage::shades` refuses such scenes up front.
+        _ => DVec3::ZERO,
     }
 }
 // ANCHOR_END: radiance
@@ -57,7 +65,8 @@ mod tests {
         let glass = glass_sphere();
         let ray = Ray::new(glass.center + DVec3::new(0.0, 0.0, 30.0), DVec3::NEG_Z);
         let through = radiance(&scene, &ray, EPSILON, 5);
-        // Without the glass, the same ray would go on to the same point of the back wall.
+        // Without the glass, the same ray would go on to the same point of the back
+        // wall.
         let beyond = Ray::new(
             glass.center - DVec3::new(0.0, 0.0, 10.0 + EPSILON),
             DVec3::NEG_Z,
@@ -71,16 +80,19 @@ mod tests {
 
     #[test]
     fn rays_that_stay_inside_the_glass_give_no_nan() {
-        // Rays from the glass sphere's centre outwards, and rays grazing its inside: they leave
-        // the glass or are totally reflected, never NaN.
+        // Rays from the glass sphere's centre outwards, and rays grazing its
+        // inside: they leave the glass or are totally reflected, never NaN.
         let scene = scene();
         let glass = glass_sphere();
         for i in 0..200 {
             let a = f64::from(i) * 0.0314;
-            let direction = DVec3::new(libm::cos(a), libm::sin(a) * 0.3, libm::sin(a)).normalize();
+            let direction =
+                DVec3::new(libm::cos(a), libm::sin(a) * 0.3, libm::sin(a))
+                    .normalize();
             let from_centre = Ray::new(glass.center, direction);
             assert!(radiance(&scene, &from_centre, EPSILON, 5).is_finite());
-            let near_wall = glass.center + direction.any_orthonormal_vector() * 9.999;
+            let near_wall =
+                glass.center + direction.any_orthonormal_vector() * 9.999;
             let grazing = Ray::new(near_wall, direction);
             assert!(radiance(&scene, &grazing, EPSILON, 5).is_finite());
         }
@@ -88,15 +100,17 @@ mod tests {
 
     #[test]
     fn total_internal_reflection_follows_the_mirror_direction() {
-        // Inside the glass, a ray that meets the surface 80 degrees from the normal (beyond the
-        // critical angle, 50.3 degrees) goes on as its mirror reflection, on the inner side.
-        // (Inside a sphere it then meets the surface at 80 degrees again, and again: the light
-        // stays in the glass until the bounces run out.)
+        // Inside the glass, a ray that meets the surface 80 degrees from the normal
+        // (beyond the critical angle, 50.3 degrees) goes on as its mirror
+        // reflection, on the inner side. (Inside a sphere it then meets the surface
+        // at 80 degrees again, and again: the light stays in the glass until the
+        // bounces run out.)
         let scene = scene();
         let glass = glass_sphere();
         let angle = 80f64.to_radians();
         let direction = DVec3::new(libm::sin(angle), libm::cos(angle), 0.0);
-        let ray = Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
+        let ray =
+            Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
         let hit = scene.hit(&ray).unwrap();
         assert!(!hit.outside && hit.name == "glass");
         let next = through_glass(&ray, &hit, crate::IOR, EPSILON);
@@ -105,7 +119,10 @@ mod tests {
             stage5_mirror::reflect(ray.direction, hit.normal)
         );
         assert_eq!(next.origin, hit.point + EPSILON * hit.normal);
-        assert!((next.direction.dot(hit.normal) + ray.direction.dot(hit.normal)).abs() < 1e-12);
+        assert!(
+            (next.direction.dot(hit.normal) + ray.direction.dot(hit.normal)).abs()
+                < 1e-12
+        );
     }
 
     #[test]
@@ -114,7 +131,8 @@ mod tests {
         let glass = glass_sphere();
         let angle = 30f64.to_radians();
         let direction = DVec3::new(libm::sin(angle), libm::cos(angle), 0.0);
-        let ray = Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
+        let ray =
+            Ray::new(glass.center + DVec3::Y * 10.0 - direction * 2.0, direction);
         let hit = scene.hit(&ray).unwrap();
         let next = through_glass(&ray, &hit, crate::IOR, EPSILON);
         assert_eq!(
@@ -130,7 +148,8 @@ mod tests {
 
     #[test]
     fn a_grazing_ray_inside_is_reflected_totally() {
-        // From inside, at 80 degrees to the normal, far beyond the critical angle of 50 degrees.
+        // From inside, at 80 degrees to the normal, far beyond the critical angle
+        // of 50 degrees.
         let n = DVec3::Y; // facing the ray, inside the glass
         let i = DVec3::new(
             libm::sin(80f64.to_radians()),

@@ -1,7 +1,8 @@
 //! The `stage6_refraction` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
+    Case, check_default_run, check_describe_round_trip, check_failures,
+    common_cases, describe,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage6_refraction");

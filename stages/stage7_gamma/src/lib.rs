@@ -1,16 +1,17 @@
 //! # Chapter 7: gamma correction
 //!
-//! A display does not show a pixel value `v` as the brightness `v`: it shows about `v^2.2`. The
-//! images of chapters 1 to 6 wrote linear radiance straight into the file, so the screen darkened
-//! every mid-tone: a surface receiving a fifth of the light of a white one was shown at a
-//! thirtieth of its brightness. Encoding each value as `v^(1/2.2)` before writing it undoes the
-//! display's power, so what the screen shows is proportional to the radiance computed.
+//! A display does not show a pixel value `v` as the brightness `v`: it shows about
+//! `v^2.2`. The images of chapters 1 to 6 wrote linear radiance straight into the
+//! file, so the screen darkened every mid-tone: a surface receiving a fifth of the
+//! light of a white one was shown at a thirtieth of its brightness. Encoding each
+//! value as `v^(1/2.2)` before writing it undoes the display's power, so what the
+//! screen shows is proportional to the radiance computed.
 //!
-//! That changes the exposure. Without gamma, the light had to be made brighter than it should be
-//! for the far walls to show at all, at the risk of burning out what is near the light. With
-//! gamma, the dark parts are lifted by the encoding itself, so the light can be dimmed until
-//! nothing burns out, and the image is brighter and less contrasted (Figure 8). The shading is
-//! chapter 6's, unchanged.
+//! That changes the exposure. Without gamma, the light had to be made brighter than
+//! it should be for the far walls to show at all, at the risk of burning out what
+//! is near the light. With gamma, the dark parts are lifted by the encoding itself,
+//! so the light can be dimmed until nothing burns out, and the image is brighter
+//! and less contrasted (Figure 8). The shading is chapter 6's, unchanged.
 
 mod mistakes;
 mod options;
@@ -29,7 +30,8 @@ use stage4_shadows::EPSILON;
 pub struct Stage7 {
     /// How far from the surface secondary rays start.
     pub epsilon: f64,
-    /// The light's power: [`POWER`] for Figure 8; chapter 6's 5e4 shows gamma's effect alone.
+    /// The light's power: [`POWER`] for Figure 8; chapter 6's 5e4 shows gamma's
+    /// effect alone.
     pub power: f64,
     /// Draw one of the chapter's classic mistakes instead.
     pub mistake: Option<Mistake>,

@@ -1,5 +1,5 @@
-//! Chapter 7's classic mistake, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong".
+//! Chapter 7's classic mistake, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong".
 
 use clap::ValueEnum;
 use common::Scene;
@@ -7,8 +7,8 @@ use common::Scene;
 /// A mistake of chapter 7.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// Gamma encoding applied twice (once by hand, once on the way to the file): the power
-    /// 1/2.2 of the power 1/2.2, a washed-out image
+    /// Gamma encoding applied twice (once by hand, once on the way to the file):
+    /// the power 1/2.2 of the power 1/2.2, a washed-out image
     GammaTwice,
 }
 
@@ -16,7 +16,8 @@ impl Mistake {
     /// The scene written with this mistake made.
     pub fn scene(self, scene: Scene) -> Scene {
         match self {
-            // (v^(1/g))^(1/g) = v^(1/g^2): encoding twice is encoding once for gamma g^2.
+            // (v^(1/g))^(1/g) = v^(1/g^2): encoding twice is encoding once for
+            // gamma g^2.
             Mistake::GammaTwice => Scene {
                 gamma: scene.gamma * scene.gamma,
                 ..scene

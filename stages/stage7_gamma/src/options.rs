@@ -1,4 +1,5 @@
-//! The command line of `stage7_gamma`: the options every stage shares, and this chapter's own.
+//! The command line of `stage7_gamma`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{Mistake, POWER, Stage7};
 use clap::Parser;
@@ -6,7 +7,8 @@ use common::cli::CommonArgs;
 use common::cli::{self, StageCommand};
 use stage4_shadows::Offset;
 
-/// Chapter 7, gamma correction: chapter 6's scene encoded for the display (Figure 8).
+/// Chapter 7, gamma correction: chapter 6's scene encoded for the display (Figure
+/// 8).
 ///
 /// Run with no options to render Figure 8 to stage7_gamma.png.
 #[derive(Parser)]

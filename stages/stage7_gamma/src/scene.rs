@@ -5,12 +5,14 @@ use common::{PointLight, Scene};
 /// The display gamma of the course, the usual value for computer screens.
 pub const GAMMA: f64 = 2.2;
 
-/// The light's power with gamma: half of chapter 6's. The encoding now brightens the dark parts
-/// of the image by itself; at chapter 6's power the image would look washed out.
+/// The light's power with gamma: half of chapter 6's. The encoding now brightens
+/// the dark parts of the image by itself; at chapter 6's power the image would look
+/// washed out.
 pub const POWER: f64 = 2.5e4;
 
 // ANCHOR: scene
-/// Chapter 6's scene, written for a display of gamma 2.2, with the light dimmed to suit it.
+/// Chapter 6's scene, written for a display of gamma 2.2, with the light dimmed to
+/// suit it.
 pub fn scene() -> Scene {
     let linear = stage6_refraction::scene();
     Scene {

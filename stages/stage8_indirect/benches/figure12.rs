@@ -1,9 +1,11 @@
-//! The cost of Figure 12: one pass of a path per pixel over 512 x 512 pixels, five bounces, no
-//! Russian roulette, on every core. Figure 12 is a thousand such passes.
+//! The cost of Figure 12: one pass of a path per pixel over 512 x 512 pixels, five
+//! bounces, no Russian roulette, on every core. Figure 12 is a thousand such
+//! passes.
 //!
-//! Run with `cargo bench -p stage8_indirect`. Each iteration renders 16 samples per pixel (one
-//! batch of paths side by side, as in a 1000-sample render); divan
-//! reports the time of one iteration and, as throughput, samples (passes) per second.
+//! Run with `cargo bench -p stage8_indirect`. Each iteration renders 16 samples per
+//! pixel (one batch of paths side by side, as in a 1000-sample render); divan
+//! reports the time of one iteration and, as throughput, samples (passes) per
+//! second.
 
 use common::Stage;
 use common::render::{Watch, render};

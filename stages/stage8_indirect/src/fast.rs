@@ -1,13 +1,13 @@
-//! The fast engine of chapter 8 (Appendix A): the same paths as [`radiance`](crate::radiance),
-//! sixteen of a pixel side by side, their rays four to a SIMD query, and shadow rays tested
-//! from the light's end.
+//! The fast engine of chapter 8 (Appendix A): the same paths as
+//! [`radiance`](crate::radiance), sixteen of a pixel side by side, their rays four
+//! to a SIMD query, and shadow rays tested from the light's end.
 //!
-//! Every operation that decides a pixel is the plain code's, in the same order, so the two give
-//! the same pixels; `tests/engines.rs` renders every figure both ways and compares them. The one
-//! place where they may differ is the shadow test within rounding of a surface: the plain
-//! shadow ray starts at `P + epsilon N`, this one is decided at the light's end. With the
-//! course's epsilon that never happens; with `--epsilon 0` it moves which points of the speckle
-//! shadow themselves.
+//! Every operation that decides a pixel is the plain code's, in the same order, so
+//! the two give the same pixels; `tests/engines.rs` renders every figure both ways
+//! and compares them. The one place where they may differ is the shadow test within
+//! rounding of a surface: the plain shadow ray starts at `P + epsilon N`, this one
+//! is decided at the light's end. With the course's epsilon that never happens;
+//! with `--epsilon 0` it moves which points of the speckle shadow themselves.
 
 use std::f64::consts::PI;
 
@@ -21,8 +21,9 @@ use crate::Stage8;
 use crate::roulette::survives;
 use crate::sampling::cosine_direction;
 
-/// One path of light, advanced a bounce at a time by [`side_by_side::follow`]: the ray it goes
-/// along, the light it has gathered, and the weight of what it gathers next.
+/// One path of light, advanced a bounce at a time by [`side_by_side::follow`]: the
+/// ray it goes along, the light it has gathered, and the weight of what it gathers
+/// next.
 #[derive(Clone, Debug)]
 struct LightPath {
     ray: Option<Ray>,
@@ -35,7 +36,13 @@ struct LightPath {
 }
 
 impl LightPath {
-    fn new(ray: Ray, bounces: u32, rng: PixelRng, epsilon: f64, roulette: bool) -> Self {
+    fn new(
+        ray: Ray,
+        bounces: u32,
+        rng: PixelRng,
+        epsilon: f64,
+        roulette: bool,
+    ) -> Self {
         LightPath {
             ray: Some(ray),
             radiance: DVec3::ZERO,
@@ -54,8 +61,9 @@ impl LightPath {
     }
 }
 
-/// Chapter 4's direct light (`stage4_shadows::direct_light`), with the shadow test asked from
-/// the light's end ([`Spheres::any_between`](common::Spheres::any_between)).
+/// Chapter 4's direct light (`stage4_shadows::direct_light`), with the shadow test
+/// asked from the light's end
+/// ([`Spheres::any_between`](common::Spheres::any_between)).
 fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DVec3 {
     let light = &scene.light;
     let to_light = light.position - hit.point;
@@ -78,7 +86,8 @@ impl Path for LightPath {
     }
 
     // ANCHOR: bounce
-    /// What [`radiance`](crate::radiance) does in one turn of its loop, once the hit is known.
+    /// What [`radiance`](crate::radiance) does in one turn of its loop, once the
+    /// hit is known.
     fn bounce(&mut self, scene: &Scene, hit: Option<Hit<'_>>) {
         // The path ends here, unless a next ray is chosen below.
         let (Some(ray), Some(hit)) = (self.ray.take(), hit) else {
@@ -87,12 +96,15 @@ impl Path for LightPath {
         let (point, normal, epsilon) = (hit.point, hit.normal, self.epsilon);
         match *hit.material {
             Material::Diffuse { albedo } => {
-                self.radiance += self.weight * direct_light(scene, &hit, albedo, epsilon);
+                self.radiance +=
+                    self.weight * direct_light(scene, &hit, albedo, epsilon);
                 if self.bounces_left == 0 {
                     return;
                 }
                 self.weight *= albedo;
-                if self.roulette && !survives(&mut self.weight, albedo, &mut self.rng) {
+                if self.roulette
+                    && !survives(&mut self.weight, albedo, &mut self.rng)
+                {
                     return;
                 }
                 let direction = cosine_direction(normal, &mut self.rng);
@@ -103,7 +115,9 @@ impl Path for LightPath {
                 let direction = reflect(ray.direction, normal);
                 self.go_on(Ray::new(point + epsilon * normal, direction));
             }
-            Material::Glass { ior } => self.go_on(through_glass(&ray, &hit, ior, epsilon)),
+            Material::Glass { ior } => {
+                self.go_on(through_glass(&ray, &hit, ior, epsilon))
+            }
             _ => {}
         }
     }
@@ -113,8 +127,15 @@ impl Path for LightPath {
 impl Stage8 {
     // ANCHOR: mean_radiance_fast
     /// [`mean_radiance`](Stage8::mean_radiance), with the pixel's paths followed
-    /// [`SIDE_BY_SIDE`] at a time. Their light is summed in the same order, path by path.
-    pub fn mean_radiance_fast(&self, scene: &Scene, ray: Ray, x: u32, y: u32) -> DVec3 {
+    /// [`SIDE_BY_SIDE`] at a time. Their light is summed in the same order, path by
+    /// path.
+    pub fn mean_radiance_fast(
+        &self,
+        scene: &Scene,
+        ray: Ray,
+        x: u32,
+        y: u32,
+    ) -> DVec3 {
         let path = |sample| {
             let rng = PixelRng::new(self.seed, x, y, sample);
             LightPath::new(ray, scene.bounces, rng, self.epsilon, self.roulette)

@@ -1,12 +1,13 @@
 //! # Chapter 8: indirect light
 //!
-//! Until now a diffuse surface was lit by the light alone. In a room, it is also lit by every
-//! other surface: the floor brightens the underside of the sphere, a red wall tints what stands
-//! near it. The light arriving at a point from all directions is an integral (the rendering
-//! equation), which this chapter estimates by Monte Carlo: at each diffuse hit, besides the
-//! direct light, one random direction is followed, and what comes back along it, times the
-//! albedo, is added. Averaged over many paths per pixel, the noise fades as `1 / sqrt(n)`
-//! (Figures 9 to 12: 1, 10, 100 and 1000 paths per pixel).
+//! Until now a diffuse surface was lit by the light alone. In a room, it is also
+//! lit by every other surface: the floor brightens the underside of the sphere, a
+//! red wall tints what stands near it. The light arriving at a point from all
+//! directions is an integral (the rendering equation), which this chapter estimates
+//! by Monte Carlo: at each diffuse hit, besides the direct light, one random
+//! direction is followed, and what comes back along it, times the albedo, is added.
+//! Averaged over many paths per pixel, the noise fades as `1 / sqrt(n)` (Figures 9
+//! to 12: 1, 10, 100 and 1000 paths per pixel).
 
 mod fast;
 mod mistakes;
@@ -38,15 +39,18 @@ pub struct Stage8 {
     pub epsilon: f64,
     /// Paths traced per pixel and averaged.
     pub samples: u32,
-    /// Seed of the random numbers; each pixel draws from its own stream derived from it.
+    /// Seed of the random numbers; each pixel draws from its own stream derived
+    /// from it.
     pub seed: u64,
-    /// End paths at random at diffuse bounces (Russian roulette), weighting the survivors so the
-    /// estimate stays unbiased. Off for the figures.
+    /// End paths at random at diffuse bounces (Russian roulette), weighting the
+    /// survivors so the estimate stays unbiased. Off for the figures.
     pub roulette: bool,
-    /// Run the chapter's own code, one path at a time ([`Stage8::mean_radiance`]), instead of
-    /// the fast engine of Appendix A ([`Stage8::mean_radiance_fast`]). The pixels are the same.
+    /// Run the chapter's own code, one path at a time ([`Stage8::mean_radiance`]),
+    /// instead of the fast engine of Appendix A ([`Stage8::mean_radiance_fast`]).
+    /// The pixels are the same.
     pub plain: bool,
-    /// Draw one of the chapter's classic mistakes instead (with the chapter's code).
+    /// Draw one of the chapter's classic mistakes instead (with the chapter's
+    /// code).
     pub mistake: Option<Mistake>,
 }
 
@@ -90,10 +94,18 @@ impl Stage for Stage8 {
         }
     }
 
-    fn summary(&self, _scene: &Scene, _width: u32, _height: u32, elapsed: Duration) -> String {
+    fn summary(
+        &self,
+        _scene: &Scene,
+        _width: u32,
+        _height: u32,
+        elapsed: Duration,
+    ) -> String {
         let per_sample = elapsed.as_secs_f64() / f64::from(self.samples);
         let plural = if self.samples == 1 { "" } else { "s" };
         let samples = self.samples;
-        format!(" ({samples} sample{plural} per pixel, {per_sample:.4} s per sample)")
+        format!(
+            " ({samples} sample{plural} per pixel, {per_sample:.4} s per sample)"
+        )
     }
 }

@@ -1,5 +1,6 @@
-//! Chapter 8's classic mistakes, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's path loop ([`radiance`](crate::radiance)) with one thing wrong.
+//! Chapter 8's classic mistakes, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's path loop ([`radiance`](crate::radiance)) with
+//! one thing wrong.
 
 use clap::ValueEnum;
 use common::random::PixelRng;
@@ -14,12 +15,12 @@ use crate::sampling::cosine_direction;
 /// A mistake of chapter 8.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// Directions drawn with density cos/pi but divided by the uniform density 1/(2 pi): each
-    /// bounce weighs its light by 2 cos instead of 1, so light arriving at a slant counts too
-    /// little and light along the normal too much
+    /// Directions drawn with density cos/pi but divided by the uniform density 1/(2
+    /// pi): each bounce weighs its light by 2 cos instead of 1, so light arriving
+    /// at a slant counts too little and light along the normal too much
     UniformDensity,
-    /// The path's weight not multiplied by the albedo at a bounce: every surface sends back all
-    /// the light that reaches it, whatever its colour
+    /// The path's weight not multiplied by the albedo at a bounce: every surface
+    /// sends back all the light that reaches it, whatever its colour
     NoAlbedoWeight,
 }
 
@@ -44,7 +45,13 @@ impl Stage8 {
 
 impl Mistake {
     /// The light one random path brings back along `ray`, with this mistake made.
-    pub fn radiance(self, scene: &Scene, ray: Ray, rng: &mut PixelRng, epsilon: f64) -> DVec3 {
+    pub fn radiance(
+        self,
+        scene: &Scene,
+        ray: Ray,
+        rng: &mut PixelRng,
+        epsilon: f64,
+    ) -> DVec3 {
         let mut radiance = DVec3::ZERO;
         let mut weight = DVec3::ONE;
         let mut ray = ray;
@@ -63,15 +70,18 @@ impl Mistake {
                     let direction = cosine_direction(normal, rng);
                     weight *= match self {
                         // (albedo / pi) cos / (1 / (2 pi)) = 2 albedo cos
-                        Mistake::UniformDensity => 2.0 * albedo * direction.dot(normal),
+                        Mistake::UniformDensity => {
+                            2.0 * albedo * direction.dot(normal)
+                        }
                         Mistake::NoAlbedoWeight => DVec3::ONE,
                     };
                     Ray::new(point + epsilon * normal, direction)
                 }
                 _ if bounces_left == 0 => return radiance,
-                Material::Mirror => {
-                    Ray::new(point + epsilon * normal, reflect(ray.direction, normal))
-                }
+                Material::Mirror => Ray::new(
+                    point + epsilon * normal,
+                    reflect(ray.direction, normal),
+                ),
                 Material::Glass { ior } => through_glass(&ray, &hit, ior, epsilon),
                 _ => return radiance,
             };

@@ -1,4 +1,5 @@
-//! The command line of `stage8_indirect`: the options every stage shares, and this chapter's own.
+//! The command line of `stage8_indirect`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{Mistake, SAMPLES, Stage8};
 use clap::Parser;
@@ -8,8 +9,8 @@ use stage4_shadows::Offset;
 
 /// Chapter 8, indirect light: Monte Carlo paths through the room (Figures 9 to 12).
 ///
-/// Run with no options to render Figure 11 (100 samples per pixel) to stage8_indirect.png;
-/// --samples 1, 10 and 1000 give Figures 9, 10 and 12.
+/// Run with no options to render Figure 11 (100 samples per pixel) to
+/// stage8_indirect.png; --samples 1, 10 and 1000 give Figures 9, 10 and 12.
 #[derive(Parser)]
 #[command(name = "stage8_indirect", version)]
 pub struct Options {
@@ -22,7 +23,8 @@ pub struct Options {
           value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     pub samples: u32,
 
-    /// Seed of the random numbers: the same seed gives the same image, on any number of threads
+    /// Seed of the random numbers: the same seed gives the same image, on any
+    /// number of threads
     #[arg(
         long,
         default_value_t = 0,
@@ -31,12 +33,14 @@ pub struct Options {
     )]
     seed: u64,
 
-    /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased, noisier
+    /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased,
+    /// noisier
     #[arg(long)]
     pub roulette: bool,
 
-    /// Run the chapter's own code (the book's listings), one path at a time, instead of the
-    /// fast engine of the book's Appendix A: slower, and the same pixels
+    /// Run the chapter's own code (the book's listings), one path at a time,
+    /// instead of the fast engine of the book's Appendix A: slower, and the same
+    /// pixels
     #[arg(long)]
     pub plain: bool,
 

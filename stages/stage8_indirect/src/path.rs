@@ -1,4 +1,5 @@
-//! Chapter 8's estimate of a pixel: paths of light followed from the camera, one at a time.
+//! Chapter 8's estimate of a pixel: paths of light followed from the camera, one at
+//! a time.
 
 use common::random::PixelRng;
 use common::{DVec3, Material, Ray, Scene};
@@ -11,11 +12,12 @@ use crate::roulette::survives;
 use crate::sampling::cosine_direction;
 
 // ANCHOR: radiance
-/// The light one random path brings back along `ray`. At each diffuse hit the path gathers the
-/// direct light there, times its `weight`, the product of the albedos met before; then it goes
-/// on in one direction drawn with density `cos / pi`, its weight multiplied by the albedo.
-/// (For that density the estimate of the bounce integral is `f L cos / p = albedo L`.) Mirrors
-/// and glass send it on as in chapter 6.
+/// The light one random path brings back along `ray`. At each diffuse hit the path
+/// gathers the direct light there, times its `weight`, the product of the albedos
+/// met before; then it goes on in one direction drawn with density `cos / pi`, its
+/// weight multiplied by the albedo. (For that density the estimate of the bounce
+/// integral is `f L cos / p = albedo L`.) Mirrors and glass send it on as in
+/// chapter 6.
 pub fn radiance(
     scene: &Scene,
     ray: Ray,
@@ -44,10 +46,14 @@ pub fn radiance(
                 }
                 Ray::new(point + epsilon * normal, cosine_direction(normal, rng))
             }
-            _ if bounces_left == 0 => return radiance, // no bounce left for a mirror or glass
-            Material::Mirror => Ray::new(point + epsilon * normal, reflect(ray.direction, normal)),
+            // No bounce left for a mirror or glass.
+            _ if bounces_left == 0 => return radiance,
+            Material::Mirror => {
+                Ray::new(point + epsilon * normal, reflect(ray.direction, normal))
+            }
             Material::Glass { ior } => through_glass(&ray, &hit, ior, epsilon),
-            _ => return radiance, // not shaded here: `Stage::shades` refuses such scenes first
+            // Not shaded here: `Stage::shades` refuses such scenes first.
+            _ => return radiance,
         };
         bounces_left -= 1;
     }
@@ -56,9 +62,9 @@ pub fn radiance(
 
 impl Stage8 {
     // ANCHOR: mean_radiance
-    /// The estimate of a pixel whose camera ray is `ray`: the mean of `samples` paths, each
-    /// with its own random numbers, drawn from a stream made from the seed, the pixel and the
-    /// path's number.
+    /// The estimate of a pixel whose camera ray is `ray`: the mean of `samples`
+    /// paths, each with its own random numbers, drawn from a stream made from the
+    /// seed, the pixel and the path's number.
     pub fn mean_radiance(&self, scene: &Scene, ray: Ray, x: u32, y: u32) -> DVec3 {
         let mut sum = DVec3::ZERO;
         for sample in 0..self.samples {

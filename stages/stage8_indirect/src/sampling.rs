@@ -18,12 +18,14 @@ pub fn tangent_frame(n: DVec3) -> (DVec3, DVec3) {
 // ANCHOR_END: tangent_frame
 
 // ANCHOR: cosine_direction
-/// A random unit direction on the side of `n`, with probability density `cos(theta) / pi`
-/// (theta from `n`). With `r1`, `r2` uniform in [0, 1), the report's formula gives, in the frame
-/// of `n`: `(cos(2 pi r1) sqrt(1 - r2), sin(2 pi r1) sqrt(1 - r2), sqrt(r2))`.
+/// A random unit direction on the side of `n`, with probability density
+/// `cos(theta) / pi` (theta from `n`). With `r1`, `r2` uniform in [0, 1), the
+/// report's formula gives, in the frame of `n`:
+/// `(cos(2 pi r1) sqrt(1 - r2), sin(2 pi r1) sqrt(1 - r2), sqrt(r2))`.
 pub fn cosine_direction(n: DVec3, rng: &mut PixelRng) -> DVec3 {
     let (r1, r2) = (rng.uniform(), rng.uniform());
-    let (sin, cos) = sin_cos_turns(r1); // of the angle 2 pi r1, the same on every machine
+    // Of the angle 2 pi r1, and the same on every machine.
+    let (sin, cos) = sin_cos_turns(r1);
     let across = (1.0 - r2).sqrt();
     let (t1, t2) = tangent_frame(n);
     (cos * across) * t1 + (sin * across) * t2 + r2.sqrt() * n
@@ -39,7 +41,12 @@ mod tests {
         for i in 0..40 {
             let a = f64::from(i) * 0.7;
             all.push(
-                DVec3::new(libm::cos(a), libm::sin(a * 1.3), libm::cos(a * 0.4) - 0.5).normalize(),
+                DVec3::new(
+                    libm::cos(a),
+                    libm::sin(a * 1.3),
+                    libm::cos(a * 0.4) - 0.5,
+                )
+                .normalize(),
             );
         }
         all
@@ -71,9 +78,9 @@ mod tests {
 
     #[test]
     fn directions_follow_the_cosine_law() {
-        // With density cos(theta) / pi, cos(theta) has mean 2/3 and mean square 1/2 (a uniform
-        // hemisphere would give 1/2 and 1/3), and the azimuth is uniform. Each mean is checked
-        // to 5 standard errors of n samples.
+        // With density cos(theta) / pi, cos(theta) has mean 2/3 and mean square 1/2
+        // (a uniform hemisphere would give 1/2 and 1/3), and the azimuth is
+        // uniform. Each mean is checked to 5 standard errors of n samples.
         let n = DVec3::new(0.3, -0.4, 0.866).normalize();
         let (t1, _) = tangent_frame(n);
         let mut rng = PixelRng::new(11, 0, 0, 0);
@@ -87,9 +94,11 @@ mod tests {
             sum_t1 += d.dot(t1);
         }
         let k = f64::from(count);
-        let (mean_cos, mean_cos2, mean_t1) = (sum_cos / k, sum_cos2 / k, sum_t1 / k);
-        // Variances under the cosine law: cos: 1/2 - 4/9 = 1/18; cos^2: 1/3 - 1/4 = 1/12;
-        // the component along a tangent: E[sin^2 theta cos^2 phi] = (1/2)(1/2) = 1/4.
+        let (mean_cos, mean_cos2, mean_t1) =
+            (sum_cos / k, sum_cos2 / k, sum_t1 / k);
+        // Variances under the cosine law: cos: 1/2 - 4/9 = 1/18; cos^2: 1/3 - 1/4 =
+        // 1/12; the component along a tangent: E[sin^2 theta cos^2 phi] =
+        // (1/2)(1/2) = 1/4.
         let bound = |variance: f64| 5.0 * (variance / k).sqrt();
         assert!(
             (mean_cos - 2.0 / 3.0).abs() < bound(1.0 / 18.0),

@@ -1,9 +1,10 @@
-//! The scene of chapter 8: chapter 7's, with the light dimmed for the light that walls now add.
+//! The scene of chapter 8: chapter 7's, with the light dimmed for the light that
+//! walls now add.
 
 use common::{PointLight, Scene};
 
-/// The light's power: below chapter 7's, since every surface now also receives the light sent
-/// back by all the others.
+/// The light's power: below chapter 7's, since every surface now also receives the
+/// light sent back by all the others.
 pub const POWER: f64 = 1.5e4;
 
 // ANCHOR: scene

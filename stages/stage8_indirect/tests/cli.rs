@@ -1,7 +1,8 @@
 //! The `stage8_indirect` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_describe_round_trip, check_failures, common_cases, describe, listing, run_in,
+    Case, check_describe_round_trip, check_failures, common_cases, describe,
+    listing, run_in,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage8_indirect");
@@ -75,7 +76,8 @@ fn exr_output_holds_the_linear_radiance() {
 fn the_default_run_is_figure_11_as_help_says() {
     let folder = tempfile::tempdir().expect("folder");
     let help =
-        String::from_utf8(run_in(BINARY, folder.path(), &args(&["--help"])).stdout).expect("utf-8");
+        String::from_utf8(run_in(BINARY, folder.path(), &args(&["--help"])).stdout)
+            .expect("utf-8");
     assert!(help.contains("Figure 11 (100 samples per pixel)"), "{help}");
     assert!(help.contains("[default: 100]"), "{help}");
 }

@@ -1,17 +1,18 @@
 //! The Monte Carlo estimator against answers known in closed form.
 //!
-//! Inside a closed diffuse sphere of radius R and albedo a, lit by a point light of power I,
-//! the light that has bounced at least once is spread evenly: between two points of a sphere,
-//! `cos * cos / d^2 = 1 / (4 R^2)`, so each bounce sends to every point the irradiance
-//! `a^k I / (4 pi R^2)`. The radiance of a point P seen from inside is therefore
+//! Inside a closed diffuse sphere of radius R and albedo a, lit by a point light of
+//! power I, the light that has bounced at least once is spread evenly: between two
+//! points of a sphere, `cos * cos / d^2 = 1 / (4 R^2)`, so each bounce sends to
+//! every point the irradiance `a^k I / (4 pi R^2)`. The radiance of a point P seen
+//! from inside is therefore
 //!
 //! `L(P) = (a / pi) (E(P) + I / (4 pi R^2) (a + a^2 + ... + a^D))`
 //!
-//! for D bounces, where E(P) is the direct irradiance at P. With the light at the centre,
-//! `E = I / (4 pi R^2)` everywhere, which is the check of the course's design notes. Each test
-//! compares the image with L within a tolerance derived from the image itself: five standard
-//! errors of the mean, the spread of the pixels over the square root of their number, plus
-//! the rounding of 32-bit pixels.
+//! for D bounces, where E(P) is the direct irradiance at P. With the light at the
+//! centre, `E = I / (4 pi R^2)` everywhere, which is the check of the course's
+//! design notes. Each test compares the image with L within a tolerance derived
+//! from the image itself: five standard errors of the mean, the spread of the
+//! pixels over the square root of their number, plus the rounding of 32-bit pixels.
 
 use std::f64::consts::PI;
 
@@ -61,16 +62,22 @@ fn expected(scene: &Scene, x: u32, y: u32) -> f64 {
         .point;
     let to_light = scene.light.position - point;
     let inward = -point / RADIUS;
-    let direct = POWER * to_light.normalize().dot(inward) / (4.0 * PI * to_light.length_squared());
+    let direct = POWER * to_light.normalize().dot(inward)
+        / (4.0 * PI * to_light.length_squared());
     let bounced: f64 = (1..=scene.bounces)
         .map(|k| libm::pow(ALBEDO, f64::from(k)))
         .sum();
     ALBEDO / PI * (direct + POWER / (4.0 * PI * RADIUS * RADIUS) * bounced)
 }
 
-/// The mean difference between the image (its red channel) and the closed form over the
-/// pixels of columns `xs` and rows `ys`, and its standard error.
-fn residual_over(image: &Image, scene: &Scene, xs: Range<u32>, ys: Range<u32>) -> (f64, f64) {
+/// The mean difference between the image (its red channel) and the closed form over
+/// the pixels of columns `xs` and rows `ys`, and its standard error.
+fn residual_over(
+    image: &Image,
+    scene: &Scene,
+    xs: Range<u32>,
+    ys: Range<u32>,
+) -> (f64, f64) {
     let residuals: Vec<f64> = ys
         .flat_map(|y| xs.clone().map(move |x| (x, y)))
         .map(|(x, y)| image.get(x, y).x - expected(scene, x, y))
@@ -89,10 +96,10 @@ fn residual(image: &Image, scene: &Scene) -> (f64, f64) {
     residual_over(image, scene, 0..SIZE, 0..SIZE)
 }
 
-/// Renders the closed sphere and checks the image against the closed form, over the whole image
-/// and over each quarter of it (a wrong distribution of directions makes some regions too bright
-/// and others too dark, which the whole-image mean would average away). Returns the standard
-/// error of the whole image's mean.
+/// Renders the closed sphere and checks the image against the closed form, over the
+/// whole image and over each quarter of it (a wrong distribution of directions
+/// makes some regions too bright and others too dark, which the whole-image mean
+/// would average away). Returns the standard error of the whole image's mean.
 fn check(light: DVec3, bounces: u32, samples: u32) -> f64 {
     let scene = closed_sphere(light, bounces);
     let stage = Stage8 {
@@ -138,8 +145,8 @@ fn light_at_the_centre_five_bounces() {
 
 #[test]
 fn the_closed_form_has_the_terms_it_should() {
-    // (a/pi) I/(4 pi R^2) (1 + a + ... + a^D): with a = 1/2, 1, 1.5 and 1.96875 times the
-    // direct light for D = 0, 1 and 5.
+    // (a/pi) I/(4 pi R^2) (1 + a + ... + a^D): with a = 1/2, 1, 1.5 and 1.96875
+    // times the direct light for D = 0, 1 and 5.
     let direct = ALBEDO / PI * POWER / (4.0 * PI * RADIUS * RADIUS);
     for (bounces, factor) in [(0, 1.0), (1, 1.5), (5, 1.96875)] {
         let value = expected(&closed_sphere(DVec3::ZERO, bounces), 3, 5);
@@ -153,8 +160,9 @@ fn the_closed_form_has_the_terms_it_should() {
 
 #[test]
 fn light_off_centre_five_bounces() {
-    // Here the direct light varies over the sphere, so every bounce is random and the test
-    // has a real spread: it checks that directions are drawn with density cos / pi.
+    // Here the direct light varies over the sphere, so every bounce is random and
+    // the test has a real spread: it checks that directions are drawn with density
+    // cos / pi.
     check(DVec3::new(6.0, 4.0, -3.0), 5, 256);
 }
 
@@ -163,8 +171,8 @@ fn the_error_falls_as_one_over_the_square_root_of_the_samples() {
     let light = DVec3::new(6.0, 4.0, -3.0);
     let few = check(light, 5, 16);
     let many = check(light, 5, 256);
-    // 16 times the samples: a quarter of the error. The spread of 256 pixels is itself known
-    // to about 5 %, hence the margin.
+    // 16 times the samples: a quarter of the error. The spread of 256 pixels is
+    // itself known to about 5 %, hence the margin.
     let ratio = few / many;
     assert!(
         (3.4..4.7).contains(&ratio),
