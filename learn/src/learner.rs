@@ -1,0 +1,145 @@
+//! The learner's side of a check: their stage built in their copy, and their binary run.
+//!
+//! The copy is built with the repository's build directory (`CARGO_BUILD_BUILD_DIR`), where
+//! the dependencies it shares with the repository (the same versions from the same
+//! `Cargo.lock`, the same profile and flags) are already compiled; its own binaries go to its
+//! own `target/`.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::copy::LearnerCopy;
+use crate::error::Failure;
+use crate::repository::{Directories, cargo};
+
+/// The longest a render of the learner's may take.
+pub const TIME_LIMIT: Duration = Duration::from_secs(300);
+
+/// Builds the learner's `stage` (dev profile, offline); cargo's messages go to the terminal.
+pub fn build(copy: &LearnerCopy, stage: &str, directories: &Directories) -> Result<(), Failure> {
+    let status = Command::new(cargo())
+        .args(["build", "--quiet", "--offline", "-p", stage])
+        .current_dir(&copy.root)
+        .env("CARGO_BUILD_BUILD_DIR", &directories.build)
+        .env("CARGO_TARGET_DIR", copy.path("target"))
+        .stdin(Stdio::null())
+        .status()
+        .map_err(|e| Failure::io(format!("cannot run cargo: {e}")))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(Failure::build(format!(
+            "your copy does not compile: cargo's messages above say where ({stage})"
+        )))
+    }
+}
+
+/// The learner's binary of `stage`.
+pub fn binary(copy: &LearnerCopy, stage: &str) -> PathBuf {
+    copy.path("target/debug").join(stage)
+}
+
+/// Why a run of the learner's binary gave no image.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Stopped(pub String);
+
+/// Runs the learner's binary of `stage` with `arguments`; its output goes to `output`.
+pub fn run(
+    copy: &LearnerCopy,
+    stage: &str,
+    arguments: &[String],
+    output: &Path,
+) -> Result<Result<(), Stopped>, Failure> {
+    let program = binary(copy, stage);
+    let mut child = Command::new(&program)
+        .args(arguments)
+        .arg("--output")
+        .arg(output)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|e| Failure::io(format!("cannot run {}: {e}", program.display())))?;
+    let mut stderr = child.stderr.take();
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        if let Some(pipe) = stderr.as_mut() {
+            let _ = pipe.read_to_string(&mut text);
+        }
+        text
+    });
+    let start = Instant::now();
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(status)) => break Some(status),
+            Ok(None) if start.elapsed() > TIME_LIMIT => {
+                let _ = child.kill();
+                let _ = child.wait();
+                break None;
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(20)),
+            Err(e) => return Err(Failure::io(format!("cannot wait for {stage}: {e}"))),
+        }
+    };
+    let stderr = reader.join().unwrap_or_default();
+    Ok(match status {
+        None => Err(Stopped(format!(
+            "did not finish within {} s: an endless loop? (a path whose bounces never run out, a recursion that never ends)",
+            TIME_LIMIT.as_secs()
+        ))),
+        Some(status) if status.success() => Ok(()),
+        Some(status) => Err(Stopped(why_stopped(&stderr, status.code()))),
+    })
+}
+
+/// What a failed run's error output says, in a line or two.
+pub fn why_stopped(stderr: &str, code: Option<i32>) -> String {
+    let lines: Vec<&str> = stderr.lines().collect();
+    if let Some(todo) = lines.iter().find(|l| l.contains("not yet implemented")) {
+        let message = todo.trim();
+        return format!("stopped at a todo!(): {message}");
+    }
+    if stderr.contains("has overflowed its stack") {
+        return "crashed: stack overflow (a recursion that never ends: are the bounces counted down?)"
+            .to_string();
+    }
+    if let Some(at) = lines.iter().position(|l| l.contains("panicked at")) {
+        let place = lines[at].trim();
+        let message = lines.get(at + 1).map_or("", |l| l.trim());
+        return format!("panicked: {message} ({place})");
+    }
+    let last = lines.iter().rev().find(|l| !l.trim().is_empty());
+    match (code, last) {
+        (Some(code), Some(line)) => format!("failed with exit code {code}: {}", line.trim()),
+        (Some(code), None) => format!("failed with exit code {code}"),
+        (None, _) => "was killed by a signal (a crash)".to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_todo_a_panic_and_an_overflow_are_told_apart() {
+        let todo = "\nthread '<unnamed>' panicked at common/src/sphere.rs:42:9:\nnot yet implemented: write Sphere::intersect (chapter 1)\nnote: run with `RUST_BACKTRACE=1`\n";
+        assert_eq!(
+            why_stopped(todo, Some(101)),
+            "stopped at a todo!(): not yet implemented: write Sphere::intersect (chapter 1)"
+        );
+        let panic = "thread 'main' panicked at src/a.rs:1:2:\nindex out of bounds\n";
+        assert_eq!(
+            why_stopped(panic, Some(101)),
+            "panicked: index out of bounds (thread 'main' panicked at src/a.rs:1:2:)"
+        );
+        let overflow =
+            "\nthread '<unknown>' has overflowed its stack\nfatal runtime error: stack overflow\n";
+        assert!(why_stopped(overflow, None).starts_with("crashed: stack overflow"));
+        assert_eq!(
+            why_stopped("error: bad\n", Some(2)),
+            "failed with exit code 2: error: bad"
+        );
+    }
+}
