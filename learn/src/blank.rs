@@ -49,7 +49,7 @@ pub fn todo_body(chapter: &Chapter, function: &Function, found: &FoundFn, indent
     }
     body.push_str(&format!(
         "{inner}todo!(\"{MARKER}{} ({})\")\n",
-        function.name,
+        unique_name(chapter, function),
         place(chapter, function).replace('"', "\\\"")
     ));
     body.push_str(indent);

@@ -111,6 +111,7 @@ pub fn run(
         say(out, &format!("still todo!(): {}", names.join(", ")));
     }
     let directories = repository.directories()?;
+    say(out, &format!("building {} with cargo...", chapter.stage));
     learner::build(copy, chapter.stage, &directories)?;
     let context = Context {
         copy,
@@ -260,15 +261,18 @@ fn figure(context: &Context, file: &str) -> Result<Verdict, Failure> {
         surfaces: &surfaces,
         comparison: &comparison,
     };
+    let (largest, x, y) = comparison.largest;
+    let at = if largest > LEVELS {
+        format!(", at column {x}, row {y}")
+    } else {
+        String::new()
+    };
     let mut lines = vec![format!(
-        "{} of {} pixels ({:.2} %) differ by more than {LEVELS}/255 ({:.1} % may); the largest difference is {}/255, at column {}, row {}",
+        "{} of {} pixels ({:.2} %) differ by more than {LEVELS}/255 ({:.1} % may); the largest difference is {largest}/255{at}",
         thousands(comparison.differing),
         thousands(comparison.pixels),
         100.0 * comparison.fraction(),
         100.0 * ALLOWED,
-        comparison.largest.0,
-        comparison.largest.1,
-        comparison.largest.2
     )];
     let passed = comparison.passes();
     if comparison.fraction() <= ALLOWED && !passed {

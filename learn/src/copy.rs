@@ -34,6 +34,9 @@ pub struct Record {
     pub first: u32,
     /// The repository it was made from.
     pub repository: PathBuf,
+    /// What tells its crates from the repository's and other copies' (a hash of the folder
+    /// it was made in): see [`manifest::workspace`].
+    pub id: String,
 }
 
 /// A learner's copy on disk.
@@ -139,6 +142,7 @@ pub fn create(
         chapter: chapter.number,
         first: chapter.number,
         repository: repository.root.clone(),
+        id: id_of(root),
     };
     finish(repository, root, record, &stages)
 }
@@ -241,7 +245,7 @@ fn finish(
     let workspace = error::read(&repository.path("Cargo.toml"))?;
     error::write(
         &root.join("Cargo.toml"),
-        &manifest::workspace(&workspace, &members)?,
+        &manifest::workspace(&workspace, &members, &record.id)?,
     )?;
     for file in ROOT_FILES {
         let from = repository.path(file);
@@ -269,6 +273,14 @@ fn finish(
     };
     error::write(&root.join("README.md"), &readme(&copy))?;
     Ok(copy)
+}
+
+/// A copy's id: 8 hex digits of the hash of its folder's absolute path.
+fn id_of(root: &Path) -> String {
+    let absolute = std::path::absolute(root).unwrap_or_else(|_| root.to_path_buf());
+    let mut hash = common::hash::Fnv1a64::new();
+    hash.write(absolute.as_os_str().as_encoded_bytes());
+    format!("{:08x}", hash.finish() as u32)
 }
 
 /// Whether `folder` is inside the repository, whose `.cargo/config.toml` cargo then reads too.

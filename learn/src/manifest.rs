@@ -125,11 +125,29 @@ fn checked(text: String, what: &str) -> Result<String, Failure> {
     Ok(text)
 }
 
-/// The copy's `Cargo.toml`: the repository's, with `members` and nothing of the workspace's
-/// own crates but those members.
-pub fn workspace(repository: &str, members: &[String]) -> Result<String, Failure> {
+/// The copy's `Cargo.toml`: the repository's, with `members`, nothing of the workspace's own
+/// crates but those members, and the version of its crates marked with the copy's `id`.
+///
+/// Cargo names a crate's compiled files after its name, version and path from the workspace's
+/// root, which are the same for `common` in the repository and in a copy. The copy shares the
+/// repository's build directory, so without its own version the two would overwrite each
+/// other's `common` at every switch, and rebuild it.
+pub fn workspace(repository: &str, members: &[String], id: &str) -> Result<String, Failure> {
     let missing = missing_crates(repository, members)?;
+    let doc = parse(repository, "Cargo.toml")?;
+    let version = doc
+        .get("workspace")
+        .and_then(|w| w.get("package"))
+        .and_then(|p| p.get("version"))
+        .and_then(Item::as_str)
+        .unwrap_or("0.1.0");
+    let separator = if version.contains('-') { "." } else { "-" };
     let mut lines = Lines::new(repository);
+    lines.set(
+        "[workspace.package]",
+        "version",
+        &quoted(&format!("{version}{separator}learner-{id}")),
+    );
     let list: Vec<String> = members.iter().map(|m| quoted(m)).collect();
     lines.set("[workspace]", "members", &format!("[{}]", list.join(", ")));
     lines.remove_keys("[workspace.dependencies]", &missing);
@@ -191,12 +209,13 @@ pub fn config(repository: &str, inside: bool, learn_manifest: &str) -> Result<St
 mod tests {
     use super::*;
 
-    const ROOT: &str = "[workspace]\nresolver = \"3\"\nmembers = [\"common\", \"stages/*\", \"tests\"]\n\n[workspace.dependencies]\ncommon = { path = \"common\" }\nstage1_light = { path = \"stages/stage1_light\" }\nstage2_spheres = { path = \"stages/stage2_spheres\" }\ncourse_tests = { path = \"tests\" }\nglam = \"0.34\"\n\n[workspace.lints.rust]\n# A comment.\nmissing_docs = \"warn\"\n\n[profile.dev]\nopt-level = 1\n";
+    const ROOT: &str = "[workspace]\nresolver = \"3\"\nmembers = [\"common\", \"stages/*\", \"tests\"]\n\n[workspace.package]\nversion = \"0.1.0\"\n\n[workspace.dependencies]\ncommon = { path = \"common\" }\nstage1_light = { path = \"stages/stage1_light\" }\nstage2_spheres = { path = \"stages/stage2_spheres\" }\ncourse_tests = { path = \"tests\" }\nglam = \"0.34\"\n\n[workspace.lints.rust]\n# A comment.\nmissing_docs = \"warn\"\n\n[profile.dev]\nopt-level = 1\n";
 
     #[test]
     fn the_workspace_keeps_its_profiles_and_loses_the_crates_it_lacks() {
         let members = vec!["common".to_string(), "stages/stage1_light".to_string()];
-        let text = workspace(ROOT, &members).unwrap();
+        let text = workspace(ROOT, &members, "00c0ffee").unwrap();
+        assert!(text.contains("[workspace.package]\nversion = \"0.1.0-learner-00c0ffee\"\n"));
         assert!(
             text.contains("members = [\"common\", \"stages/stage1_light\"]\n"),
             "{text}"
@@ -217,8 +236,8 @@ mod tests {
     #[test]
     fn a_list_of_members_on_several_lines_is_replaced_whole() {
         let root = "[workspace]\nmembers = [\n  \"a\",\n  \"b\",\n]\nresolver = \"3\"\n";
-        let text = workspace(root, &["common".to_string()]).unwrap();
-        assert!(text.ends_with("[workspace]\nmembers = [\"common\"]\nresolver = \"3\"\n\n[workspace.lints.rust]\ndead_code = \"allow\"\nunused_imports = \"allow\"\n"), "{text}");
+        let text = workspace(root, &["common".to_string()], "1").unwrap();
+        assert!(text.ends_with("[workspace]\nmembers = [\"common\"]\nresolver = \"3\"\n\n[workspace.package]\nversion = \"0.1.0-learner-1\"\n\n[workspace.lints.rust]\ndead_code = \"allow\"\nunused_imports = \"allow\"\n"), "{text}");
     }
 
     #[test]

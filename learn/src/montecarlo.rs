@@ -9,8 +9,8 @@
 //! values is near normal (63 degrees of freedom): beyond [`Z`] = 4 with probability 2e-4, so
 //! about 0.1 of the 768 values of a 128 x 128 image, where [`MAX_OUTLYING`] allows 2 % of the
 //! blocks. Besides, the image's mean must be within [`MAX_BIAS`] of the reference's (its
-//! standard error is under 0.3 %), and its noise no more than [`MAX_NOISE`] times the
-//! reference's at the same number of paths.
+//! standard error is under 0.3 %), and its noise (relative to its mean) no more than
+//! [`MAX_NOISE`] times the reference's at the same number of paths.
 
 use common::Image;
 use image::{Rgb, RgbImage};
@@ -61,7 +61,8 @@ pub struct Converged {
     pub outlying: usize,
     /// The image's mean over the reference's, per channel.
     pub ratio: [f64; 3],
-    /// Your noise over the reference's at the same number of paths (standard deviations).
+    /// Your noise over the reference's at the same number of paths: the ratio of their
+    /// standard deviations, each relative to the image's mean.
     pub noise: f64,
     /// Pixels that are NaN or infinite.
     pub nan: usize,
@@ -146,8 +147,10 @@ pub fn compare(converged: &Image, yours: &Image, same: &Image) -> Converged {
         .iter()
         .filter(|p| p.iter().any(|v| !v.is_finite()))
         .count();
+    // Relative noise: a picture twice as bright has twice the noise, and is already told.
+    let brightness = |mean: common::DVec3| mean.element_sum().abs().max(1e-30);
     let noise = if same_variance > 0.0 {
-        (your_variance / same_variance).sqrt()
+        (your_variance / same_variance).sqrt() * brightness(same.mean()) / brightness(yours_mean)
     } else {
         1.0
     };

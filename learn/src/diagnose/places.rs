@@ -50,8 +50,9 @@ pub fn places(e: &Evidence) -> Vec<String> {
             );
             if let Some(linear) = e.yours_linear {
                 let on = |p: usize| e.surfaces.at(p as u32 % width, p as u32 / width) == i;
-                if let Some((median, _)) = ratio(e.reference_linear, linear, on)
+                if let Some((median, consistent)) = ratio(e.reference_linear, linear, on)
                     && (median - 1.0).abs() > 0.02
+                    && consistent > 0.8
                 {
                     line.push_str(&format!(", yours {median:.2} times as bright"));
                 }
