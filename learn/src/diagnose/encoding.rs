@@ -36,7 +36,8 @@ pub(super) fn encoding(e: &Evidence) -> Option<String> {
         let mut differing = 0usize;
         for (p, q) in linear.pixels().iter().zip(e.yours.pixels()) {
             let encoded = p.map(f);
-            if difference(&encoded, &q.0) > LEVELS {
+            // Exactly: a truncation is never more than a level off.
+            if encoded != q.0 {
                 differing += 1;
             }
         }

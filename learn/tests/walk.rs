@@ -1,0 +1,356 @@
+//! End to end, as a learner: `learn new 1`, then for each chapter the check of the `todo!()`
+//! copy (it fails and names a function), the reference's bodies put back (`solution --apply`),
+//! planted mistakes (each fails, says why and writes its picture), answers right in another
+//! order (they pass), the reference's answer (it passes), and `next`. At each chapter the copy
+//! is compared with a fresh `learn new N`, so every chapter's copy is the one that is built.
+//!
+//! One copy is compiled once and then incrementally; the renders are 64 x 64 (`--size`).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use learn::chapters::CHAPTERS;
+use learn::lookup::unique_name;
+
+/// A change to the learner's copy, and what the check must then say.
+struct Plant {
+    chapter: u32,
+    file: &'static str,
+    from: &'static str,
+    to: &'static str,
+    /// Words the check's output must contain.
+    says: &'static [&'static str],
+    /// Whether the check must pass (an answer right in another order).
+    passes: bool,
+    /// Whether the check must write a picture (not when the stage stops).
+    picture: bool,
+}
+
+const PLANTS: &[Plant] = &[
+    Plant {
+        chapter: 1,
+        file: "common/src/camera.rs",
+        from: "+ (self.half_height - v) * self.up",
+        to: "+ (v - self.half_height) * self.up",
+        says: &["upside down"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 1,
+        file: "stages/stage1_light/src/shading.rs",
+        from: "hit.normal) / PI)",
+        to: "hit.normal))",
+        says: &["too bright by a factor pi"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 1,
+        file: "common/src/sphere.rs",
+        from: "        let oc = ray.origin - self.center;\n        let b = ray.direction.dot(oc);\n        let k = oc.length_squared() - self.radius * self.radius;\n        let discriminant = b * b - k;\n        if discriminant < 0.0 {\n            return None; // the line passes beside the sphere\n        }\n        let root = discriminant.sqrt();\n        let near = -b - root;\n        if near > 0.0 {\n            return Some(near); // the ray arrives from outside\n        }\n        let far = -b + root;\n        (far > 0.0).then_some(far) // inside the sphere, or the sphere is behind the ray",
+        to: "        // The textbook quadratic a t^2 + b t + c = 0, another order of the same sums.\n        let oc = ray.origin - self.center;\n        let a = ray.direction.dot(ray.direction);\n        let b = 2.0 * oc.dot(ray.direction);\n        let c = oc.dot(oc) - self.radius * self.radius;\n        let discriminant = b * b - 4.0 * a * c;\n        if discriminant < 0.0 {\n            return None;\n        }\n        let roots = [(-b - discriminant.sqrt()) / (2.0 * a), (-b + discriminant.sqrt()) / (2.0 * a)];\n        roots.into_iter().find(|&t| t > 0.0)",
+        says: &["All 2 checks of chapter 1 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        chapter: 2,
+        file: "common/src/scene.rs",
+        from: "t < nearest",
+        to: "t > nearest",
+        says: &["likely cause"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 2,
+        file: "stages/stage2_spheres/src/scene.rs",
+        from: "DVec3::new(0.0, -1000.0, 0.0), 990.0",
+        to: "DVec3::new(0.0, -1000.0, 0.0), 940.0",
+        says: &["where: floor"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 3,
+        file: "stages/stage3_colors/src/shading.rs",
+        from: "albedo / PI * irradiance",
+        to: "DVec3::ONE / PI * irradiance",
+        says: &["times as bright"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 3,
+        file: "stages/stage3_colors/src/scene.rs",
+        from: "\"left\" => DVec3::new(0.5, 0.8, 0.1),\n        \"right\" => DVec3::new(0.9, 0.2, 0.3),",
+        to: "\"left\" => DVec3::new(0.9, 0.2, 0.3),\n        \"right\" => DVec3::new(0.5, 0.8, 0.1),",
+        says: &["where: ", "left", "right"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 4,
+        file: "stages/stage4_shadows/src/shading.rs",
+        from: "let origin = hit.point + epsilon * hit.normal;",
+        to: "let origin = hit.point;",
+        says: &["black speckle"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 4,
+        file: "stages/stage4_shadows/src/shading.rs",
+        from: "let to_light = scene.light.position - origin;",
+        to: "let to_light = origin - scene.light.position;",
+        says: &["likely cause"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 5,
+        file: "stages/stage5_mirror/src/reflect.rs",
+        from: "i - 2.0 * i.dot(n) * n",
+        to: "-(i - 2.0 * i.dot(n) * n)",
+        says: &["where: mirror"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 5,
+        file: "stages/stage5_mirror/src/reflect.rs",
+        from: "i - 2.0 * i.dot(n) * n",
+        to: "i + 2.0 * i.dot(n) * n",
+        says: &["panicked: ray direction must be a unit vector"],
+        passes: false,
+        picture: false,
+    },
+    Plant {
+        chapter: 5,
+        file: "stages/stage5_mirror/src/shading.rs",
+        from: "Ray::new(hit.point + epsilon * hit.normal, direction)",
+        to: "Ray::new(hit.point, direction)",
+        says: &["where: mirror", "black speckle"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 6,
+        file: "stages/stage6_refraction/src/shading.rs",
+        from: "if hit.outside { 1.0 / ior } else { ior }",
+        to: "if hit.outside { ior } else { 1.0 / ior }",
+        says: &["where: glass"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 6,
+        file: "stages/stage6_refraction/src/refract.rs",
+        from: "Some(eta * (i - cos_i * n) - (1.0 - sin2_t).sqrt() * n)",
+        to: "Some(eta * (i - cos_i * n) + (1.0 - sin2_t).sqrt() * n)",
+        says: &["where: glass"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 7,
+        file: "common/src/encode.rs",
+        from: "libm::pow(clamped, 1.0 / gamma)",
+        to: "libm::pow(libm::pow(clamped, 1.0 / gamma), 1.0 / gamma)",
+        says: &["gamma is applied twice"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 7,
+        file: "common/src/encode.rs",
+        from: "(encoded * 255.0).round() as u8",
+        to: "(encoded * 255.0) as u8",
+        says: &["truncated"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 8,
+        file: "stages/stage8_indirect/src/path.rs",
+        from: "                weight *= albedo;\n                if roulette && !survives(&mut weight, albedo, rng) {\n                    return radiance;\n                }\n                Ray::new(point + epsilon * normal, cosine_direction(normal, rng))",
+        to: "                // Divided by the uniform density 1 / (2 pi), not by cos / pi.\n                let direction = cosine_direction(normal, rng);\n                weight *= 2.0 * albedo * direction.dot(normal);\n                if roulette && !survives(&mut weight, albedo, rng) {\n                    return radiance;\n                }\n                Ray::new(point + epsilon * normal, direction)",
+        says: &["too bright overall"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 8,
+        file: "stages/stage8_indirect/src/path.rs",
+        from: "                weight *= albedo;\n",
+        to: "",
+        says: &["too bright overall", "colours drift"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 8,
+        file: "stages/stage8_indirect/src/roulette.rs",
+        from: "    *weight /= p;\n",
+        to: "    let _ = weight;\n",
+        says: &["Russian roulette (--roulette): DIFFERS", "too dark overall"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 8,
+        file: "stages/stage8_indirect/src/sampling.rs",
+        from: "let (r1, r2) = (rng.uniform(), rng.uniform());",
+        to: "let (r2, r1) = (rng.uniform(), rng.uniform());",
+        says: &["All 2 checks of chapter 8 agree"],
+        passes: true,
+        picture: false,
+    },
+];
+
+/// Runs `learn` with `args`: its exit code and what it printed on stdout and stderr.
+fn learn(args: &[&str]) -> (i32, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_learn"))
+        .args(args)
+        .output()
+        .expect("learn runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    (output.status.code().unwrap_or(-1), text)
+}
+
+/// Every file of a copy that `new` or `next` writes, with its text (the copy's id masked).
+fn tree(root: &Path) -> Vec<(PathBuf, String)> {
+    let mut files = Vec::new();
+    let mut folders = vec![root.to_path_buf()];
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder).expect("folder") {
+            let path = entry.expect("entry").path();
+            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            if path.is_dir() {
+                if !matches!(name, "target" | "check" | "replaced") {
+                    folders.push(path);
+                }
+            } else if !matches!(name, "learn.json" | "Cargo.lock") {
+                let text = std::fs::read_to_string(&path).expect("text");
+                let masked = match text.find("-learner-") {
+                    Some(at) => format!("{}{}", &text[..at], &text[at + 17..]),
+                    None => text,
+                };
+                files.push((
+                    path.strip_prefix(root).expect("inside").to_path_buf(),
+                    masked,
+                ));
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+fn check(copy: &str) -> (i32, String) {
+    let start = Instant::now();
+    let result = learn(&["check", copy, "--size", "64"]);
+    eprintln!("check: {:.1} s", start.elapsed().as_secs_f64());
+    result
+}
+
+fn plant(copy: &Path, plant: &Plant) -> String {
+    let path = copy.join(plant.file);
+    let text = std::fs::read_to_string(&path).expect("file");
+    assert_eq!(
+        text.matches(plant.from).count(),
+        1,
+        "{}: the text to change is not there once: {}",
+        plant.file,
+        plant.from
+    );
+    std::fs::write(&path, text.replacen(plant.from, plant.to, 1)).expect("write");
+    text
+}
+
+#[test]
+fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
+    let start = Instant::now();
+    let base = Path::new(env!("CARGO_TARGET_TMPDIR")).join("learn-walk");
+    let _ = std::fs::remove_dir_all(&base);
+    std::fs::create_dir_all(&base).expect("folder");
+    let copy = base.join("copy");
+    let copy_arg = copy.to_str().expect("utf-8 path");
+
+    let (code, text) = learn(&["new", "1", copy_arg]);
+    assert_eq!(code, 0, "{text}");
+    assert!(text.contains("CameraRays::through_pixel"), "{text}");
+
+    for chapter in CHAPTERS {
+        let n = chapter.number;
+        if n > 1 {
+            let (code, text) = learn(&["next", copy_arg]);
+            assert_eq!(code, 0, "{text}");
+        }
+        let fresh = base.join(format!("fresh-{n}"));
+        let (code, text) = learn(&["new", &n.to_string(), fresh.to_str().expect("utf-8")]);
+        assert_eq!(code, 0, "{text}");
+        assert!(
+            tree(&copy) == tree(&fresh),
+            "chapter {n}: the copy made by `next` is not what `new {n}` makes"
+        );
+
+        let (code, text) = check(copy_arg);
+        assert_eq!(code, 1, "chapter {n}, all todo!(): {text}");
+        let named = chapter.functions.iter().any(|f| {
+            text.contains(&format!(
+                "not yet implemented: write {}",
+                unique_name(chapter, f)
+            ))
+        });
+        assert!(named, "chapter {n}: the todo!() is not named: {text}");
+
+        for function in chapter.functions {
+            let name = unique_name(chapter, function);
+            let (code, text) = learn(&["solution", &name, "--apply", "--copy", copy_arg]);
+            assert_eq!(code, 0, "{text}");
+        }
+
+        for planted in PLANTS.iter().filter(|p| p.chapter == n) {
+            let before = plant(&copy, planted);
+            let (code, text) = check(copy_arg);
+            std::fs::write(copy.join(planted.file), before).expect("restore");
+            assert_eq!(
+                code,
+                if planted.passes { 0 } else { 1 },
+                "{}: {text}",
+                planted.to
+            );
+            for words in planted.says {
+                assert!(
+                    text.contains(words),
+                    "{} should say {words}: {text}",
+                    planted.to
+                );
+            }
+            if planted.picture {
+                let picture = text
+                    .lines()
+                    .find_map(|l| l.trim().strip_prefix("picture: "))
+                    .and_then(|l| l.split(" (").next())
+                    .unwrap_or_else(|| panic!("no picture: {text}"));
+                assert!(Path::new(picture).is_file(), "{picture}");
+            }
+        }
+
+        let (code, text) = check(copy_arg);
+        assert_eq!(code, 0, "chapter {n}, the reference's answers: {text}");
+        assert!(!text.contains("picture:"), "{text}");
+    }
+    let planted = PLANTS.len();
+    eprintln!(
+        "walked 8 chapters with {planted} planted changes in {:.1} s",
+        start.elapsed().as_secs_f64()
+    );
+}
