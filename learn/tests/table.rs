@@ -1,0 +1,114 @@
+//! The table of what a learner writes against the code and the book: every function is in
+//! its file, every section is a heading of its chapter's page, every check names a figure of
+//! the chapter's stage. A renamed function or section fails here, with the row to change.
+
+use std::path::Path;
+
+use figures::FIGURES;
+use learn::chapters::{CHAPTERS, Check};
+use learn::source;
+
+fn repository(relative: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(relative);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn every_function_of_the_table_is_in_its_file() {
+    for chapter in CHAPTERS {
+        for function in chapter.functions {
+            let text = repository(function.file);
+            let found = source::find(&text, function.name);
+            assert!(
+                found.is_ok(),
+                "chapter {}: {} is not in {} ({found:?}): change its row in learn/src/chapters.rs",
+                chapter.number,
+                function.name,
+                function.file
+            );
+        }
+    }
+}
+
+#[test]
+fn every_section_of_the_table_is_a_heading_of_its_chapter() {
+    for chapter in CHAPTERS {
+        let page = repository(&format!("book/src/{}", chapter.page));
+        let headings: Vec<&str> = page
+            .lines()
+            .filter(|l| l.starts_with('#'))
+            .map(|l| l.trim_start_matches('#').trim())
+            .collect();
+        assert_eq!(
+            headings.first().copied(),
+            Some(format!("Chapter {}: {}", chapter.number, chapter.title).as_str()),
+            "{}: the chapter's title",
+            chapter.page
+        );
+        for function in chapter.functions {
+            assert!(
+                headings.contains(&function.section),
+                "{}: no heading \"{}\" (for {}): change its row in learn/src/chapters.rs",
+                chapter.page,
+                function.section,
+                function.name
+            );
+        }
+    }
+}
+
+#[test]
+fn the_chapters_follow_the_stages_and_check_their_own_figures() {
+    for (index, chapter) in CHAPTERS.iter().enumerate() {
+        assert_eq!(
+            chapter.number as usize,
+            index + 1,
+            "chapters are numbered in order"
+        );
+        assert!(
+            figures::stages::find(chapter.stage).is_ok(),
+            "{} is not in figures::stages::STAGES",
+            chapter.stage
+        );
+        assert!(!chapter.functions.is_empty() && !chapter.checks.is_empty());
+        for check in chapter.checks {
+            let files = match *check {
+                Check::Figure(file) => vec![file],
+                Check::Speckle { noisy, clean } => vec![noisy, clean],
+                Check::Converged { .. } => vec![],
+            };
+            for file in files {
+                let figure = FIGURES.iter().find(|f| f.file == file);
+                assert_eq!(
+                    figure.map(|f| f.stage),
+                    Some(chapter.stage),
+                    "chapter {}: {file} is not a figure of {}",
+                    chapter.number,
+                    chapter.stage
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_figure_of_a_chapter_is_checked() {
+    for figure in &FIGURES {
+        let chapter = CHAPTERS.iter().find(|c| c.stage == figure.stage);
+        let Some(chapter) = chapter else {
+            continue; // a stage no learner writes yet
+        };
+        let checked = chapter.checks.iter().any(|check| match *check {
+            Check::Figure(file) => file == figure.file,
+            Check::Speckle { noisy, .. } => noisy == figure.file,
+            Check::Converged { .. } => true,
+        });
+        assert!(
+            checked,
+            "{} is not checked in chapter {}",
+            figure.file, chapter.number
+        );
+    }
+}
