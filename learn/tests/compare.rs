@@ -169,11 +169,14 @@ fn nan_pixels_and_black_speckle_are_told() {
     assert!(says(&causes, "black speckle"), "{causes:?}");
 }
 
+/// An 8-bit encoding of a clamped linear value, before the cast to `u8`.
+type Encode = Box<dyn Fn(f64) -> f64>;
+
 #[test]
 fn an_encoding_that_is_not_the_displays_is_named() {
     let (stage, reference) = render("fig08-gamma.png");
     let gamma = reference.gamma;
-    let encodings: [(&str, Box<dyn Fn(f64) -> f64>); 4] = [
+    let encodings: [(&str, Encode); 4] = [
         ("written linear", Box::new(|v| (v * 255.0).round())),
         (
             "gamma is applied twice",
