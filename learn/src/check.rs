@@ -17,6 +17,7 @@ use crate::montecarlo;
 use crate::picture;
 use crate::reference::{self, Linear};
 use crate::repository::{Directories, Repository};
+use crate::shown::shown;
 use crate::speckle;
 use crate::surfaces::Surfaces;
 
@@ -102,7 +103,7 @@ pub fn run(
             chapter.number,
             chapter.title,
             chapter.stage,
-            copy.root.display()
+            shown(&copy.root)
         ),
     );
     let todo = copy.unwritten(chapter)?;
@@ -209,7 +210,7 @@ fn picture_path(context: &Context, file: &str) -> PathBuf {
 fn picture(
     context: &Context,
     file: &str,
-    panels: Option<[&RgbImage; 3]>,
+    panels: Option<[(&str, &RgbImage); 3]>,
     scale: u32,
 ) -> Result<Option<PathBuf>, Failure> {
     let path = picture_path(context, file);
@@ -298,9 +299,13 @@ fn figure(context: &Context, file: &str) -> Result<Verdict, Failure> {
         }
     }
     let map = picture::difference_map(&reference, &yours, yours_linear.as_ref());
-    let panels = (!passed).then_some([&reference, &yours, &map]);
+    let panels = (!passed).then_some([
+        ("REFERENCE", &reference),
+        ("YOURS", &yours),
+        ("DIFFERENCE", &map),
+    ]);
     if let Some(path) = picture(context, file, panels, 1)? {
-        lines.push(format!("picture: {} ({})", path.display(), picture::LEGEND));
+        lines.push(format!("picture: {} ({})", shown(&path), picture::LEGEND));
     }
     Ok(Verdict { passed, lines })
 }
@@ -345,9 +350,13 @@ fn speckled(context: &Context, noisy: &str, clean: &str) -> Result<Verdict, Fail
         ));
     }
     let map = speckle::map(&reference_clean, &yours);
-    let panels = (!passed).then_some([&reference_noisy, &yours, &map]);
+    let panels = (!passed).then_some([
+        ("REFERENCE", &reference_noisy),
+        ("YOURS", &yours),
+        ("SPECKLE", &map),
+    ]);
     if let Some(path) = picture(context, noisy, panels, 1)? {
-        lines.push(format!("picture: {} ({})", path.display(), speckle::LEGEND));
+        lines.push(format!("picture: {} ({})", shown(&path), speckle::LEGEND));
     }
     Ok(Verdict { passed, lines })
 }
@@ -413,13 +422,17 @@ fn converged(context: &Context, name: &str, arguments: &str) -> Result<Verdict, 
     let reference8 = picture::to_rgb8(&converged.image, converged.gamma);
     let yours8 = picture::to_rgb8(&yours, converged.gamma);
     let map = montecarlo::map(&reference8, &result);
-    let panels = (!passed).then_some([&reference8, &yours8, &map]);
+    let panels = (!passed).then_some([
+        ("CONVERGED", &reference8),
+        ("YOURS", &yours8),
+        ("BLOCKS", &map),
+    ]);
     let scale = (512 / size).max(1);
     let stem = file.trim_end_matches(".exr");
     if let Some(path) = picture(context, stem, panels, scale)? {
         lines.push(format!(
             "picture: {} ({})",
-            path.display(),
+            shown(&path),
             montecarlo::LEGEND
         ));
     }

@@ -98,8 +98,20 @@ pub fn run(
 pub fn why_stopped(stderr: &str, code: Option<i32>) -> String {
     let lines: Vec<&str> = stderr.lines().collect();
     if let Some(todo) = lines.iter().find(|l| l.contains("not yet implemented")) {
-        let message = todo.trim();
-        return format!("stopped at a todo!(): {message}");
+        let message = todo
+            .split("not yet implemented: ")
+            .nth(1)
+            .unwrap_or(todo)
+            .trim();
+        let name = message
+            .strip_prefix(crate::blank::MARKER)
+            .and_then(|rest| rest.split(" (").next());
+        return match name {
+            Some(name) => format!(
+                "stopped at a todo!(): {message}; `cargo learn hint {name}` says what it must do"
+            ),
+            None => format!("stopped at a todo!(): {message}"),
+        };
     }
     if stderr.contains("has overflowed its stack") {
         return "crashed: stack overflow (a recursion that never ends: are the bounces counted down?)"
@@ -127,7 +139,7 @@ mod tests {
         let todo = "\nthread '<unnamed>' panicked at common/src/sphere.rs:42:9:\nnot yet implemented: write Sphere::intersect (chapter 1)\nnote: run with `RUST_BACKTRACE=1`\n";
         assert_eq!(
             why_stopped(todo, Some(101)),
-            "stopped at a todo!(): not yet implemented: write Sphere::intersect (chapter 1)"
+            "stopped at a todo!(): write Sphere::intersect (chapter 1); `cargo learn hint Sphere::intersect` says what it must do"
         );
         let panic = "thread 'main' panicked at src/a.rs:1:2:\nindex out of bounds\n";
         assert_eq!(

@@ -13,6 +13,7 @@ use learn::error::{Failure, code};
 use learn::listing;
 use learn::lookup::{self, place, unique_name};
 use learn::repository::Repository;
+use learn::shown::shown;
 
 /// Write each chapter's code yourself and find out whether it is right.
 ///
@@ -124,10 +125,10 @@ fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result
                     "Made your copy for chapter {} ({}) in {}.{before}",
                     chapter.number,
                     chapter.title,
-                    copy.root.display()
+                    shown(&copy.root)
                 ),
             );
-            todo_list(out, &copy)?;
+            todo_list(out, repository, &copy)?;
             Ok(true)
         }
         Command::Next { folder } => {
@@ -141,7 +142,7 @@ fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result
                     "Added chapter {} ({}) to {}; your answers are kept.",
                     chapter.number,
                     chapter.title,
-                    next.root.display()
+                    shown(&next.root)
                 ),
             );
             if !left.is_empty() {
@@ -155,7 +156,7 @@ fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result
                     ),
                 );
             }
-            todo_list(out, &next)?;
+            todo_list(out, repository, &next)?;
             Ok(true)
         }
         Command::Check {
@@ -195,11 +196,11 @@ fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result
                 &format!(
                     "Put the reference's {} into {}.",
                     function.name,
-                    learner.path(function.file).display()
+                    shown(&learner.path(function.file))
                 ),
             );
             if let Some(kept) = kept {
-                say(out, &format!("Your version is kept in {}.", kept.display()));
+                say(out, &format!("Your version is kept in {}.", shown(&kept)));
             }
             Ok(true)
         }
@@ -225,7 +226,11 @@ fn copy_chapter(named: Option<&Path>, repository: &Repository) -> Option<u32> {
         .map(|c| c.record.chapter)
 }
 
-fn todo_list(out: &mut dyn Write, copy: &LearnerCopy) -> Result<(), Failure> {
+fn todo_list(
+    out: &mut dyn Write,
+    repository: &Repository,
+    copy: &LearnerCopy,
+) -> Result<(), Failure> {
     let chapter = copy.chapter();
     say(out, "Write these functions, each todo!() for now:");
     let width = chapter
@@ -245,11 +250,11 @@ fn todo_list(out: &mut dyn Write, copy: &LearnerCopy) -> Result<(), Failure> {
             ),
         );
     }
-    let inside = std::env::current_dir().is_ok_and(|here| here.starts_with(&copy.root));
-    let folder = if inside {
-        String::new()
-    } else {
-        format!(" {}", copy.root.display())
+    let default = std::path::absolute(copy::default_root(repository)).ok();
+    let folder = match shown(&copy.root).as_str() {
+        _ if std::path::absolute(&copy.root).ok() == default => String::new(),
+        "." => String::new(),
+        other => format!(" {other}"),
     };
     say(out, &format!("Then: cargo learn check{folder}"));
     Ok(())
@@ -261,7 +266,7 @@ fn list(out: &mut dyn Write, copy: Option<&LearnerCopy>) -> Result<(), Failure> 
             out,
             &format!(
                 "Your copy in {} is at chapter {}.",
-                copy.root.display(),
+                shown(&copy.root),
                 copy.record.chapter
             ),
         );

@@ -8,6 +8,7 @@ use image::{Rgb, RgbImage};
 
 use crate::compare::{LEVELS, difference};
 use crate::error::Failure;
+use crate::label;
 
 /// The gap between the panels, in pixels.
 const GAP: u32 = 8;
@@ -15,17 +16,20 @@ const GAP: u32 = 8;
 /// What the colours of a difference map mean, for the report.
 pub const LEGEND: &str = "reference | yours | difference: grey where they agree, red where yours is brighter, blue where it is darker, yellow where it is NaN";
 
-/// Panels side by side, each scaled up `scale` times (nearest pixel), on a dark grey ground.
-pub fn side_by_side(panels: &[&RgbImage], scale: u32) -> RgbImage {
-    let (width, height) = panels.first().map_or((0, 0), |p| p.dimensions());
+/// Panels side by side under their labels, each scaled up `scale` times (nearest pixel), on a
+/// dark grey ground.
+pub fn side_by_side(panels: &[(&str, &RgbImage)], scale: u32) -> RgbImage {
+    let (width, height) = panels.first().map_or((0, 0), |(_, p)| p.dimensions());
     let count = panels.len() as u32;
     let total = count * width * scale + count.saturating_sub(1) * GAP;
-    let mut out = RgbImage::from_pixel(total, height * scale, Rgb([48, 48, 48]));
-    for (i, panel) in panels.iter().enumerate() {
+    let top = label::height(2);
+    let mut out = RgbImage::from_pixel(total, top + height * scale, Rgb([48, 48, 48]));
+    for (i, (name, panel)) in panels.iter().enumerate() {
         let left = i as u32 * (width * scale + GAP);
+        label::draw(&mut out, left + 4, 4, name, 2, Rgb([230, 230, 230]));
         for y in 0..height * scale {
             for x in 0..width * scale {
-                out.put_pixel(left + x, y, *panel.get_pixel(x / scale, y / scale));
+                out.put_pixel(left + x, top + y, *panel.get_pixel(x / scale, y / scale));
             }
         }
     }

@@ -138,7 +138,7 @@ fn a_copy_is_made_with_todo_bodies_and_a_full_folder_is_refused_after() {
     let folder = root.display().to_string();
     let (code, out, err) = learn(&["new", "6", &folder]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.starts_with(&format!("Made your copy for chapter 6 (Glass) in {folder}. Chapters 1 to 5 are the reference's.\n")), "{out}");
+    assert!(out.starts_with("Made your copy for chapter 6 (Glass) in learn-new-6. Chapters 1 to 5 are the reference's.\n"), "{out}");
     let refract = std::fs::read_to_string(root.join("stages/stage6_refraction/src/refract.rs"))
         .expect("refract.rs");
     assert!(refract.contains("pub fn refract(i: DVec3, n: DVec3, eta: f64) -> Option<DVec3> {\n    // Yours to write: the book's chapter 6, section \"The refracted direction\". Stuck? `cargo learn hint refract`\n    let _ = (i, n, eta); // delete this line when you use them\n    todo!(\"write refract (chapter 6, section \\\"The refracted direction\\\")\")\n}"), "{refract}");

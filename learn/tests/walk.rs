@@ -305,7 +305,7 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
         assert_eq!(code, 1, "chapter {n}, all todo!(): {text}");
         let named = chapter.functions.iter().any(|f| {
             text.contains(&format!(
-                "not yet implemented: write {}",
+                "stopped at a todo!(): write {}",
                 unique_name(chapter, f)
             ))
         });

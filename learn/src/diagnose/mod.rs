@@ -57,8 +57,11 @@ pub fn likely_causes(e: &Evidence) -> Vec<String> {
             return causes;
         }
     }
-    causes.extend(shapes::speckle(e));
-    causes.extend(shapes::shadows(e));
+    match shapes::speckle(e) {
+        // Speckle clusters too: what is black beyond it is the same mistake.
+        Some(speckle) => causes.push(speckle),
+        None => causes.extend(shapes::shadows(e)),
+    }
     causes
 }
 
@@ -71,9 +74,10 @@ fn nan(e: &Evidence) -> Option<String> {
         .count();
     (count > 0).then(|| {
         format!(
-            "{count} pixels are NaN or infinite (black in your PNG, yellow in the difference map): \
+            "{} pixels are NaN or infinite (black in your PNG, yellow in the difference map): \
              a square root of a negative number (refraction beyond the critical angle needs total \
-             internal reflection) or a division by zero"
+             internal reflection) or a division by zero",
+            places::thousands(count)
         )
     })
 }

@@ -1,6 +1,6 @@
 //! Looks of an image: black, flipped, speckled, shadows elsewhere.
 
-use super::places::surfaces_of;
+use super::places::{surfaces_of, thousands};
 use super::{Evidence, dark, lit};
 use crate::compare::{LEVELS, difference};
 
@@ -93,10 +93,11 @@ pub(super) fn speckle(e: &Evidence) -> Option<String> {
             lit(&e.reference.get_pixel(x, y).0) && dark(&e.yours.get_pixel(x, y).0)
         });
         format!(
-            "black speckle on lit surfaces ({count} pixels, on: {on}): points that shadow \
+            "black speckle on lit surfaces ({} pixels, on: {on}): points that shadow \
              themselves. A ray that leaves a surface (the shadow ray, and from chapter 5 on the \
              reflected and refracted rays) must start a little off it, at P + epsilon N, not at \
-             the hit point itself"
+             the hit point itself",
+            thousands(count)
         )
     })
 }
@@ -120,21 +121,22 @@ pub(super) fn shadows(e: &Evidence) -> Option<String> {
             dark(&e.reference.get_pixel(x, y).0) && lit(&e.yours.get_pixel(x, y).0)
         })
     };
+    let (black, lighter) = (thousands(solid), thousands(lit_where_dark));
     match (many(solid), many(lit_where_dark)) {
         (true, true) => Some(format!(
-            "yours is black where the reference is lit ({solid} pixels) and lit where it is \
-             black ({lit_where_dark} pixels, on: {}): shadows in other places? The shadow ray \
+            "yours is black where the reference is lit ({black} pixels) and lit where it is \
+             black ({lighter} pixels, on: {}): shadows in other places? The shadow ray \
              goes from the point towards the light, along L - P, and only what lies before the \
              light blocks it",
             on_dark()
         )),
         (false, true) => Some(format!(
-            "yours is lit where the reference is black ({lit_where_dark} pixels, on: {}): a \
+            "yours is lit where the reference is black ({lighter} pixels, on: {}): a \
              shadow ray that misses what is in its way, or light on surfaces that face away from it",
             on_dark()
         )),
         (true, false) => Some(format!(
-            "yours is black where the reference is lit ({solid} pixels): something in the way \
+            "yours is black where the reference is lit ({black} pixels): something in the way \
              that should not be, a surface whose normal points the wrong way, or a ray that \
              goes the wrong way"
         )),
