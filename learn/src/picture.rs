@@ -68,16 +68,32 @@ pub fn difference_map(reference: &RgbImage, yours: &RgbImage, linear: Option<&Im
     map
 }
 
-/// Writes a picture as PNG.
+/// Writes a picture as PNG, compressed hard: it may be committed (the book shows one).
 pub fn write(path: &Path, picture: &RgbImage) -> Result<(), Failure> {
+    use image::ImageEncoder;
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     if let Some(parent) = path.parent() {
         std::fs::create_dir_all(parent).map_err(|e| {
             Failure::io(format!("cannot create {}: {}", parent.display(), e.kind()))
         })?;
     }
-    picture
-        .save_with_format(path, image::ImageFormat::Png)
-        .map_err(|e| Failure::io(format!("cannot write {}: {e}", path.display())))
+    let failed =
+        |e: &dyn std::fmt::Display| Failure::io(format!("cannot write {}: {e}", path.display()));
+    let file = std::fs::File::create(path).map_err(|e| failed(&e))?;
+    let encoder = PngEncoder::new_with_quality(
+        std::io::BufWriter::new(file),
+        CompressionType::Best,
+        FilterType::Adaptive,
+    );
+    let (width, height) = picture.dimensions();
+    encoder
+        .write_image(
+            picture.as_raw(),
+            width,
+            height,
+            image::ExtendedColorType::Rgb8,
+        )
+        .map_err(|e| failed(&e))
 }
 
 /// The 8-bit image a linear one is shown as, for a display of `gamma`.
