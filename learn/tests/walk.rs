@@ -254,10 +254,7 @@ fn tree(root: &Path) -> Vec<(PathBuf, String)> {
 }
 
 fn check(copy: &str) -> (i32, String) {
-    let start = Instant::now();
-    let result = learn(&["check", copy, "--size", "64"]);
-    eprintln!("check: {:.1} s", start.elapsed().as_secs_f64());
-    result
+    learn(&["check", copy, "--size", "64"])
 }
 
 fn plant(copy: &Path, plant: &Plant) -> String {
