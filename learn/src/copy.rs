@@ -12,6 +12,7 @@ use crate::error::{self, Failure};
 use crate::lookup;
 use crate::manifest;
 use crate::repository::Repository;
+use crate::shown::shown;
 
 /// The file at the root of a copy that makes it one.
 pub const RECORD: &str = "learn.json";
@@ -52,10 +53,16 @@ impl LearnerCopy {
     /// The copy in `root`.
     pub fn open(root: &Path) -> Result<Self, Failure> {
         let path = root.join(RECORD);
+        if !root.exists() {
+            return Err(Failure::usage(format!(
+                "there is no copy in {}: make one with `cargo learn new 1` (or another chapter)",
+                shown(root)
+            )));
+        }
         if !path.is_file() {
             return Err(Failure::usage(format!(
                 "{} is not a learner's copy (it has no {RECORD}); make one with `cargo learn new 1`",
-                root.display()
+                shown(root)
             )));
         }
         let text = error::read(&path)?;
@@ -125,7 +132,7 @@ pub fn create(
     if root.exists() && !is_empty_folder(root) {
         return Err(Failure::usage(format!(
             "{} already exists and is not empty: name another folder, or remove it",
-            root.display()
+            shown(root)
         )));
     }
     let stages = stages_up_to(chapter.number);
@@ -160,7 +167,7 @@ pub fn next(repository: &Repository, copy: &LearnerCopy) -> Result<LearnerCopy, 
     if copy.path(&stage_folder).exists() {
         return Err(Failure::usage(format!(
             "{} already has {stage_folder}; was it added by hand?",
-            copy.root.display()
+            shown(&copy.root)
         )));
     }
     // Blank the learner's own files in memory first, so that nothing is written if one of

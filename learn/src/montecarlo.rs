@@ -9,7 +9,7 @@
 //! values is near normal (63 degrees of freedom): beyond [`Z`] = 4 with probability 2e-4, so
 //! about 0.1 of the 768 values of a 128 x 128 image, where [`MAX_OUTLYING`] allows 2 % of the
 //! blocks. Besides, the image's mean must be within [`MAX_BIAS`] of the reference's (its
-//! standard error is under 0.3 %), and its noise (relative to its mean) no more than
+//! standard error, [`Converged::error`], is about 0.1 %), and its noise (relative to its mean) no more than
 //! [`MAX_NOISE`] times the reference's at the same number of paths.
 
 use common::Image;
@@ -61,6 +61,8 @@ pub struct Converged {
     pub outlying: usize,
     /// The image's mean over the reference's, per channel.
     pub ratio: [f64; 3],
+    /// The standard error of that ratio (the largest of the three channels').
+    pub error: f64,
     /// Your noise over the reference's at the same number of paths: the ratio of their
     /// standard deviations, each relative to the image's mean.
     pub noise: f64,
@@ -122,6 +124,8 @@ pub fn compare(converged: &Image, yours: &Image, same: &Image) -> Converged {
     let rows = yours.height().div_ceil(BLOCK);
     let mut blocks = Vec::new();
     let (mut your_variance, mut same_variance) = (0.0, 0.0);
+    // Per channel: the sum over blocks of pixels x variance, for the error of the image's mean.
+    let mut spread = [0.0; 3];
     for by in 0..rows {
         for bx in 0..columns {
             let pixels = f64::from(
@@ -133,6 +137,7 @@ pub fn compare(converged: &Image, yours: &Image, same: &Image) -> Converged {
                 *value = z_value(mean, variance, pixels, finite);
                 if finite {
                     your_variance += variance;
+                    spread[c] += pixels * variance;
                 }
                 same_variance += residuals(converged, same, bx, by, c).1;
             }
@@ -142,6 +147,10 @@ pub fn compare(converged: &Image, yours: &Image, same: &Image) -> Converged {
     let outlying = blocks.iter().filter(|b| b.worst().abs() > Z).count();
     let (yours_mean, reference_mean) = (yours.mean(), converged.mean());
     let ratio = [0, 1, 2].map(|c| yours_mean[c] / reference_mean[c]);
+    let count = f64::from(yours.width() * yours.height());
+    let error = (0..3)
+        .map(|c| spread[c].sqrt() / count / reference_mean[c].abs().max(1e-30))
+        .fold(0.0, f64::max);
     let nan = yours
         .pixels()
         .iter()
@@ -158,6 +167,7 @@ pub fn compare(converged: &Image, yours: &Image, same: &Image) -> Converged {
         blocks,
         outlying,
         ratio,
+        error,
         noise,
         nan,
     }

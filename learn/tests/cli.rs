@@ -73,11 +73,12 @@ fn bad_input_gets_one_line_and_exit_code_2() {
         (vec!["new", "0"], "there is no chapter 0"),
         (vec!["new", "x"], "invalid value 'x'"),
         (vec!["new", "2", &taken], "already exists and is not empty"),
+        (vec!["check", &no_copy], "there is no copy in"),
         (
-            vec!["check", &no_copy],
+            vec!["check", &taken],
             "is not a learner's copy (it has no learn.json)",
         ),
-        (vec!["next", &no_copy], "is not a learner's copy"),
+        (vec!["next", &no_copy], "there is no copy in"),
         (
             vec!["hint", "nothing"],
             "no chapter has a function nothing to write",
@@ -91,7 +92,7 @@ fn bad_input_gets_one_line_and_exit_code_2() {
             "chapter 2 has no function radiance",
         ),
         (
-            vec!["solution", "flat", "--apply", "--copy", &no_copy],
+            vec!["solution", "flat", "--apply", "--copy", &taken],
             "is not a learner's copy",
         ),
         (vec!["frobnicate"], "unrecognized subcommand 'frobnicate'"),

@@ -47,10 +47,11 @@ pub(super) fn check(context: &Context, arguments: &str) -> Result<Verdict, Failu
             b = montecarlo::BLOCK
         ),
         format!(
-            "overall yours is {:.3}, {:.3}, {:.3} times the reference (red, green, blue; within {:.0} % may), and {:.2} times as noisy ({} may)",
+            "overall yours is {:.3}, {:.3}, {:.3} times the reference (red, green, blue; standard error {:.2} %, within {:.0} % may), and {:.2} times as noisy ({} may)",
             result.ratio[0],
             result.ratio[1],
             result.ratio[2],
+            100.0 * result.error,
             100.0 * montecarlo::MAX_BIAS,
             result.noise,
             montecarlo::MAX_NOISE
