@@ -28,6 +28,10 @@ pub(super) fn check(context: &Context, arguments: &str) -> Result<Verdict, Failu
         return Ok(Verdict::stopped(stage, &stopped));
     }
     let yours = reference::read_exr(&exr)?;
+    let size_of = |image: &common::Image| (image.width(), image.height());
+    if size_of(&yours) != size_of(&converged.image) {
+        return Ok(Verdict::wrong_size(size_of(&yours), size));
+    }
     let result = montecarlo::compare(&converged.image, &yours, &same.image);
     let mut lines = vec![
         format!(

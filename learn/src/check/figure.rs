@@ -23,14 +23,7 @@ pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
         Err(stopped) => return Ok(Verdict::stopped(context.chapter.stage, &stopped)),
     };
     if yours.dimensions() != reference.dimensions() {
-        return Ok(Verdict {
-            passed: false,
-            lines: vec![format!(
-                "your image is {} x {}, not {size} x {size}",
-                yours.width(),
-                yours.height()
-            )],
-        });
+        return Ok(Verdict::wrong_size(yours.dimensions(), size));
     }
     let comparison = compare::compare(&reference, &yours);
     let passed = comparison.passes();
@@ -38,6 +31,7 @@ pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
         None
     } else {
         yours_linear(context, file, &arguments)?
+            .filter(|l| (l.width(), l.height()) == yours.dimensions())
     };
     let stage = figures::stages::find(figure.stage).map_err(|e| Failure::io(e.to_string()))?;
     let scene = stage.scene().map_err(|e| Failure::io(e.to_string()))?;

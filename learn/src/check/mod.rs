@@ -50,6 +50,15 @@ pub(super) struct Verdict {
 }
 
 impl Verdict {
+    pub(super) fn wrong_size((width, height): (u32, u32), size: u32) -> Self {
+        Verdict {
+            passed: false,
+            lines: vec![format!(
+                "your image is {width} x {height}, not {size} x {size}: does your binary keep --width and --height?"
+            )],
+        }
+    }
+
     pub(super) fn stopped(stage: &str, why: &Stopped) -> Self {
         Verdict {
             passed: false,

@@ -26,6 +26,9 @@ pub(super) fn check(context: &Context, noisy: &str, clean: &str) -> Result<Verdi
         Ok(rendered) => rendered,
         Err(stopped) => return Ok(Verdict::stopped(context.chapter.stage, &stopped)),
     };
+    if yours.dimensions() != reference_clean.dimensions() {
+        return Ok(Verdict::wrong_size(yours.dimensions(), size));
+    }
     let check = speckle::check(&reference_clean, &reference_noisy, &yours);
     let (your_share, reference_share) = check.fractions();
     let mut lines = vec![format!(
