@@ -3,9 +3,9 @@
 
 use std::ops::Range;
 
-use proc_macro2::Span;
-use syn::spanned::Spanned;
-use syn::{Attribute, Block, Expr, FnArg, ImplItem, Item, Lit, Meta, Pat, Signature, Type};
+use syn::{
+    Attribute, Block, Expr, FnArg, ImplItem, Item, Lit, Meta, Pat, Signature, Type, Visibility,
+};
 
 /// A function found in a source file.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -51,12 +51,12 @@ pub fn find(text: &str, name: &str) -> Result<FoundFn, NotFound> {
     for item in &file.items {
         let found = match (owner, item) {
             (None, Item::Fn(f)) if f.sig.ident == function => {
-                Some(describe(item.span(), &f.attrs, &f.sig, &f.block))
+                Some(describe(&f.attrs, &f.vis, &f.sig, &f.block))
             }
             (Some(owner), Item::Impl(block)) if names_type(&block.self_ty, owner) => {
                 block.items.iter().find_map(|inner| match inner {
                     ImplItem::Fn(m) if m.sig.ident == function => {
-                        Some(describe(inner.span(), &m.attrs, &m.sig, &m.block))
+                        Some(describe(&m.attrs, &m.vis, &m.sig, &m.block))
                     }
                     _ => None,
                 })
@@ -78,13 +78,40 @@ fn names_type(ty: &Type, name: &str) -> bool {
     }
 }
 
-fn describe(item: Span, attrs: &[Attribute], sig: &Signature, block: &Block) -> FoundFn {
+fn describe(attrs: &[Attribute], vis: &Visibility, sig: &Signature, block: &Block) -> FoundFn {
+    let body = block.brace_token.span.join().byte_range();
     FoundFn {
-        item: item.byte_range(),
-        body: block.brace_token.span.join().byte_range(),
+        item: start(attrs, vis, sig)..body.end,
+        body,
         doc: doc_lines(attrs),
         arguments: sig.inputs.iter().filter_map(argument_name).collect(),
     }
+}
+
+/// Where an item starts: at its first attribute (a doc comment is one), or else at its first
+/// keyword.
+fn start(attrs: &[Attribute], vis: &Visibility, sig: &Signature) -> usize {
+    let mut starts: Vec<usize> = attrs
+        .iter()
+        .map(|a| a.pound_token.span.byte_range().start)
+        .collect();
+    match vis {
+        Visibility::Public(token) => starts.push(token.span.byte_range().start),
+        Visibility::Restricted(restricted) => {
+            starts.push(restricted.pub_token.span.byte_range().start);
+        }
+        Visibility::Inherited => {}
+    }
+    starts.extend(sig.constness.as_ref().map(|t| t.span.byte_range().start));
+    starts.extend(sig.asyncness.as_ref().map(|t| t.span.byte_range().start));
+    starts.extend(sig.unsafety.as_ref().map(|t| t.span.byte_range().start));
+    starts.extend(
+        sig.abi
+            .as_ref()
+            .map(|a| a.extern_token.span.byte_range().start),
+    );
+    starts.push(sig.fn_token.span.byte_range().start);
+    starts.into_iter().min().unwrap_or(0)
 }
 
 fn argument_name(argument: &FnArg) -> Option<String> {

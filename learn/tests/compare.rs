@@ -56,6 +56,7 @@ fn causes_with(
         gamma: reference.gamma,
         surfaces: &surfaces,
         comparison: &comparison,
+        chapter: 4,
     };
     (comparison.passes(), likely_causes(&evidence))
 }

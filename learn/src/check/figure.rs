@@ -44,6 +44,7 @@ pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
         gamma,
         surfaces: &surfaces,
         comparison: &comparison,
+        chapter: context.chapter.number,
     };
     let (largest, x, y) = comparison.largest;
     let at = if largest > LEVELS {

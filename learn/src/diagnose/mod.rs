@@ -34,6 +34,8 @@ pub struct Evidence<'a> {
     pub surfaces: &'a Surfaces,
     /// How the 8-bit images differ.
     pub comparison: &'a Comparison,
+    /// The chapter being checked, which tells what a mistake can be.
+    pub chapter: u32,
 }
 
 /// Lit, in 8-bit levels: above this.

@@ -4,16 +4,27 @@ use super::places::{surfaces_of, thousands};
 use super::{Evidence, dark, lit};
 use crate::compare::{LEVELS, difference};
 
+/// The chapter of shadow rays: from it on, a black pixel may be a shadow.
+const SHADOWS: u32 = 4;
+
 /// Where a pixel of an image flipped one way comes from: (x, y, width, height) to (x, y).
 type Flip = fn(u32, u32, u32, u32) -> (u32, u32);
 
 pub(super) fn black(e: &Evidence) -> Option<String> {
     let all_black = e.yours.pixels().all(|p| p.0.iter().all(|&c| c <= LEVELS));
     let reference_lit = e.reference.pixels().filter(|p| lit(&p.0)).count();
+    let shadowed = if e.chapter >= SHADOWS {
+        "; or every shadow ray finds something in its way (it goes towards the light, along \
+         L - P, and only what lies before the light blocks it)"
+    } else {
+        ""
+    };
     (all_black && reference_lit > 0).then(|| {
-        "your image is black everywhere: no camera ray hits anything, or no light arrives \
-         (the camera ray's direction, Sphere::intersect never finding a hit, or a radiance of zero)"
-            .to_string()
+        format!(
+            "your image is black everywhere: no camera ray hits anything, or no light arrives \
+             (the camera ray's direction, Sphere::intersect never finding a hit, or a radiance \
+             of zero){shadowed}"
+        )
     })
 }
 
@@ -122,17 +133,26 @@ pub(super) fn shadows(e: &Evidence) -> Option<String> {
         })
     };
     let (black, lighter) = (thousands(solid), thousands(lit_where_dark));
+    let elsewhere = if e.chapter >= SHADOWS {
+        "shadows in other places? The shadow ray goes from the point towards the light, along \
+         L - P, and only what lies before the light blocks it"
+    } else {
+        "other surfaces seen, or lit, than in the reference? The closest hit is the one of \
+         smallest positive t, and a sphere's normal points out of it"
+    };
+    let missed = if e.chapter >= SHADOWS {
+        "a shadow ray that misses what is in its way, or light on surfaces that face away from it"
+    } else {
+        "light on surfaces that face away from it (the max(0, cos)), or another surface seen"
+    };
     match (many(solid), many(lit_where_dark)) {
         (true, true) => Some(format!(
             "yours is black where the reference is lit ({black} pixels) and lit where it is \
-             black ({lighter} pixels, on: {}): shadows in other places? The shadow ray \
-             goes from the point towards the light, along L - P, and only what lies before the \
-             light blocks it",
+             black ({lighter} pixels, on: {}): {elsewhere}",
             on_dark()
         )),
         (false, true) => Some(format!(
-            "yours is lit where the reference is black ({lighter} pixels, on: {}): a \
-             shadow ray that misses what is in its way, or light on surfaces that face away from it",
+            "yours is lit where the reference is black ({lighter} pixels, on: {}): {missed}",
             on_dark()
         )),
         (true, false) => Some(format!(
