@@ -22,6 +22,9 @@ use learn::shown::shown;
 /// `hint` and `solution` show one function at a time; `next` adds the next chapter to your
 /// copy, keeping your answers. Without a FOLDER, a command uses the copy the current folder
 /// is in, or else the repository's `learner/`.
+///
+/// A session: `cargo learn new 1`, write the functions it lists, `cargo learn check` until it
+/// agrees, then `cargo learn next`. The book's page "Learn by doing" says more.
 #[derive(Parser)]
 #[command(
     name = "learn",
