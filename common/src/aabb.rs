@@ -1,4 +1,5 @@
-//! Axis-aligned boxes, and whether a ray passes through one: the bounding volumes of chapter 14.
+//! Axis-aligned boxes, and whether a ray passes through one: the bounding volumes
+//! of chapter 14.
 
 use glam::DVec3;
 
@@ -56,14 +57,16 @@ impl Aabb {
         0.5 * (self.min + self.max)
     }
 
-    /// The area of its six faces: a ray through a bigger box is likelier, in proportion to
-    /// this area, which is what the surface area heuristic weighs (chapter 14).
+    /// The area of its six faces: a ray through a bigger box is likelier, in
+    /// proportion to this area, which is what the surface area heuristic weighs
+    /// (chapter 14).
     pub fn surface_area(&self) -> f64 {
         let d = self.size();
         2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)
     }
 
-    /// The axis along which the box is longest: 0, 1 or 2 for x, y, z (the first of equals).
+    /// The axis along which the box is longest: 0, 1 or 2 for x, y, z (the first of
+    /// equals).
     pub fn longest_axis(&self) -> usize {
         let d = self.size();
         if d.x >= d.y && d.x >= d.z {
@@ -75,12 +78,14 @@ impl Aabb {
         }
     }
 
-    /// The box made larger on every side by a small margin, relative to its size and to how far
-    /// it is from the origin: wide enough to hold the rounding errors of a ray-triangle test,
-    /// so that a box never turns away a ray that the triangles inside it would accept. A flat
-    /// box (a mesh in a plane) gets a thickness this way.
+    /// The box made larger on every side by a small margin, relative to its size
+    /// and to how far it is from the origin: wide enough to hold the rounding
+    /// errors of a ray-triangle test, so that a box never turns away a ray that the
+    /// triangles inside it would accept. A flat box (a mesh in a plane) gets a
+    /// thickness this way.
     pub fn padded(&self) -> Aabb {
-        let scale = self.size().max_element() + self.min.abs().max(self.max.abs()).max_element();
+        let scale = self.size().max_element()
+            + self.min.abs().max(self.max.abs()).max_element();
         let margin = DVec3::splat(1e-9 * scale);
         Aabb {
             min: self.min - margin,
@@ -89,13 +94,14 @@ impl Aabb {
     }
 
     // ANCHOR: entry
-    /// Where the ray enters the box, if it meets it between its origin and `t_max` (a ray that
-    /// starts inside enters at 0). The box must not be empty.
+    /// Where the ray enters the box, if it meets it between its origin and `t_max`
+    /// (a ray that starts inside enters at 0). The box must not be empty.
     ///
-    /// The box is the overlap of three slabs, one per axis, such as `min.x <= x <= max.x`. The
-    /// ray is inside the x slab for `t` between `(min.x - o.x) / d.x` and `(max.x - o.x) / d.x`,
-    /// and inside the box where it is inside all three: from the latest entry to the earliest
-    /// exit. A ray parallel to a slab (`d.x = 0`) is inside it for every `t` or for none.
+    /// The box is the overlap of three slabs, one per axis, such as `min.x <= x <=
+    /// max.x`. The ray is inside the x slab for `t` between `(min.x - o.x) / d.x`
+    /// and `(max.x - o.x) / d.x`, and inside the box where it is inside all three:
+    /// from the latest entry to the earliest exit. A ray parallel to a slab (`d.x =
+    /// 0`) is inside it for every `t` or for none.
     pub fn entry(&self, ray: &Ray, t_max: f64) -> Option<f64> {
         debug_assert!(!self.is_empty(), "an empty box has no entry");
         let mut near = 0.0;
@@ -151,8 +157,10 @@ mod tests {
 
     #[test]
     fn rays_along_an_axis_and_flat_boxes_are_handled() {
-        // A flat box in the plane z = 0: a ray in that plane along x, and one across it.
-        let flat = Aabb::around([DVec3::new(0.0, 0.0, 0.0), DVec3::new(1.0, 1.0, 0.0)]);
+        // A flat box in the plane z = 0: a ray in that plane along x, and one
+        // across it.
+        let flat =
+            Aabb::around([DVec3::new(0.0, 0.0, 0.0), DVec3::new(1.0, 1.0, 0.0)]);
         let along = Ray::new(DVec3::new(-1.0, 0.5, 0.0), DVec3::X);
         assert_eq!(flat.entry(&along, 10.0), Some(1.0));
         let across = Ray::new(DVec3::new(0.5, 0.5, 1.0), DVec3::NEG_Z);

@@ -1,12 +1,13 @@
 //! A bounding volume hierarchy over the triangles of a mesh (chapter 14).
 //!
-//! A box around the whole mesh, split into two boxes around two halves of its triangles, each
-//! split again, down to boxes of a few triangles: the leaves. A ray that misses a box misses
-//! everything in it, so it skips the whole branch; a ray crossing the mesh tests a few dozen
-//! boxes and a handful of triangles instead of all of them. The tree gives exactly the hits of
-//! [`TriangleMesh::closest`]: the same triangle, the same distance, the same barycentric
-//! coordinates, since each triangle is tested by the same function and ties go to the lower
-//! triangle number, as in the brute-force loop.
+//! A box around the whole mesh, split into two boxes around two halves of its
+//! triangles, each split again, down to boxes of a few triangles: the leaves. A ray
+//! that misses a box misses everything in it, so it skips the whole branch; a ray
+//! crossing the mesh tests a few dozen boxes and a handful of triangles instead of
+//! all of them. The tree gives exactly the hits of [`TriangleMesh::closest`]: the
+//! same triangle, the same distance, the same barycentric coordinates, since each
+//! triangle is tested by the same function and ties go to the lower triangle
+//! number, as in the brute-force loop.
 
 use glam::DVec3;
 
@@ -25,10 +26,10 @@ const MAX_DEPTH: usize = 64;
 const BUCKETS: usize = 12;
 
 // ANCHOR: node
-/// A box of the tree. A leaf holds `count` triangles, those listed in `Bvh::order` from
-/// `first`; an inner node (`count` 0) has two children, the first just after it in the list
-/// of nodes and the second at `first`, split along `axis`: the first child holds the triangles
-/// with the smaller coordinates along it.
+/// A box of the tree. A leaf holds `count` triangles, those listed in `Bvh::order`
+/// from `first`; an inner node (`count` 0) has two children, the first just after
+/// it in the list of nodes and the second at `first`, split along `axis`: the first
+/// child holds the triangles with the smaller coordinates along it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Node {
     bounds: Aabb,
@@ -38,7 +39,8 @@ struct Node {
 }
 // ANCHOR_END: node
 
-/// A bounding volume hierarchy over one mesh's triangles, its nodes in depth-first order.
+/// A bounding volume hierarchy over one mesh's triangles, its nodes in depth-first
+/// order.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Bvh {
     nodes: Vec<Node>,
@@ -56,9 +58,10 @@ struct Item {
 
 impl Bvh {
     // ANCHOR: build
-    /// The tree over the mesh's triangles. The build is deterministic: the same mesh always
-    /// gives the same tree. Each box is padded a little ([`Aabb::padded`]), so that rounding
-    /// never lets a box turn away a ray that hits a triangle inside it.
+    /// The tree over the mesh's triangles. The build is deterministic: the same
+    /// mesh always gives the same tree. Each box is padded a little
+    /// ([`Aabb::padded`]), so that rounding never lets a box turn away a ray that
+    /// hits a triangle inside it.
     pub fn build(mesh: &TriangleMesh) -> Bvh {
         let mut items: Vec<Item> = (0..mesh.triangles.len())
             .map(|index| {
@@ -79,8 +82,9 @@ impl Bvh {
         bvh
     }
 
-    /// Adds the node over `items` and, below it, its children; returns its number. Leaves are
-    /// made left to right, so each one's triangles go on at the end of `order`.
+    /// Adds the node over `items` and, below it, its children; returns its number.
+    /// Leaves are made left to right, so each one's triangles go on at the end of
+    /// `order`.
     fn grow(&mut self, items: &mut [Item], depth: usize) -> usize {
         let offset = self.order.len();
         let bounds = items
@@ -138,9 +142,10 @@ impl Bvh {
     }
 
     // ANCHOR: closest
-    /// The triangle of `mesh` (the mesh the tree was built over) that the ray meets first,
-    /// closer than `t_max`: [`TriangleMesh::closest`]'s answer, found by visiting only the boxes
-    /// the ray crosses before the nearest hit so far, the nearer child first.
+    /// The triangle of `mesh` (the mesh the tree was built over) that the ray meets
+    /// first, closer than `t_max`: [`TriangleMesh::closest`]'s answer, found by
+    /// visiting only the boxes the ray crosses before the nearest hit so far, the
+    /// nearer child first.
     pub fn closest(
         &self,
         mesh: &TriangleMesh,
@@ -156,7 +161,8 @@ impl Bvh {
             let n = &self.nodes[node];
             if n.bounds.entry(ray, nearest).is_some() {
                 if n.count == 0 {
-                    // Visit the child on the ray's side of the split first; the other waits.
+                    // Visit the child on the ray's side of the split first; the
+                    // other waits.
                     let (near, far) = if ray.direction[usize::from(n.axis)] < 0.0 {
                         (n.first as usize, node + 1)
                     } else {
@@ -167,14 +173,20 @@ impl Bvh {
                     node = near;
                     continue;
                 }
-                for &index in &self.order[n.first as usize..(n.first + n.count) as usize] {
+                for &index in
+                    &self.order[n.first as usize..(n.first + n.count) as usize]
+                {
                     let index = index as usize;
-                    let Some(hit) = triangle::intersect(ray, mesh.corners(index)) else {
+                    let Some(hit) = triangle::intersect(ray, mesh.corners(index))
+                    else {
                         continue;
                     };
-                    // Nearer, or as near and first in the mesh: the brute-force loop's winner.
+                    // Nearer, or as near and first in the mesh: the brute-force
+                    // loop's winner.
                     let wins = hit.t < nearest
-                        || closest.is_some_and(|(best, _)| hit.t == nearest && index < best);
+                        || closest.is_some_and(|(best, _)| {
+                            hit.t == nearest && index < best
+                        });
                     if wins {
                         nearest = hit.t;
                         closest = Some((index, hit));
@@ -192,8 +204,8 @@ impl Bvh {
     // ANCHOR_END: closest
 
     // ANCHOR: any_closer
-    /// Whether the ray meets a triangle of `mesh` closer than `t_max`: the shadow ray's
-    /// question, answered at the first such triangle found (any-hit).
+    /// Whether the ray meets a triangle of `mesh` closer than `t_max`: the shadow
+    /// ray's question, answered at the first such triangle found (any-hit).
     pub fn any_closer(&self, mesh: &TriangleMesh, ray: &Ray, t_max: f64) -> bool {
         let mut stack = [0u32; MAX_DEPTH];
         let mut waiting = 0;
@@ -207,7 +219,8 @@ impl Bvh {
                     node += 1;
                     continue;
                 }
-                let leaf = &self.order[n.first as usize..(n.first + n.count) as usize];
+                let leaf =
+                    &self.order[n.first as usize..(n.first + n.count) as usize];
                 if leaf.iter().any(|&index| {
                     triangle::intersect(ray, mesh.corners(index as usize))
                         .is_some_and(|hit| hit.t < t_max)
@@ -227,14 +240,16 @@ impl Bvh {
 }
 
 // ANCHOR: split
-/// Where to split `items` (whose boxes fill `bounds`): the axis, and how many items go to the
-/// first child, the items reordered so that those come first. `None` when a leaf is better.
+/// Where to split `items` (whose boxes fill `bounds`): the axis, and how many items
+/// go to the first child, the items reordered so that those come first. `None` when
+/// a leaf is better.
 ///
-/// The surface area heuristic: a ray that crosses a box crosses a child box with a chance
-/// proportional to the child's surface area, so a split costs about
-/// `(area(low) count(low) + area(high) count(high)) / area(box)` triangle tests, plus the
-/// test of the boxes, against `count` for a leaf. The triangles' centres are sorted into
-/// buckets along each axis, and each boundary between buckets is tried.
+/// The surface area heuristic: a ray that crosses a box crosses a child box with a
+/// chance proportional to the child's surface area, so a split costs about
+/// `(area(low) count(low) + area(high) count(high)) / area(box)` triangle tests,
+/// plus the test of the boxes, against `count` for a leaf. The triangles' centres
+/// are sorted into buckets along each axis, and each boundary between buckets is
+/// tried.
 fn split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
     let centres = items
         .iter()
@@ -244,10 +259,12 @@ fn split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
         let b = (BUCKETS as f64 * (item.centre[axis] - low) / extent) as usize;
         b.min(BUCKETS - 1)
     };
-    let mut best: Option<(f64, usize, usize)> = None; // cost, axis, buckets in the first child
+    // Cost, axis, buckets in the first child.
+    let mut best: Option<(f64, usize, usize)> = None;
     for axis in 0..3 {
         if centres.size()[axis] <= 0.0 {
-            continue; // every centre in one plane across this axis: nothing to split
+            // Every centre in one plane across this axis: nothing to split.
+            continue;
         }
         let mut counts = [0usize; BUCKETS];
         let mut boxes = [Aabb::EMPTY; BUCKETS];
@@ -263,7 +280,8 @@ fn split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
             if n_below == 0 || n_above == 0 {
                 continue;
             }
-            let area = |boxes: &[Aabb]| boxes.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
+            let area =
+                |boxes: &[Aabb]| boxes.iter().fold(Aabb::EMPTY, |a, b| a.union(*b));
             let cost = area(below).surface_area() * n_below as f64
                 + area(above).surface_area() * n_above as f64;
             if best.is_none_or(|(lowest, _, _)| cost < lowest) {
@@ -299,7 +317,9 @@ mod tests {
         let mut seen = vec![0; mesh.triangles.len()];
         for node in &bvh.nodes {
             if node.count > 0 {
-                for &index in &bvh.order[node.first as usize..(node.first + node.count) as usize] {
+                for &index in &bvh.order
+                    [node.first as usize..(node.first + node.count) as usize]
+                {
                     seen[index as usize] += 1;
                     for corner in mesh.corners(index as usize) {
                         assert!(corner.cmpge(node.bounds.min).all());

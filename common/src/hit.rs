@@ -9,21 +9,24 @@ use crate::sphere::Sphere;
 use crate::triangle::TriangleHit;
 
 // ANCHOR: hit
-/// The first surface a ray meets: where, which way the surface faces there, and what it is.
+/// The first surface a ray meets: where, which way the surface faces there, and
+/// what it is.
 #[derive(Clone, Copy, Debug)]
 pub struct Hit<'a> {
     /// Distance along the ray.
     pub t: f64,
     /// The point hit.
     pub point: DVec3,
-    /// Unit normal of the surface on the side the ray came from, so `<ray direction, normal> < 0`
-    /// (on a mesh, the smooth surface's normal, which may lean past a grazing ray: chapter 13).
+    /// Unit normal of the surface on the side the ray came from, so
+    /// `<ray direction, normal> < 0` (on a mesh, the smooth surface's normal, which
+    /// may lean past a grazing ray: chapter 13).
     pub normal: DVec3,
-    /// The normal of the shape actually hit, on the same side: for a sphere, `normal`; for a
-    /// triangle, that of its plane. Rays leaving the surface start a little along this one.
+    /// The normal of the shape actually hit, on the same side: for a sphere,
+    /// `normal`; for a triangle, its plane's. Rays leaving the surface start a
+    /// little along this one.
     pub geometric_normal: DVec3,
-    /// True when the ray arrived from outside the object (the normal is then its outward
-    /// normal), false when it hit the surface from within.
+    /// True when the ray arrived from outside the object (the normal is then its
+    /// outward normal), false when it hit the surface from within.
     pub outside: bool,
     /// What the surface does with light.
     pub material: &'a Material,
@@ -79,9 +82,10 @@ impl<'a> Hit<'a> {
     // ANCHOR_END: on_sphere
 
     // ANCHOR: on_triangle
-    /// The hit of `ray` on triangle `index` of `mesh` (number `mesh_index` of the scene), at
-    /// the distance and barycentric coordinates `at`. The normal is the smooth surface's,
-    /// blended from the vertices'; the side the mesh's normals face is its outside.
+    /// The hit of `ray` on triangle `index` of `mesh` (number `mesh_index` of the
+    /// scene), at the distance and barycentric coordinates `at`. The normal is the
+    /// smooth surface's, blended from the vertices'; the side the vertices' normals
+    /// face is the mesh's outside.
     pub fn on_triangle(
         ray: &Ray,
         at: TriangleHit,

@@ -1,6 +1,7 @@
-//! A sphere made of triangles: an icosahedron, each of its triangles cut into four again and
-//! again, every new vertex pushed out onto the sphere. The test model of chapter 13: the finer
-//! it is cut, the closer its image comes to that of the true sphere.
+//! A sphere made of triangles: an icosahedron, each of its triangles cut into four
+//! again and again, every new vertex pushed out onto the sphere. The test model of
+//! chapter 13: the finer it is cut, the closer its image comes to that of the true
+//! sphere.
 
 use std::collections::BTreeMap;
 
@@ -8,10 +9,11 @@ use glam::DVec3;
 
 use crate::triangle_mesh::TriangleMesh;
 
-/// The unit sphere as `20 * 4^subdivisions` triangles, with the sphere's exact normals (at a
-/// point of the unit sphere, the normal is the point).
+/// The unit sphere as `20 * 4^subdivisions` triangles, with the sphere's exact
+/// normals (at a point of the unit sphere, the normal is the point).
 pub fn icosphere(subdivisions: u32) -> TriangleMesh {
-    // The twelve corners of an icosahedron: the cyclic permutations of (0, +-1, +-phi).
+    // The twelve corners of an icosahedron: the cyclic permutations of (0, +-1,
+    // +-phi).
     let phi = (1.0 + 5f64.sqrt()) / 2.0;
     let mut positions: Vec<DVec3> = [
         (-1.0, phi, 0.0),
@@ -53,7 +55,8 @@ pub fn icosphere(subdivisions: u32) -> TriangleMesh {
         [9, 8, 1],
     ];
     for _ in 0..subdivisions {
-        // The vertex at the middle of each edge, made once for the two triangles that share it.
+        // The vertex at the middle of each edge, made once for the two triangles
+        // that share it.
         let mut middles: BTreeMap<(u32, u32), u32> = BTreeMap::new();
         let mut middle = |a: u32, b: u32| {
             *middles.entry((a.min(b), a.max(b))).or_insert_with(|| {

@@ -1,10 +1,11 @@
 //! What no chapter of the course is about, written once for every stage.
 //!
-//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, the scene's closest
-//! hit, the course camera, the linear-RGB image and its output, the parallel render loop, the
-//! command line every stage shares, and a stable pixel hash. The shading, which is what each
-//! chapter teaches, lives in the stage crates. The geometry of Part II is here too, since every
-//! later stage shares it: triangles and meshes with their models (chapter 13), bounding volume
+//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, the
+//! scene's closest hit, the course camera, the linear-RGB image and its output, the
+//! parallel render loop, the command line every stage shares, and a stable pixel
+//! hash. The shading, which is what each chapter teaches, lives in the stage
+//! crates. The geometry of Part II is here too, since every later stage shares it:
+//! triangles and meshes with their models (chapter 13), bounding volume
 //! hierarchies (chapter 14), textures (chapter 15).
 
 pub mod aabb;

@@ -1,4 +1,5 @@
-//! A mesh in a scene: a model of triangles, where it stands, and what it is made of.
+//! A mesh in a scene: a model of triangles, where it stands, and what it is made
+//! of.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -11,11 +12,13 @@ use crate::icosphere::icosphere;
 use crate::material::Material;
 use crate::obj;
 use crate::ray::Ray;
+use crate::scene_file::{LoadError, MAX_MODEL_BYTES, read};
 use crate::teapot;
 use crate::triangle::TriangleHit;
 use crate::triangle_mesh::TriangleMesh;
 
-/// The Stanford bunny as an OBJ file (3674 triangles, no normals, no texture coordinates).
+/// The Stanford bunny as an OBJ file (3674 triangles, no normals, no texture
+/// coordinates).
 pub const BUNNY_OBJ: &str = include_str!("../models/bunny.obj");
 
 // ANCHOR: model
@@ -23,16 +26,17 @@ pub const BUNNY_OBJ: &str = include_str!("../models/bunny.obj");
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
 pub enum Model {
-    /// The Stanford bunny, built in: 3674 triangles, 9.66 units high, standing on y = 0.
+    /// The Stanford bunny, built in: 3674 triangles, 9.66 units high, standing on y
+    /// = 0.
     Bunny,
-    /// The Utah teapot, built in: its 32 patches each cut into `steps x steps` squares of two
-    /// triangles, 3.15 units high, standing on y = 0.
+    /// The Utah teapot, built in: its 32 patches each cut into `steps x steps`
+    /// squares of two triangles, 3.15 units high, standing on y = 0.
     Teapot {
         /// Squares along each side of a patch, from 1 to 256.
         steps: u32,
     },
-    /// The unit sphere as triangles: an icosahedron subdivided `subdivisions` times (20 x 4^n
-    /// triangles), centred on the origin.
+    /// The unit sphere as triangles: an icosahedron subdivided `subdivisions` times
+    /// (20 x 4^n triangles), centred on the origin.
     Icosphere {
         /// Times each triangle is cut into four, from 0 to 8.
         subdivisions: u32,
@@ -46,8 +50,8 @@ pub enum Model {
 // ANCHOR_END: model
 
 // ANCHOR: mesh
-/// A mesh of the scene: a model, scaled, turned about the vertical and moved into place, and
-/// the material of all its triangles.
+/// A mesh of the scene: a model, scaled, turned about the vertical and moved into
+/// place, and the material of all its triangles.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Mesh {
@@ -59,7 +63,8 @@ pub struct Mesh {
     /// How much larger than the model it is (1 by default).
     #[serde(default = "one", skip_serializing_if = "is_one")]
     pub scale: f64,
-    /// How far it is turned about the y axis, in degrees, anticlockwise seen from above.
+    /// How far it is turned about the y axis, in degrees, anticlockwise seen from
+    /// above.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub turn_degrees: f64,
     /// Where the model's origin goes, after scaling and turning.
@@ -70,8 +75,8 @@ pub struct Mesh {
     /// The triangles where they stand in the scene, made by [`Mesh::load`].
     #[serde(skip)]
     pub triangles: Arc<TriangleMesh>,
-    /// The bounding volume hierarchy over them, once a stage has built it (chapter 14);
-    /// without it every triangle is tested.
+    /// The bounding volume hierarchy over them, once a stage has built it (chapter
+    /// 14); without it every triangle is tested.
     #[serde(skip)]
     pub bvh: Option<Arc<Bvh>>,
 }
@@ -94,15 +99,15 @@ fn is_origin(value: &DVec3) -> bool {
 }
 
 impl Mesh {
-    /// A mesh of `model` placed as given, its triangles made ([`Mesh::load`]) with files
-    /// relative to the current folder.
+    /// A mesh of `model` placed as given, its triangles made ([`Mesh::load`]) with
+    /// files relative to the current folder.
     pub fn new(
         name: &str,
         model: Model,
         scale: f64,
         position: DVec3,
         material: Material,
-    ) -> Result<Mesh, String> {
+    ) -> Result<Mesh, LoadError> {
         let mut mesh = Mesh {
             name: name.to_string(),
             model,
@@ -117,19 +122,27 @@ impl Mesh {
         Ok(mesh)
     }
 
-    /// Makes the triangles of the model, placed in the scene: reads the OBJ file (relative to
-    /// the folder `base`), or makes a built-in model. Drops any BVH, which was for the old
-    /// triangles. An error is one line: the file, and what is wrong with it.
-    pub fn load(&mut self, base: &Path) -> Result<(), String> {
+    /// Makes the triangles of the model, placed in the scene: reads the OBJ file
+    /// (relative to the folder `base`, at most [`MAX_MODEL_BYTES`]), or makes a
+    /// built-in model. Drops any BVH, which was for the old triangles. An error is
+    /// one line: the file, and what is wrong with it.
+    pub fn load(&mut self, base: &Path) -> Result<(), LoadError> {
         let model = match &self.model {
-            Model::Bunny => obj::read(BUNNY_OBJ, "the built-in bunny")?,
+            Model::Bunny => obj::read(BUNNY_OBJ, "the built-in bunny")
+                .map_err(LoadError::Invalid)?,
             Model::Teapot { steps } => teapot::tessellate(*steps),
             Model::Icosphere { subdivisions } => icosphere(*subdivisions),
             Model::Obj { file } => {
                 let path = base.join(file);
-                let text = std::fs::read_to_string(&path)
-                    .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-                obj::read(&text, &path.display().to_string())?
+                let name = path.display().to_string();
+                let bytes = read::bytes(&path, "model", MAX_MODEL_BYTES)?;
+                let text = String::from_utf8(bytes).map_err(|e| {
+                    let at = e.utf8_error().valid_up_to();
+                    LoadError::Invalid(format!(
+                        "{name}: not text (byte {at} is not UTF-8)"
+                    ))
+                })?;
+                obj::read(&text, &name).map_err(LoadError::Invalid)?
             }
         };
         let placed = model.placed(self.scale, self.turn_degrees, self.position);
@@ -138,14 +151,16 @@ impl Mesh {
         Ok(())
     }
 
-    /// Builds the mesh's bounding volume hierarchy, which its queries use from then on.
+    /// Builds the mesh's bounding volume hierarchy, which its queries use from then
+    /// on.
     pub fn build_bvh(&mut self) {
         self.bvh = Some(Arc::new(Bvh::build(&self.triangles)));
     }
 
     // ANCHOR: closest
-    /// The triangle the ray meets first, closer than `t_max`: through the BVH if the mesh has
-    /// one, by testing every triangle if not. Both give the same answer.
+    /// The triangle the ray meets first, closer than `t_max`: through the BVH if
+    /// the mesh has one, by testing every triangle if not. Both give the same
+    /// answer.
     pub fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)> {
         match &self.bvh {
             Some(bvh) => bvh.closest(&self.triangles, ray, t_max),
@@ -175,7 +190,8 @@ mod tests {
 
     #[test]
     fn the_built_in_bunny_has_its_vertices_and_triangles() {
-        let bunny = Mesh::new("bunny", Model::Bunny, 1.0, DVec3::ZERO, grey()).unwrap();
+        let bunny =
+            Mesh::new("bunny", Model::Bunny, 1.0, DVec3::ZERO, grey()).unwrap();
         assert_eq!(bunny.triangles.positions.len(), 1839);
         assert_eq!(bunny.triangles.triangles.len(), 3674);
         let bounds = bunny.triangles.bounds();
@@ -202,7 +218,10 @@ mod tests {
         )
         .unwrap();
         let bounds = mesh.triangles.bounds();
-        assert!((bounds.max.y - 7.0).abs() < 1e-12 && (bounds.min.y - 3.0).abs() < 1e-12);
+        assert!(
+            (bounds.max.y - 7.0).abs() < 1e-12
+                && (bounds.min.y - 3.0).abs() < 1e-12
+        );
         mesh.turn_degrees = 90.0;
         mesh.load(Path::new(".")).unwrap();
         assert!((mesh.triangles.bounds().max.y - 7.0).abs() < 1e-12);
@@ -210,7 +229,9 @@ mod tests {
 
     #[test]
     fn the_bvh_changes_the_speed_not_the_answer() {
-        let mut mesh = Mesh::new("", Model::Teapot { steps: 3 }, 1.0, DVec3::ZERO, grey()).unwrap();
+        let mut mesh =
+            Mesh::new("", Model::Teapot { steps: 3 }, 1.0, DVec3::ZERO, grey())
+                .unwrap();
         let ray = Ray::new(DVec3::new(0.1, 1.0, 10.0), DVec3::NEG_Z);
         let brute = mesh.closest(&ray, f64::INFINITY);
         assert!(brute.is_some());
@@ -224,8 +245,10 @@ mod tests {
         let model = Model::Obj {
             file: PathBuf::from("no/such.obj"),
         };
-        let error = Mesh::new("", model, 1.0, DVec3::ZERO, grey()).unwrap_err();
-        assert!(error.starts_with("cannot read ./no/such.obj: "), "{error}");
+        let error = Mesh::new("", model, 1.0, DVec3::ZERO, grey())
+            .unwrap_err()
+            .to_string();
+        assert_eq!(error, "cannot read model ./no/such.obj: no such file");
         assert!(!error.contains('\n'));
     }
 }

@@ -1,19 +1,20 @@
 //! Triangle meshes read from Wavefront OBJ text, by the `tobj` crate (chapter 13).
 //!
-//! OBJ is a line-by-line text format: `v x y z` a vertex position, `vn` a normal, `vt u v`
-//! texture coordinates, and `f` a face, listing its corners as `v/vt/vn` numbers counted from 1.
-//! `tobj` reads it; here its faces are cut into triangles (`triangulate`) and each distinct
-//! corner becomes one vertex with its own position, normal and texture coordinates
-//! (`single_index`), numbered in the order the faces first use them, so loading is the same
-//! every time. The file's objects and groups become one mesh; its materials are not read.
+//! OBJ is a line-by-line text format: `v x y z` a vertex position, `vn` a normal,
+//! `vt u v` texture coordinates, and `f` a face, listing its corners as `v/vt/vn`
+//! numbers counted from 1. `tobj` reads it; here its faces are cut into triangles
+//! (`triangulate`) and each distinct corner becomes one vertex with its own
+//! position, normal and texture coordinates (`single_index`), numbered in the order
+//! the faces first use them, so loading is the same every time. The file's objects
+//! and groups become one mesh; its materials are not read.
 
 use glam::{DVec2, DVec3};
 
 use crate::triangle_mesh::TriangleMesh;
 
 // ANCHOR: read
-/// The mesh of an OBJ file's text. `name` (the file's name) starts every error message, with
-/// the line where the text stops making sense when it can be found.
+/// The mesh of an OBJ file's text. `name` (the file's name) starts every error
+/// message, with the line where the text stops making sense when it can be found.
 pub fn read(text: &str, name: &str) -> Result<TriangleMesh, String> {
     let options = tobj::LoadOptions {
         triangulate: true,
@@ -21,15 +22,16 @@ pub fn read(text: &str, name: &str) -> Result<TriangleMesh, String> {
         ignore_points: true,
         ignore_lines: true,
     };
-    // Material libraries (`mtllib`) are not read: every mesh gets its material from the scene.
+    // Material libraries (`mtllib`) are not read: every mesh gets its material from
+    // the scene.
     let no_materials = |_: &std::path::Path| Err(tobj::LoadError::OpenFileFailed);
     let (models, _) =
-        tobj::load_obj_buf(&mut text.as_bytes(), &options, no_materials).map_err(|error| {
-            match failing_line(text, &options) {
+        tobj::load_obj_buf(&mut text.as_bytes(), &options, no_materials).map_err(
+            |error| match failing_line(text, &options) {
                 Some(line) => format!("{name}: line {line}: {error}"),
                 None => format!("{name}: {error}"),
-            }
-        })?;
+            },
+        )?;
     let mut positions = Vec::new();
     let mut normals = Vec::new();
     let mut uvs = Vec::new();
@@ -45,21 +47,24 @@ pub fn read(text: &str, name: &str) -> Result<TriangleMesh, String> {
         every_model_has.0 &= mesh.normals.len() == 3 * count;
         every_model_has.1 &= mesh.texcoords.len() == 2 * count;
         let corners = mesh.indices.chunks_exact(3);
-        triangles.extend(corners.map(|c| [c[0] + first, c[1] + first, c[2] + first]));
+        triangles
+            .extend(corners.map(|c| [c[0] + first, c[1] + first, c[2] + first]));
     }
     if triangles.is_empty() {
         return Err(format!("{name}: no faces: not a mesh"));
     }
-    let normals = every_model_has.0.then_some(normals); // computed when the file has none
+    // Computed when the file has none.
+    let normals = every_model_has.0.then_some(normals);
     let uvs = if every_model_has.1 { uvs } else { Vec::new() };
-    TriangleMesh::new(positions, triangles, normals, uvs).map_err(|why| format!("{name}: {why}"))
+    TriangleMesh::new(positions, triangles, normals, uvs)
+        .map_err(|why| format!("{name}: {why}"))
 }
 // ANCHOR_END: read
 
-/// The line at which the text, read that far, first fails to load: `tobj`'s errors do not say
-/// where they are. Found by halving: a prefix of the text that fails to load shows the line is
-/// in it. (A face may name a vertex defined further down, which a prefix would refuse; files
-/// are not written that way.)
+/// The line at which the text, read that far, first fails to load: `tobj`'s errors
+/// do not say where they are. Found by halving: a prefix of the text that fails to
+/// load shows the line is in it. (A face may name a vertex defined further down,
+/// which a prefix would refuse; files are not written that way.)
 fn failing_line(text: &str, options: &tobj::LoadOptions) -> Option<usize> {
     let ends: Vec<usize> = text
         .match_indices('\n')
@@ -68,10 +73,12 @@ fn failing_line(text: &str, options: &tobj::LoadOptions) -> Option<usize> {
         .collect();
     let fails = |lines: usize| {
         let prefix = &text[..ends[lines - 1]];
-        let no_materials = |_: &std::path::Path| Err(tobj::LoadError::OpenFileFailed);
+        let no_materials =
+            |_: &std::path::Path| Err(tobj::LoadError::OpenFileFailed);
         tobj::load_obj_buf(&mut prefix.as_bytes(), options, no_materials).is_err()
     };
-    let (mut low, mut high) = (1, ends.len()); // the first failing prefix is in low..=high
+    // The first failing prefix is in low..=high.
+    let (mut low, mut high) = (1, ends.len());
     if high == 0 || !fails(high) {
         return None;
     }
@@ -104,7 +111,8 @@ f 1/1 2/2 3/3 4/4
 ";
 
     #[test]
-    fn a_quad_becomes_two_triangles_with_computed_normals_and_its_texture_coordinates() {
+    fn a_quad_becomes_two_triangles_with_normals_and_texture_coordinates()
+     {
         let mesh = read(QUAD, "quad.obj").unwrap();
         assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 2, 3]]);
         assert_eq!(mesh.positions[2], DVec3::new(1.0, 1.0, 0.0));
@@ -114,7 +122,8 @@ f 1/1 2/2 3/3 4/4
 
     #[test]
     fn the_normals_of_the_file_are_used_and_made_unit() {
-        let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\nvn 0 3 4\nf 1//1 2//2 3//1\n";
+        let text =
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\nvn 0 3 4\nf 1//1 2//2 3//1\n";
         let mesh = read(text, "t.obj").unwrap();
         assert_eq!(mesh.normals[0], DVec3::Z);
         assert!((mesh.normals[1] - DVec3::new(0.0, 0.6, 0.8)).length() < 1e-15);
@@ -137,7 +146,8 @@ f 1/1 2/2 3/3 4/4
         assert_eq!(error, "face.obj: line 5: face vertex index out of bounds");
         let error = read("# nothing\n", "empty.obj").unwrap_err();
         assert_eq!(error, "empty.obj: no faces: not a mesh");
-        let error = read("v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3", "nan.obj").unwrap_err();
+        let error =
+            read("v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3", "nan.obj").unwrap_err();
         assert!(
             error.starts_with("nan.obj: vertex 1 is not finite"),
             "{error}"

@@ -1,16 +1,16 @@
-//! A picture to paint on a surface: an image file's pixels, as linear colours, and the colour
-//! between them (chapter 15).
+//! A picture to paint on a surface: an image file's pixels, as linear colours, and
+//! the colour between them (chapter 15).
 
 use glam::DVec3;
 
-/// The gamma with which a texture's 8-bit pixels are decoded into linear albedo: chapter 7's,
-/// the display gamma with which the course writes its own images, and about the one an image
-/// file is made for.
+/// The gamma with which a texture's 8-bit pixels are decoded into linear albedo:
+/// chapter 7's, the display gamma with which the course writes its own images, and
+/// about the one an image file is made for.
 pub const TEXTURE_GAMMA: f64 = 2.2;
 
 /// The PNG picture built into the course: POV-Ray's `test.png` (CC-BY-SA 3.0, see
-/// `common/models/README.md`), a card marked TL, TR, BL and BR in its four corners, so that a
-/// picture the wrong way round or upside down shows at once.
+/// `common/models/README.md`), a card marked TL, TR, BL and BR in its four corners,
+/// so that a picture the wrong way round or upside down shows at once.
 pub const TEST_CARD_PNG: &[u8] = include_bytes!("../models/test-card.png");
 
 /// A grid of texels, row 0 at the top, each a linear colour from 0 to 1.
@@ -23,10 +23,10 @@ pub struct Picture {
 
 impl Picture {
     // ANCHOR: decode
-    /// The picture in a PNG file's bytes (`name` starts the error message if they are not
-    /// one). Each 8-bit channel `c` becomes the linear value `(c / 255)^2.2`: the file holds
-    /// values encoded for a display, as the course's own images are (chapter 7), and light is
-    /// computed on linear values.
+    /// The picture in a PNG file's bytes (`name` starts the error message if they
+    /// are not one). Each 8-bit channel `c` becomes the linear value `(c /
+    /// 255)^2.2`: the file holds values encoded for a display, as the course's own
+    /// images are (chapter 7), and light is computed on linear values.
     pub fn decode(bytes: &[u8], name: &str) -> Result<Picture, String> {
         let format = image::ImageFormat::Png;
         let image = image::load_from_memory_with_format(bytes, format)
@@ -72,7 +72,8 @@ impl Picture {
         (self.width, self.height)
     }
 
-    /// Texel (column x, row y), the columns wrapping around and the rows stopping at the edges.
+    /// Texel (column x, row y), the columns wrapping around and the rows stopping
+    /// at the edges.
     fn texel(&self, x: i64, y: i64) -> DVec3 {
         let x = x.rem_euclid(self.width as i64) as usize;
         let y = y.clamp(0, self.height as i64 - 1) as usize;
@@ -80,17 +81,21 @@ impl Picture {
     }
 
     // ANCHOR: bilinear
-    /// The colour at the point `(x, y)` of the picture, in texels from its top-left corner:
-    /// the four texels around it blended by how near their centres are (bilinear), so that a
-    /// picture seen up close is smooth rather than made of squares.
+    /// The colour at the point `(x, y)` of the picture, in texels from its top-left
+    /// corner: the four texels around it blended by how near their centres are
+    /// (bilinear), so that a picture seen up close is smooth rather than made of
+    /// squares.
     pub fn bilinear(&self, x: f64, y: f64) -> DVec3 {
-        // Texel (i, j) is the square from (i, j) to (i + 1, j + 1); its centre is half a texel in.
+        // Texel (i, j) is the square from (i, j) to (i + 1, j + 1); its centre is
+        // half a texel in.
         let (x, y) = (x - 0.5, y - 0.5);
         let (left, top) = (x.floor(), y.floor());
-        let (fx, fy) = (x - left, y - top); // how far past the centres at left and top
+        // How far past the centres at left and top.
+        let (fx, fy) = (x - left, y - top);
         let (i, j) = (left as i64, top as i64);
         let upper = self.texel(i, j) * (1.0 - fx) + self.texel(i + 1, j) * fx;
-        let lower = self.texel(i, j + 1) * (1.0 - fx) + self.texel(i + 1, j + 1) * fx;
+        let lower =
+            self.texel(i, j + 1) * (1.0 - fx) + self.texel(i + 1, j + 1) * fx;
         upper * (1.0 - fy) + lower * fy
     }
     // ANCHOR_END: bilinear
@@ -104,8 +109,8 @@ mod tests {
     fn the_test_card_decodes_with_its_corners_in_place() {
         let card = Picture::decode(TEST_CARD_PNG, "test card").unwrap();
         assert_eq!(card.size(), (320, 200));
-        // Top left is magenta, top right yellow, bottom left cyan, bottom right red (the
-        // texels of the 8-bit picture, at 2.2).
+        // Top left is magenta, top right yellow, bottom left cyan, bottom right red
+        // (the texels of the 8-bit picture, at 2.2).
         let red_green_blue = |x, y| {
             let t: DVec3 = card.texel(x, y);
             (t.x > 0.5, t.y > 0.5, t.z > 0.5)
@@ -135,11 +140,14 @@ mod tests {
     fn bilinear_blends_between_texel_centres_and_wraps_sideways() {
         // Two texels side by side: black and white.
         let picture = Picture::new(2, 1, vec![DVec3::ZERO, DVec3::ONE]);
-        assert_eq!(picture.bilinear(0.5, 0.5), DVec3::ZERO); // the centre of the first
+        // The centre of the first.
+        assert_eq!(picture.bilinear(0.5, 0.5), DVec3::ZERO);
         assert_eq!(picture.bilinear(1.5, 0.5), DVec3::ONE);
         assert_eq!(picture.bilinear(1.0, 0.5), DVec3::splat(0.5)); // half way
-        assert_eq!(picture.bilinear(0.0, 0.5), DVec3::splat(0.5)); // wraps to the right edge
-        assert_eq!(picture.bilinear(1.0, 7.0), DVec3::splat(0.5)); // rows stop at the edge
+        // Wraps to the right edge.
+        assert_eq!(picture.bilinear(0.0, 0.5), DVec3::splat(0.5));
+        // Rows stop at the edge.
+        assert_eq!(picture.bilinear(1.0, 7.0), DVec3::splat(0.5));
     }
 
     #[test]

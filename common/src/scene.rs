@@ -13,8 +13,8 @@ use crate::spheres::Spheres;
 use crate::texture::Texture;
 
 // ANCHOR: scene
-/// Everything a stage renders. The built-in scene of each chapter is one of these, and so is a
-/// scene read from a JSON file (`--scene`); `--describe` prints it.
+/// Everything a stage renders. The built-in scene of each chapter is one of these,
+/// and so is a scene read from a JSON file (`--scene`); `--describe` prints it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scene {
@@ -22,20 +22,24 @@ pub struct Scene {
     pub camera: Camera,
     /// The one light.
     pub light: PointLight,
-    /// Every object of the scene, in order. It reads as a slice of spheres, `&[Sphere]`; it also
-    /// keeps the packed copy that the fast engine of Appendix A queries.
+    /// Every object of the scene, in order. It reads as a slice of spheres,
+    /// `&[Sphere]`; it also keeps the packed copy that the fast engine of Appendix
+    /// A queries.
     pub spheres: Spheres,
-    /// How many times a path may bounce off a mirror, through glass or (chapter 8) off a diffuse
-    /// surface after the camera ray. Stages 1 to 4 trace no bounces and ignore it.
+    /// How many times a path may bounce off a mirror, through glass or (chapter 8)
+    /// off a diffuse surface after the camera ray. Stages 1 to 4 trace no bounces
+    /// and ignore it.
     pub bounces: u32,
-    /// The display's gamma: pixel values are encoded with the power `1 / gamma`. 1 means the
-    /// linear values are written as they are (stages 1 to 6); chapter 7 sets 2.2.
+    /// The display's gamma: pixel values are encoded with the power `1 / gamma`. 1
+    /// means the linear values are written as they are (stages 1 to 6); chapter 7
+    /// sets 2.2.
     pub gamma: f64,
-    /// Meshes of triangles (chapter 13), met by rays after the spheres. None by default, and
-    /// then left out of scene files.
+    /// Meshes of triangles (chapter 13), met by rays after the spheres. None by
+    /// default, and then left out of scene files.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub meshes: Vec<Mesh>,
-    /// The textures that textured materials name by their place in this list (chapter 15).
+    /// The textures that textured materials name by their place in this list
+    /// (chapter 15).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub textures: Vec<Texture>,
 }
@@ -43,8 +47,9 @@ pub struct Scene {
 
 impl Scene {
     // ANCHOR: new
-    /// A scene of spheres seen by `camera` and lit by `light`, with no bounces and no display
-    /// encoding (gamma 1): what chapters 1 to 4 render. Later chapters change the rest.
+    /// A scene of spheres seen by `camera` and lit by `light`, with no bounces and
+    /// no display encoding (gamma 1): what chapters 1 to 4 render. Later chapters
+    /// change the rest.
     pub fn new(camera: Camera, light: PointLight, spheres: Vec<Sphere>) -> Self {
         Scene {
             camera,
@@ -59,8 +64,9 @@ impl Scene {
     // ANCHOR_END: new
 
     // ANCHOR: hit
-    /// The first surface the ray meets, if any ([`closest_hit`](Self::closest_hit)). Each call
-    /// is counted, for the rays per second a stage prints.
+    /// The first surface the ray meets, if any
+    /// ([`closest_hit`](Self::closest_hit)). Each call is counted, for the rays per
+    /// second a stage prints.
     pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         rays::count();
         let hit = self.closest_hit(ray);
@@ -72,8 +78,9 @@ impl Scene {
     // ANCHOR_END: hit
 
     // ANCHOR: closest_hit
-    /// The first surface the ray meets: of all the spheres it hits, the closest wins. Of two
-    /// spheres hit at exactly the same distance, the first in the list wins.
+    /// The first surface the ray meets: of all the spheres it hits, the closest
+    /// wins. Of two spheres hit at exactly the same distance, the first in the list
+    /// wins.
     pub fn closest_hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         let mut closest: Option<(usize, f64)> = None;
         for (index, sphere) in self.spheres.iter().enumerate() {
@@ -90,10 +97,14 @@ impl Scene {
     // ANCHOR_END: closest_hit
 
     // ANCHOR: closer_mesh_hit
-    /// The first surface the ray meets, given `hit`, the spheres' answer: a triangle of a mesh
-    /// if one is strictly closer, `hit` otherwise. Of two meshes hit at the same distance, the
-    /// first in the list wins.
-    pub fn closer_mesh_hit<'a>(&'a self, ray: &Ray, hit: Option<Hit<'a>>) -> Option<Hit<'a>> {
+    /// The first surface the ray meets, given `hit`, the spheres' answer: a
+    /// triangle of a mesh if one is strictly closer, `hit` otherwise. Of two meshes
+    /// hit at the same distance, the first in the list wins.
+    pub fn closer_mesh_hit<'a>(
+        &'a self,
+        ray: &Ray,
+        hit: Option<Hit<'a>>,
+    ) -> Option<Hit<'a>> {
         let mut nearest = hit.map_or(f64::INFINITY, |hit| hit.t);
         let mut closest = None;
         for (index, mesh) in self.meshes.iter().enumerate() {
@@ -116,12 +127,15 @@ impl Scene {
     // ANCHOR_END: closer_mesh_hit
 
     // ANCHOR: blocked
-    /// Whether anything lies on the ray closer than `distance`: the question a shadow ray asks,
-    /// answered as soon as one sphere or triangle is found there. Counted as a ray.
+    /// Whether anything lies on the ray closer than `distance`: the question a
+    /// shadow ray asks, answered as soon as one sphere or triangle is found there.
+    /// Counted as a ray.
     pub fn blocked(&self, ray: &Ray, distance: f64) -> bool {
         rays::count();
-        let sphere = |sphere: &Sphere| sphere.intersect(ray).is_some_and(|t| t < distance);
-        self.spheres.iter().any(sphere) || self.meshes.iter().any(|m| m.any_closer(ray, distance))
+        let sphere =
+            |sphere: &Sphere| sphere.intersect(ray).is_some_and(|t| t < distance);
+        self.spheres.iter().any(sphere)
+            || self.meshes.iter().any(|m| m.any_closer(ray, distance))
     }
     // ANCHOR_END: blocked
 }
@@ -183,7 +197,8 @@ mod tests {
         let mut scene = scene(spheres);
         let model = crate::mesh::Model::Icosphere { subdivisions: 2 };
         let position = DVec3::new(0.0, 0.0, z);
-        let mesh = Mesh::new("ball", model, 2.0, position, Material::Mirror).unwrap();
+        let mesh =
+            Mesh::new("ball", model, 2.0, position, Material::Mirror).unwrap();
         scene.meshes.push(mesh);
         scene
     }
@@ -198,8 +213,9 @@ mod tests {
             hit.surface,
             crate::hit::Surface::Triangle { mesh: 0, .. }
         ));
-        // (0, 0, 1) is a vertex of the icosphere once subdivided (the middle of the edge from
-        // (0, -1, phi) to (0, 1, phi)): the ray meets the mesh where it meets the true sphere.
+        // (0, 0, 1) is a vertex of the icosphere once subdivided (the middle of the
+        // edge from (0, -1, phi) to (0, 1, phi)): the ray meets the mesh where it
+        // meets the true sphere.
         assert!((hit.t - 8.0).abs() < 1e-12, "t = {}", hit.t);
         assert!(hit.outside && hit.normal.dot(ray.direction) < 0.0);
         assert!(hit.geometric_normal.dot(ray.direction) < 0.0);

@@ -1,20 +1,25 @@
-//! Scenes as data: reading a scene from JSON (`--scene`), checking it, and printing one
-//! (`--describe`).
+//! Scenes as data: reading a scene from JSON (`--scene`), checking it, and printing
+//! one (`--describe`).
+
+mod json;
+pub mod limits;
+pub(crate) mod material;
+pub(crate) mod read;
 
 use std::fmt;
 use std::path::Path;
 
-use glam::DVec3;
-
 use crate::material::Material;
-use crate::mesh::Model;
 use crate::scene::Scene;
-use crate::texture::Texture;
 
-/// The most bounces a scene may ask for; each one is a level of recursion.
-pub const MAX_BOUNCES: u32 = 64;
+pub use limits::{
+    LIGHT_CLEARANCE, MAX_BOUNCES, MAX_COORDINATE, MAX_FOV_DEGREES, MAX_IOR,
+    MAX_POWER, MAX_RADIUS, MAX_SUBDIVISIONS, MAX_TEAPOT_STEPS, MIN_CAMERA_LENGTH,
+    MIN_FOV_DEGREES, MIN_IOR, MIN_RADIUS, validate,
+};
+pub use read::{MAX_MODEL_BYTES, MAX_SCENE_BYTES};
 
-/// A scene that cannot be read or cannot be rendered, with where the problem is.
+/// A scene that cannot be rendered, with where the problem is.
 #[derive(Debug, PartialEq)]
 pub struct SceneError(pub String);
 
@@ -26,74 +31,103 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
-/// The most squares along a side of a teapot patch, and the most subdivisions of an
-/// icosphere: about a million triangles.
-pub const MAX_TEAPOT_STEPS: u32 = 128;
+/// Why a scene file gave no scene.
+#[derive(Debug, PartialEq)]
+pub enum LoadError {
+    /// The file is there but the system would not let it be read (permission, a
+    /// read error).
+    Unreadable(String),
+    /// The path names no file, or the file holds no scene that can be rendered.
+    Invalid(String),
+}
 
-/// The most times an icosphere's triangles may be cut into four.
-pub const MAX_SUBDIVISIONS: u32 = 7;
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LoadError::Unreadable(why) | LoadError::Invalid(why) => {
+                f.write_str(why)
+            }
+        }
+    }
+}
 
-/// Reads and checks the scene in a JSON file. The files it names (OBJ models, PNG pictures)
-/// are found relative to the scene file's folder.
-pub fn load(path: &Path) -> Result<Scene, SceneError> {
-    let name = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| SceneError(format!("cannot read scene file {name}: {e}")))?;
+impl std::error::Error for LoadError {}
+
+/// Reads and checks the scene in a JSON file of at most [`MAX_SCENE_BYTES`]. The
+/// files it names (OBJ models, PNG pictures) are found relative to the scene file's
+/// folder.
+pub fn load(path: &Path) -> Result<Scene, LoadError> {
+    let text = read::text(path)?;
     let folder = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
     };
-    parse_in(&text, folder).map_err(|SceneError(why)| SceneError(format!("{name}: {why}")))
-}
-
-/// Reads and checks a scene from JSON text, with the files it names relative to the current
-/// folder.
-pub fn parse(text: &str) -> Result<Scene, SceneError> {
-    parse_in(text, Path::new("."))
-}
-
-/// Reads and checks a scene from JSON text, with the files it names relative to `folder`:
-/// reads its models and pictures, then checks what needs them.
-pub fn parse_in(text: &str, folder: &Path) -> Result<Scene, SceneError> {
-    let mut scene = parse_json(text)?;
-    load_files(&mut scene, folder)?;
+    let name = path.display();
+    let in_file = |why: String| format!("{name}: {why}");
+    let mut scene = parse_numbers(&text)
+        .map_err(|SceneError(why)| LoadError::Invalid(in_file(why)))?;
+    load_files(&mut scene, folder).map_err(|error| match error {
+        LoadError::Unreadable(why) => LoadError::Unreadable(in_file(why)),
+        LoadError::Invalid(why) => LoadError::Invalid(in_file(why)),
+    })?;
     Ok(scene)
 }
 
-/// Makes the triangles of each mesh and reads each texture's picture, files relative to
-/// `folder`; then checks that each textured mesh has texture coordinates.
-pub fn load_files(scene: &mut Scene, folder: &Path) -> Result<(), SceneError> {
+/// Reads and checks a scene from JSON text, with the files it names relative to
+/// the current folder.
+pub fn parse(text: &str) -> Result<Scene, SceneError> {
+    let mut scene = parse_numbers(text)?;
+    load_files(&mut scene, Path::new("."))
+        .map_err(|error| SceneError(error.to_string()))?;
+    Ok(scene)
+}
+
+/// Makes the triangles of each mesh and reads each texture's picture, files
+/// relative to `folder`; then checks that each textured mesh has texture
+/// coordinates, and that every mesh stays within the scene's coordinates. Each
+/// error is one line, naming the mesh or texture and the file.
+pub fn load_files(scene: &mut Scene, folder: &Path) -> Result<(), LoadError> {
     for (index, mesh) in scene.meshes.iter_mut().enumerate() {
-        mesh.load(folder)
-            .map_err(|why| SceneError(format!("meshes[{index}]: {why}")))?;
+        let named = |why: String| format!("meshes[{index}]: {why}");
+        mesh.load(folder).map_err(|error| match error {
+            LoadError::Unreadable(why) => LoadError::Unreadable(named(why)),
+            LoadError::Invalid(why) => LoadError::Invalid(named(why)),
+        })?;
     }
     for (index, texture) in scene.textures.iter_mut().enumerate() {
-        texture
-            .load(folder)
-            .map_err(|why| SceneError(format!("textures[{index}]: {why}")))?;
+        let named = |why: String| format!("textures[{index}]: {why}");
+        texture.load(folder).map_err(|error| match error {
+            LoadError::Unreadable(why) => LoadError::Unreadable(named(why)),
+            LoadError::Invalid(why) => LoadError::Invalid(named(why)),
+        })?;
     }
     for (index, mesh) in scene.meshes.iter().enumerate() {
-        if matches!(mesh.material, Material::Textured { .. }) && mesh.triangles.uvs.is_empty() {
-            return Err(SceneError(format!(
+        let textured = matches!(mesh.material, Material::Textured { .. });
+        if textured && mesh.triangles.uvs.is_empty() {
+            return Err(LoadError::Invalid(format!(
                 "meshes[{index}] is textured, but its model has no texture coordinates"
+            )));
+        }
+        let bounds = mesh.triangles.bounds();
+        let reach = bounds.min.abs().max(bounds.max.abs()).max_element();
+        if reach > MAX_COORDINATE {
+            return Err(LoadError::Invalid(format!(
+                "meshes[{index}] reaches {reach:.4e} from the origin once placed, beyond the {MAX_COORDINATE:e} a coordinate may be"
             )));
         }
     }
     Ok(())
 }
 
-/// Reads a scene from JSON text and checks its numbers, without reading the files it names.
-fn parse_json(text: &str) -> Result<Scene, SceneError> {
+/// Reads a scene from JSON text and checks its numbers, without reading the files
+/// it names.
+fn parse_numbers(text: &str) -> Result<Scene, SceneError> {
     let mut json = serde_json::Deserializer::from_str(text);
-    let scene: Scene = serde_path_to_error::deserialize(&mut json).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner();
-        if path == "." || inner.is_syntax() || inner.is_eof() {
-            SceneError(inner.to_string())
-        } else {
-            SceneError(format!("{path}: {inner}"))
-        }
-    })?;
+    let scene: Scene =
+        serde_path_to_error::deserialize(&mut json).map_err(|e| {
+            let path = e.path().to_string();
+            SceneError(json::message(&path, &e.into_inner()))
+        })?;
     json.end().map_err(|e| SceneError(e.to_string()))?;
     validate(&scene)?;
     Ok(scene)
@@ -101,188 +135,19 @@ fn parse_json(text: &str) -> Result<Scene, SceneError> {
 
 /// The scene as pretty JSON, with each vector on one line.
 pub fn describe(scene: &Scene) -> String {
-    let pretty =
-        serde_json::to_string_pretty(scene).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
-    inline_number_arrays(&pretty)
-}
-
-/// Checks what JSON cannot say is wrong: ranges, and numbers that must be finite.
-pub fn validate(scene: &Scene) -> Result<(), SceneError> {
-    let camera = &scene.camera;
-    vector("camera.position", camera.position)?;
-    vector("camera.look_at", camera.look_at)?;
-    vector("camera.up", camera.up)?;
-    let view = camera.look_at - camera.position;
-    if view.length() == 0.0 {
-        return fail(
-            "camera.look_at",
-            "must differ from camera.position",
-            camera.look_at.to_array(),
-        );
-    }
-    if view.cross(camera.up).length() <= 1e-12 * view.length() * camera.up.length() {
-        return fail(
-            "camera.up",
-            "must not be zero or parallel to the view direction",
-            camera.up.to_array(),
-        );
-    }
-    open_range("camera.fov_degrees", camera.fov_degrees, 0.0, 180.0)?;
-
-    vector("light.position", scene.light.position)?;
-    at_least("light.power", scene.light.power, 0.0)?;
-
-    for (index, sphere) in scene.spheres.iter().enumerate() {
-        let field = |name: &str| format!("spheres[{index}].{name}");
-        vector(&field("center"), sphere.center)?;
-        positive(&field("radius"), sphere.radius)?;
-        material(scene, &field("material"), &sphere.material)?;
-    }
-    for (index, mesh) in scene.meshes.iter().enumerate() {
-        let field = |name: &str| format!("meshes[{index}].{name}");
-        match mesh.model {
-            Model::Teapot { steps } if !(1..=MAX_TEAPOT_STEPS).contains(&steps) => {
-                let rule = format!("must be from 1 to {MAX_TEAPOT_STEPS}");
-                return fail(&field("model.steps"), &rule, steps);
-            }
-            Model::Icosphere { subdivisions } if subdivisions > MAX_SUBDIVISIONS => {
-                let rule = format!("must be from 0 to {MAX_SUBDIVISIONS}");
-                return fail(&field("model.subdivisions"), &rule, subdivisions);
-            }
-            _ => {}
-        }
-        positive(&field("scale"), mesh.scale)?;
-        open_range(&field("turn_degrees"), mesh.turn_degrees, -360.1, 360.1)?;
-        vector(&field("position"), mesh.position)?;
-        material(scene, &field("material"), &mesh.material)?;
-    }
-    for (index, texture) in scene.textures.iter().enumerate() {
-        if let Texture::Checker { even, odd, squares } = texture {
-            let field = |name: &str| format!("textures[{index}].{name}");
-            albedo(&field("even"), *even)?;
-            albedo(&field("odd"), *odd)?;
-            if squares.iter().any(|n| !(1..=10_000).contains(n)) {
-                return fail(&field("squares"), "must each be from 1 to 10000", squares);
-            }
-        }
-    }
-
-    if scene.bounces > MAX_BOUNCES {
-        return fail(
-            "bounces",
-            &format!("must be from 0 to {MAX_BOUNCES}"),
-            scene.bounces,
-        );
-    }
-    open_range("gamma", scene.gamma, 0.0, 10.0)?;
-    Ok(())
-}
-
-/// Checks a material's numbers, and that a texture it names is in the scene's list.
-fn material(scene: &Scene, field: &str, material: &Material) -> Result<(), SceneError> {
-    match *material {
-        Material::Diffuse { albedo: value } => albedo(&format!("{field}.albedo"), value),
-        Material::Mirror => Ok(()),
-        Material::Glass { ior } => positive(&format!("{field}.ior"), ior),
-        Material::Textured { texture } if texture >= scene.textures.len() => fail(
-            &format!("{field}.texture"),
-            &format!(
-                "must name one of the scene's {} textures, from 0",
-                scene.textures.len()
-            ),
-            texture,
-        ),
-        Material::Textured { .. } => Ok(()),
-    }
-}
-
-fn albedo(field: &str, albedo: DVec3) -> Result<(), SceneError> {
-    for (channel, value) in ["r", "g", "b"].iter().zip(albedo.to_array()) {
-        if !(0.0..=1.0).contains(&value) {
-            return fail(
-                field,
-                &format!("must have every channel from 0 to 1 ({channel} is {value})"),
-                albedo.to_array(),
-            );
-        }
-    }
-    Ok(())
-}
-
-fn fail<T: fmt::Debug>(field: &str, rule: &str, value: T) -> Result<(), SceneError> {
-    Err(SceneError(format!("{field} {rule}, got {value:?}")))
-}
-
-fn vector(field: &str, value: DVec3) -> Result<(), SceneError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        fail(field, "must be finite", value.to_array())
-    }
-}
-
-fn positive(field: &str, value: f64) -> Result<(), SceneError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        fail(field, "must be a finite number > 0", value)
-    }
-}
-
-fn at_least(field: &str, value: f64, low: f64) -> Result<(), SceneError> {
-    if value.is_finite() && value >= low {
-        Ok(())
-    } else {
-        fail(field, &format!("must be a finite number >= {low}"), value)
-    }
-}
-
-fn open_range(field: &str, value: f64, low: f64, high: f64) -> Result<(), SceneError> {
-    if value > low && value < high {
-        Ok(())
-    } else {
-        fail(
-            field,
-            &format!("must be between {low} and {high} (exclusive)"),
-            value,
-        )
-    }
-}
-
-/// Rewrites `[\n  1.0,\n  2.0\n]` as `[1.0, 2.0]` wherever an array holds only numbers.
-fn inline_number_arrays(pretty: &str) -> String {
-    let mut out = String::with_capacity(pretty.len());
-    let mut rest = pretty;
-    while let Some(open) = rest.find('[') {
-        out.push_str(&rest[..open]);
-        let after = &rest[open + 1..];
-        match after.find(']') {
-            Some(close)
-                if after[..close]
-                    .chars()
-                    .all(|c| c.is_ascii_digit() || " \n,.-+eE".contains(c)) =>
-            {
-                let items: Vec<&str> = after[..close].split(',').map(str::trim).collect();
-                out.push('[');
-                out.push_str(&items.join(", "));
-                out.push(']');
-                rest = &after[close + 1..];
-            }
-            _ => {
-                out.push('[');
-                rest = after;
-            }
-        }
-    }
-    out.push_str(rest);
-    out
+    let pretty = serde_json::to_string_pretty(scene)
+        .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+    json::inline_number_arrays(&pretty)
 }
 
 #[cfg(test)]
 mod tests {
+    use glam::DVec3;
+
     use super::*;
     use crate::camera::Camera;
     use crate::light::PointLight;
+    use crate::material::Material;
     use crate::sphere::Sphere;
 
     fn scene() -> Scene {
@@ -302,7 +167,12 @@ mod tests {
                     },
                 ),
                 Sphere::new("mirror", DVec3::X * 20.0, 10.0, Material::Mirror),
-                Sphere::new("", DVec3::X * -20.0, 10.0, Material::Glass { ior: 1.3 }),
+                Sphere::new(
+                    "",
+                    DVec3::X * -20.0,
+                    10.0,
+                    Material::Glass { ior: 1.3 },
+                ),
             ]
             .into(),
             bounces: 5,
@@ -320,7 +190,8 @@ mod tests {
     }
 
     fn error_of(edit: impl FnOnce(&mut serde_json::Value)) -> String {
-        let mut json: serde_json::Value = serde_json::from_str(&describe(&scene())).unwrap();
+        let mut json: serde_json::Value =
+            serde_json::from_str(&describe(&scene())).unwrap();
         edit(&mut json);
         parse(&json.to_string()).unwrap_err().0
     }
@@ -375,13 +246,78 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_missing_field_says_where_it_is_missing() {
+        let error = error_of(|j| {
+            j["spheres"][1].as_object_mut().unwrap().remove("radius");
+        });
+        assert!(
+            error.starts_with("spheres[1]: missing field `radius`"),
+            "{error}"
+        );
+    }
+
+    #[test]
+    fn syntax_errors_give_line_and_column() {
+        let error = parse("{\n  \"camera\": [1, 2,,]\n}").unwrap_err().0;
+        assert!(error.contains("line 2 column"), "{error}");
+        let error = parse("{\"bounces\": NaN}").unwrap_err().0;
+        assert!(error.contains("line 1 column"), "{error}");
+    }
+
+    #[test]
+    fn names_with_brackets_and_quotes_come_back_unchanged() {
+        let mut scene = scene();
+        let names = ["pos[1,2]", "[3, 4]", "q \"[5,6]\"", "b\\[7]", "[\n8]"];
+        let mut spheres: Vec<Sphere> = scene.spheres.to_vec();
+        for (sphere, name) in spheres.iter_mut().zip(names) {
+            sphere.name = name.to_string();
+        }
+        scene.spheres = spheres.into();
+        let text = describe(&scene);
+        assert_eq!(parse(&text).unwrap(), scene, "{text}");
+    }
+
+    #[test]
+    fn a_vector_of_four_numbers_names_its_field() {
+        let error = error_of(|j| {
+            j["spheres"][0]["center"] = serde_json::json!([1, 2, 3, 4])
+        });
+        assert!(
+            error.starts_with(
+                "spheres[0].center must be an array of 3 numbers (line 1 column"
+            ),
+            "{error}"
+        );
+        let error = error_of(|j| j["camera"]["up"] = serde_json::json!([1, 2]));
+        assert!(error.starts_with("camera.up"), "{error}");
+    }
+
+    #[test]
+    fn a_mirror_with_fields_is_refused() {
+        let error = error_of(|j| {
+            j["spheres"][1]["material"]["albedo"] = serde_json::json!([1, 1, 1]);
+        });
+        assert!(
+            error.starts_with("spheres[1].material: unknown field `albedo`"),
+            "{error}"
+        );
+    }
+
+    #[test]
+    fn trailing_text_after_the_scene_is_refused() {
+        let text = describe(&scene()) + " {}";
+        assert!(parse(&text).is_err());
+    }
+
     fn with_meshes() -> Scene {
         let mut scene = scene();
-        let model = Model::Icosphere { subdivisions: 1 };
+        let model = crate::mesh::Model::Icosphere { subdivisions: 1 };
         let material = Material::Textured { texture: 0 };
-        let mesh = crate::mesh::Mesh::new("ball", model, 3.0, DVec3::Y, material).unwrap();
+        let mesh =
+            crate::mesh::Mesh::new("ball", model, 3.0, DVec3::Y, material).unwrap();
         scene.meshes.push(mesh);
-        scene.textures.push(Texture::Checker {
+        scene.textures.push(crate::texture::Texture::Checker {
             even: DVec3::ONE,
             odd: DVec3::ZERO,
             squares: [8, 4],
@@ -405,7 +341,9 @@ mod tests {
         let text = text.replace(r#""texture": 0"#, r#""texture": 3"#);
         let error = parse(&text).unwrap_err().0;
         assert!(
-            error.starts_with("meshes[0].material.texture must name one of the scene's 1"),
+            error.starts_with(
+                "meshes[0].material.texture must name one of the scene's 1 textures"
+            ),
             "{error}"
         );
         let mut plain = with_meshes();
@@ -417,28 +355,36 @@ mod tests {
     fn a_model_file_is_found_beside_the_scene_file_and_its_errors_say_where() {
         let folder = tempfile::tempdir().unwrap();
         let mut scene = scene();
-        let model = Model::Obj {
+        let model = crate::mesh::Model::Obj {
             file: "models/tri.obj".into(),
         };
         let material = Material::Mirror;
-        let mut mesh =
-            crate::mesh::Mesh::new("", Model::Bunny, 1.0, DVec3::ZERO, material).unwrap();
+        let mut mesh = crate::mesh::Mesh::new(
+            "",
+            crate::mesh::Model::Bunny,
+            1.0,
+            DVec3::ZERO,
+            material,
+        )
+        .unwrap();
         mesh.model = model;
         scene.meshes.push(mesh);
         let path = folder.path().join("scene.json");
         std::fs::write(&path, describe(&scene)).unwrap();
-        let error = load(&path).unwrap_err().0;
-        assert!(error.contains("meshes[0]: cannot read "), "{error}");
-        assert!(error.contains("models/tri.obj"), "{error}");
+        let error = load(&path).unwrap_err().to_string();
+        assert!(error.contains("meshes[0]: cannot read model "), "{error}");
+        assert!(error.ends_with("models/tri.obj: no such file"), "{error}");
         std::fs::create_dir(folder.path().join("models")).unwrap();
         let obj = folder.path().join("models/tri.obj");
         std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
         let loaded = load(&path).unwrap();
         assert_eq!(loaded.meshes[0].triangles.triangles.len(), 1);
         std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").unwrap();
-        let error = load(&path).unwrap_err().0;
+        let error = load(&path).unwrap_err().to_string();
         assert!(
-            error.ends_with("models/tri.obj: line 4: face vertex index out of bounds"),
+            error.ends_with(
+                "models/tri.obj: line 4: face vertex index out of bounds"
+            ),
             "{error}"
         );
         assert!(!error.contains('\n'));
@@ -450,7 +396,10 @@ mod tests {
         let cases: Vec<(Edit, &str)> = vec![
             (|j| j["meshes"][0]["scale"] = 0.0.into(), "meshes[0].scale"),
             (
-                |j| j["meshes"][0]["model"] = serde_json::json!({"type": "teapot", "steps": 0}),
+                |j| {
+                    j["meshes"][0]["model"] =
+                        serde_json::json!({"type": "teapot", "steps": 0})
+                },
                 "meshes[0].model.steps must be from 1 to 128",
             ),
             (
@@ -485,30 +434,5 @@ mod tests {
             );
             assert!(!error.contains('\n'), "{error}");
         }
-    }
-
-    #[test]
-    fn a_missing_field_says_where_it_is_missing() {
-        let error = error_of(|j| {
-            j["spheres"][1].as_object_mut().unwrap().remove("radius");
-        });
-        assert!(
-            error.starts_with("spheres[1]: missing field `radius`"),
-            "{error}"
-        );
-    }
-
-    #[test]
-    fn syntax_errors_give_line_and_column() {
-        let error = parse("{\n  \"camera\": [1, 2,,]\n}").unwrap_err().0;
-        assert!(error.contains("line 2 column"), "{error}");
-        let error = parse("{\"bounces\": NaN}").unwrap_err().0;
-        assert!(error.contains("line 1 column"), "{error}");
-    }
-
-    #[test]
-    fn trailing_text_after_the_scene_is_refused() {
-        let text = describe(&scene()) + " {}";
-        assert!(parse(&text).is_err());
     }
 }

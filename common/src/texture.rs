@@ -1,5 +1,5 @@
-//! Textures: an albedo that changes over a surface, looked up by texture coordinates
-//! (chapter 15).
+//! Textures: an albedo that changes over a surface, looked up by texture
+//! coordinates (chapter 15).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -8,15 +8,16 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 use crate::picture::{Picture, TEST_CARD_PNG};
+use crate::scene_file::{LoadError, MAX_MODEL_BYTES, read};
 
 // ANCHOR: texture
-/// An albedo over the unit square of texture coordinates `(u, v)`, `v` going up: what a
-/// textured surface reflects at each point.
+/// An albedo over the unit square of texture coordinates `(u, v)`, `v` going up:
+/// what a textured surface reflects at each point.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Texture {
-    /// A checkerboard: `squares[0]` squares across `u` from 0 to 1 and `squares[1]` across `v`,
-    /// the one at the origin `even`, its neighbours `odd`.
+    /// A checkerboard: `squares[0]` squares across `u` from 0 to 1 and `squares[1]`
+    /// across `v`, the one at the origin `even`, its neighbours `odd`.
     Checker {
         /// The albedo of half the squares, the one at `(0, 0)` among them.
         even: DVec3,
@@ -25,8 +26,8 @@ pub enum Texture {
         /// How many squares across `u` and across `v`, from 1 to 10000.
         squares: [u32; 2],
     },
-    /// A picture read from a PNG file (its path relative to the scene file): `(0, 0)` is its
-    /// bottom-left corner and `(1, 1)` its top right.
+    /// A picture read from a PNG file (its path relative to the scene file): `(0,
+    /// 0)` is its bottom-left corner and `(1, 1)` its top right.
     Image {
         /// The file.
         file: PathBuf,
@@ -34,7 +35,8 @@ pub enum Texture {
         #[serde(skip)]
         picture: Arc<Picture>,
     },
-    /// The picture built into the course: a card marked TL, TR, BL, BR in its corners.
+    /// The picture built into the course: a card marked TL, TR, BL, BR in its
+    /// corners.
     TestCard {
         /// Its texels, once decoded by [`Texture::load`].
         #[serde(skip)]
@@ -44,19 +46,23 @@ pub enum Texture {
 // ANCHOR_END: texture
 
 impl Texture {
-    /// Reads the texture's picture, if it has one: from its file (relative to the folder
-    /// `base`), or the built-in one. An error is one line naming the file.
-    pub fn load(&mut self, base: &Path) -> Result<(), String> {
+    /// Reads the texture's picture, if it has one: from its file (relative to the
+    /// folder `base`), or the built-in one. An error is one line naming the file.
+    pub fn load(&mut self, base: &Path) -> Result<(), LoadError> {
         match self {
             Texture::Checker { .. } => {}
             Texture::Image { file, picture } => {
                 let path = base.join(&*file);
-                let bytes = std::fs::read(&path)
-                    .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-                *picture = Arc::new(Picture::decode(&bytes, &path.display().to_string())?);
+                let bytes = read::bytes(&path, "picture", MAX_MODEL_BYTES)?;
+                let name = path.display().to_string();
+                let decoded =
+                    Picture::decode(&bytes, &name).map_err(LoadError::Invalid)?;
+                *picture = Arc::new(decoded);
             }
             Texture::TestCard { picture } => {
-                *picture = Arc::new(Picture::decode(TEST_CARD_PNG, "the test card")?);
+                let decoded = Picture::decode(TEST_CARD_PNG, "the test card")
+                    .map_err(LoadError::Invalid)?;
+                *picture = Arc::new(decoded);
             }
         }
         Ok(())
@@ -72,8 +78,9 @@ impl Texture {
     }
 
     // ANCHOR: albedo
-    /// The albedo at the texture coordinates `uv`. A picture's rows run down from its top, and
-    /// `v` runs up from its bottom, so row `(1 - v) height`; `u` wraps around (a sphere's seam).
+    /// The albedo at the texture coordinates `uv`. A picture's rows run down from
+    /// its top, and `v` runs up from its bottom, so row `(1 - v) height`; `u` wraps
+    /// around (a sphere's seam).
     pub fn albedo(&self, uv: DVec2) -> DVec3 {
         match self {
             Texture::Checker { even, odd, squares } => {
@@ -97,7 +104,9 @@ impl Texture {
     pub fn picture(&self) -> Option<&Picture> {
         match self {
             Texture::Checker { .. } => None,
-            Texture::Image { picture, .. } | Texture::TestCard { picture } => Some(picture),
+            Texture::Image { picture, .. } | Texture::TestCard { picture } => {
+                Some(picture)
+            }
         }
     }
 }
@@ -118,8 +127,10 @@ mod tests {
     fn a_checker_alternates_across_u_and_v() {
         let t = checker();
         assert_eq!(t.albedo(DVec2::new(0.1, 0.1)), DVec3::ONE);
-        assert_eq!(t.albedo(DVec2::new(0.3, 0.1)), DVec3::ZERO); // the next of 4 across u
-        assert_eq!(t.albedo(DVec2::new(0.1, 0.6)), DVec3::ZERO); // the next of 2 across v
+        // The next of 4 across u.
+        assert_eq!(t.albedo(DVec2::new(0.3, 0.1)), DVec3::ZERO);
+        // The next of 2 across v.
+        assert_eq!(t.albedo(DVec2::new(0.1, 0.6)), DVec3::ZERO);
         assert_eq!(t.albedo(DVec2::new(0.3, 0.6)), DVec3::ONE);
         assert_eq!(
             t.albedo(DVec2::new(-0.1, 0.1)),
@@ -134,7 +145,8 @@ mod tests {
             picture: Arc::default(),
         };
         card.load(Path::new(".")).unwrap();
-        // v = 1 is the top: the top left corner (u = 0) is magenta, the bottom left cyan.
+        // v = 1 is the top: the top left corner (u = 0) is magenta, the bottom left
+        // cyan.
         let top_left = card.albedo(DVec2::new(0.02, 0.98));
         assert!(top_left.x > 0.5 && top_left.y < 0.5 && top_left.z > 0.5);
         let bottom_left = card.albedo(DVec2::new(0.02, 0.02));
@@ -151,12 +163,9 @@ mod tests {
         let back: Texture = serde_json::from_str(&json).unwrap();
         assert_eq!(back, checker());
         let mut missing: Texture =
-            serde_json::from_str(r#"{"type":"image","file":"nowhere.png"}"#).unwrap();
-        let error = missing.load(Path::new("/tmp")).unwrap_err();
-        assert!(
-            error.starts_with("cannot read /tmp/nowhere.png: "),
-            "{error}"
-        );
-        assert!(!error.contains('\n'));
+            serde_json::from_str(r#"{"type":"image","file":"nowhere.png"}"#)
+                .unwrap();
+        let error = missing.load(Path::new("/tmp")).unwrap_err().to_string();
+        assert_eq!(error, "cannot read picture /tmp/nowhere.png: no such file");
     }
 }

@@ -4,9 +4,10 @@ use glam::DVec3;
 
 use crate::ray::Ray;
 
-/// Where a ray meets a triangle `p0 p1 p2`: at distance `t`, at the point
-/// `(1 - b1 - b2) p0 + b1 p1 + b2 p2`. The barycentric coordinates `b1` and `b2` say how far the
-/// point is towards `p1` and towards `p2`; all three weights lie between 0 and 1.
+/// Where a ray meets a triangle `p0 p1 p2`: at distance `t`, at the point `(1 - b1
+/// - b2) p0 + b1 p1 + b2 p2`. The barycentric coordinates `b1` and `b2` say how far
+/// the point is towards `p1` and towards `p2`; all three weights lie between 0 and
+/// 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TriangleHit {
     /// Distance along the ray.
@@ -18,14 +19,15 @@ pub struct TriangleHit {
 }
 
 // ANCHOR: intersect
-/// Where the ray meets the triangle with corners `p0`, `p1`, `p2` in front of its origin, if it
-/// does (Moller and Trumbore, 1997).
+/// Where the ray meets the triangle with corners `p0`, `p1`, `p2` in front of its
+/// origin, if it does (Moller and Trumbore, 1997).
 ///
-/// A point of the triangle is `p0 + b1 e1 + b2 e2`, with the edges `e1 = p1 - p0` and
-/// `e2 = p2 - p0`; the ray meets it where `o + t d = p0 + b1 e1 + b2 e2`. That is three linear
-/// equations in `t`, `b1`, `b2`, solved by Cramer's rule: each unknown is a ratio of triple
-/// products, and the products shared between them are computed once (`p`, `q`). The point is
-/// inside the triangle when `b1 >= 0`, `b2 >= 0` and `b1 + b2 <= 1`.
+/// A point of the triangle is `p0 + b1 e1 + b2 e2`, with the edges `e1 = p1 - p0`
+/// and `e2 = p2 - p0`; the ray meets it where `o + t d = p0 + b1 e1 + b2 e2`. That
+/// is three linear equations in `t`, `b1`, `b2`, solved by Cramer's rule: each
+/// unknown is a ratio of triple products, and the products shared between them are
+/// computed once (`p`, `q`). The point is inside the triangle when `b1 >= 0`, `b2
+/// >= 0` and `b1 + b2 <= 1`.
 pub fn intersect(ray: &Ray, [p0, p1, p2]: [DVec3; 3]) -> Option<TriangleHit> {
     let e1 = p1 - p0;
     let e2 = p2 - p0;
@@ -38,7 +40,8 @@ pub fn intersect(ray: &Ray, [p0, p1, p2]: [DVec3; 3]) -> Option<TriangleHit> {
     let s = ray.origin - p0;
     let b1 = s.dot(p) * inverse;
     if !(0.0..=1.0).contains(&b1) {
-        return None; // beyond the edge opposite p1 or the edge through p0 and p2 (or NaN)
+        // Beyond the edge opposite p1 or the edge through p0 and p2 (or NaN)
+        return None;
     }
     let q = s.cross(e1);
     let b2 = ray.direction.dot(q) * inverse;
@@ -50,8 +53,8 @@ pub fn intersect(ray: &Ray, [p0, p1, p2]: [DVec3; 3]) -> Option<TriangleHit> {
 }
 // ANCHOR_END: intersect
 
-/// The triangle's normal `e1 x e2`, of length twice its area, on the side from which its corners
-/// run anticlockwise; zero for a triangle of no area.
+/// The triangle's normal `e1 x e2`, of length twice its area, on the side from
+/// which its corners run anticlockwise; zero for a triangle of no area.
 pub fn area_normal([p0, p1, p2]: [DVec3; 3]) -> DVec3 {
     (p1 - p0).cross(p2 - p0)
 }
@@ -81,8 +84,9 @@ mod tests {
                 b2: 0.5
             }
         );
-        let point =
-            (1.0 - hit.b1 - hit.b2) * TRIANGLE[0] + hit.b1 * TRIANGLE[1] + hit.b2 * TRIANGLE[2];
+        let point = (1.0 - hit.b1 - hit.b2) * TRIANGLE[0]
+            + hit.b1 * TRIANGLE[1]
+            + hit.b2 * TRIANGLE[2];
         assert_eq!(point, down_from(0.25, 0.5).at(hit.t));
     }
 

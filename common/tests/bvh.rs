@@ -1,15 +1,17 @@
-//! The BVH gives exactly the hits of testing every triangle (proptest): the same triangle, the
-//! same distance and barycentric coordinates to the bit, and the same answer to the shadow
-//! ray's question, for random meshes and rays. The meshes include flat ones (every triangle in
-//! one plane, so boxes of no thickness) and ones on a grid, whose shared edges and corners rays
-//! along the axes pass exactly through (ties between triangles).
+//! The BVH gives exactly the hits of testing every triangle (proptest): the same
+//! triangle, the same distance and barycentric coordinates to the bit, and the same
+//! answer to the shadow ray's question, for random meshes and rays. The meshes
+//! include flat ones (every triangle in one plane, so boxes of no thickness) and
+//! ones on a grid, whose shared edges and corners rays along the axes pass exactly
+//! through (ties between triangles).
 
 use common::bvh::Bvh;
 use common::{DVec3, Ray, TriangleMesh};
 use proptest::prelude::*;
 
 fn point(range: f64) -> impl Strategy<Value = DVec3> {
-    (-range..range, -range..range, -range..range).prop_map(|(x, y, z)| DVec3::new(x, y, z))
+    (-range..range, -range..range, -range..range)
+        .prop_map(|(x, y, z)| DVec3::new(x, y, z))
 }
 
 fn mesh_of(corners: Vec<[DVec3; 3]>) -> TriangleMesh {
@@ -22,8 +24,8 @@ fn mesh_of(corners: Vec<[DVec3; 3]>) -> TriangleMesh {
 
 /// Triangles anywhere: big, small, overlapping.
 fn soup() -> impl Strategy<Value = TriangleMesh> {
-    let triangle =
-        (point(10.0), point(3.0), point(3.0)).prop_map(|(a, e1, e2)| [a, a + e1, a + e2]);
+    let triangle = (point(10.0), point(3.0), point(3.0))
+        .prop_map(|(a, e1, e2)| [a, a + e1, a + e2]);
     prop::collection::vec(triangle, 1..120).prop_map(mesh_of)
 }
 
@@ -51,8 +53,9 @@ fn flat() -> impl Strategy<Value = TriangleMesh> {
         })
 }
 
-/// Unit squares of a grid, two triangles each, on the faces of cells of an integer lattice:
-/// rays along the axes through lattice points cross shared edges and corners exactly.
+/// Unit squares of a grid, two triangles each, on the faces of cells of an integer
+/// lattice: rays along the axes through lattice points cross shared edges and
+/// corners exactly.
 fn grid() -> impl Strategy<Value = TriangleMesh> {
     let square = (0..3usize, -4..4i32, -4..4i32, -4..4i32);
     prop::collection::vec(square, 1..60).prop_map(|squares| {
@@ -75,8 +78,9 @@ fn mesh() -> impl Strategy<Value = TriangleMesh> {
     prop_oneof![soup(), flat(), grid()]
 }
 
-/// Rays from anywhere: in random directions, along the axes, from lattice points (half of
-/// them through the grid's edges and corners), and towards a vertex of the mesh.
+/// Rays from anywhere: in random directions, along the axes, from lattice points
+/// (half of them through the grid's edges and corners), and towards a vertex of the
+/// mesh.
 fn ray(target: DVec3) -> impl Strategy<Value = Ray> {
     let axis = prop_oneof![
         Just(DVec3::X),
@@ -98,7 +102,8 @@ fn ray(target: DVec3) -> impl Strategy<Value = Ray> {
         (lattice.clone(), axis.clone()).prop_map(|(o, d)| Ray::new(o, d)),
         (lattice, axis).prop_map(move |(o, d)| Ray::new(half(o), d)),
         point(15.0)
-            .prop_filter("not at the target", move |o| (target - *o).length() > 1e-3)
+            .prop_filter("not at the target", move |o| (target - *o).length()
+                > 1e-3)
             .prop_map(move |o| Ray::new(o, (target - o).normalize())),
     ]
 }
@@ -112,7 +117,9 @@ fn case() -> impl Strategy<Value = (TriangleMesh, Vec<(Ray, f64)>)> {
 }
 
 /// A hit, bit by bit.
-fn bits(hit: Option<(usize, common::triangle::TriangleHit)>) -> Option<(usize, [u64; 3])> {
+fn bits(
+    hit: Option<(usize, common::triangle::TriangleHit)>,
+) -> Option<(usize, [u64; 3])> {
     hit.map(|(i, h)| (i, [h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits()]))
 }
 
@@ -139,14 +146,16 @@ proptest! {
 
 #[test]
 fn ties_on_shared_edges_go_to_the_first_triangle_as_in_brute_force() {
-    // A row of unit squares in z = 0; rays straight down through the shared edges and corners.
+    // A row of unit squares in z = 0; rays straight down through the shared edges
+    // and corners.
     let mut corners = Vec::new();
     for i in 0..10 {
         let base = DVec3::new(f64::from(i), 0.0, 0.0);
         corners.push([base, base + DVec3::X, base + DVec3::X + DVec3::Y]);
         corners.push([base, base + DVec3::X + DVec3::Y, base + DVec3::Y]);
     }
-    corners.reverse(); // so that the first triangle in the list is not the first in space
+    // So that the first triangle in the list is not the first in space.
+    corners.reverse();
     let mesh = mesh_of(corners);
     let bvh = Bvh::build(&mesh);
     for i in 0..=20 {

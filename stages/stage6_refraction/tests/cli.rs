@@ -1,7 +1,8 @@
 //! The `stage6_refraction` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
+    Case, check_default_run, check_describe_round_trip, check_failures,
+    common_cases, describe,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage6_refraction");
@@ -24,4 +25,9 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
 #[test]
 fn the_described_scene_renders_the_same_image() {
     check_describe_round_trip(BINARY, &[]);
+}
+
+#[test]
+fn full_streams_closed_pipes_and_system_limits_are_met_without_a_panic() {
+    course_tests::cli::check_environment(BINARY);
 }
