@@ -40,6 +40,14 @@ impl Figure {
         }
     }
 
+    /// How the book names it: "Figure 4" for the report's, its caption for the others.
+    pub fn label(&self) -> String {
+        match self.report {
+            Some(number) => format!("Figure {number}"),
+            None => self.caption.to_string(),
+        }
+    }
+
     /// Whether it is the picture of a mistake, for a chapter's "What goes wrong".
     pub fn is_mistake(&self) -> bool {
         self.arguments.contains("--mistake")

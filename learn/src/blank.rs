@@ -12,7 +12,11 @@ use crate::source::{self, FoundFn, NotFound};
 pub const MARKER: &str = "write ";
 
 /// Finds the function in `text`, the contents of `path`, or says why it cannot.
-pub fn locate(text: &str, path: &Path, function: &Function) -> Result<FoundFn, Failure> {
+pub fn locate(
+    text: &str,
+    path: &Path,
+    function: &Function,
+) -> Result<FoundFn, Failure> {
     source::find(text, function.name).map_err(|why| match why {
         NotFound::Syntax(message, line) => Failure::usage(format!(
             "{}:{line}: not valid Rust ({message}); fix it first",
@@ -29,7 +33,12 @@ pub fn locate(text: &str, path: &Path, function: &Function) -> Result<FoundFn, F
 /// The body a learner starts from: a comment that says where the book explains it, the
 /// arguments marked as used (so that they do not warn until the learner uses them), and a
 /// `todo!()` that names the function.
-pub fn todo_body(chapter: &Chapter, function: &Function, found: &FoundFn, indent: &str) -> String {
+pub fn todo_body(
+    chapter: &Chapter,
+    function: &Function,
+    found: &FoundFn,
+    indent: &str,
+) -> String {
     let inner = format!("{indent}    ");
     let mut body = String::from("{\n");
     body.push_str(&format!(
@@ -91,9 +100,11 @@ mod tests {
 
     #[test]
     fn a_blank_body_keeps_the_signature_and_names_the_book() {
-        let (chapter, function) = lookup::function("light_visible", None, None).unwrap();
+        let (chapter, function) =
+            lookup::function("light_visible", None, None).unwrap();
         let text = "use x;\n\n/// Doc.\npub fn light_visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {\n    true\n}\n\nfn after() {}\n";
-        let blanked = blank(text, Path::new("shading.rs"), chapter, function).unwrap();
+        let blanked =
+            blank(text, Path::new("shading.rs"), chapter, function).unwrap();
         let expected = "use x;\n\n/// Doc.\npub fn light_visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool {\n    // Yours to write: the book's chapter 4, \"Shadows\". Stuck? `cargo learn hint light_visible`\n    let _ = (scene, hit, epsilon); // delete this line when you use them\n    todo!(\"write light_visible (chapter 4, \\\"Shadows\\\")\")\n}\n\nfn after() {}\n";
         assert_eq!(blanked, expected);
         let again = source::find(&blanked, "light_visible").unwrap();
@@ -102,13 +113,16 @@ mod tests {
 
     #[test]
     fn a_function_that_is_not_there_is_a_clear_error() {
-        let (chapter, function) = lookup::function("light_visible", None, None).unwrap();
-        let error = blank("fn other() {}\n", Path::new("a.rs"), chapter, function).unwrap_err();
+        let (chapter, function) =
+            lookup::function("light_visible", None, None).unwrap();
+        let error = blank("fn other() {}\n", Path::new("a.rs"), chapter, function)
+            .unwrap_err();
         assert_eq!(
             error.message,
             "a.rs: no function light_visible (was it renamed or deleted?)"
         );
-        let error = blank("fn (", Path::new("a.rs"), chapter, function).unwrap_err();
+        let error =
+            blank("fn (", Path::new("a.rs"), chapter, function).unwrap_err();
         assert!(
             error.message.starts_with("a.rs:1: not valid Rust"),
             "{}",

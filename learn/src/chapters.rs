@@ -57,7 +57,11 @@ pub enum Check {
     },
 }
 
-const fn f(file: &'static str, name: &'static str, section: &'static str) -> Function {
+const fn f(
+    file: &'static str,
+    name: &'static str,
+    section: &'static str,
+) -> Function {
     Function {
         file,
         name,
@@ -91,13 +95,17 @@ pub const CHAPTERS: &[Chapter] = &[
             f(
                 "common/src/sphere.rs",
                 "Sphere::normal",
-                "Light from a point",
+                "The normal, and the hit",
             ),
-            f("common/src/hit.rs", "Hit::on_sphere", "Light from a point"),
+            f(
+                "common/src/hit.rs",
+                "Hit::on_sphere",
+                "The normal, and the hit",
+            ),
             f(
                 "stages/stage1_light/src/shading.rs",
                 "flat",
-                "Where a ray meets a sphere",
+                "The normal, and the hit",
             ),
             f(
                 "stages/stage1_light/src/shading.rs",
@@ -234,7 +242,10 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Total internal reflection",
             ),
         ],
-        checks: &[Check::Figure("fig07-refraction.png")],
+        checks: &[
+            Check::Figure("fig07-refraction.png"),
+            Check::Figure("ch6-bubble.png"),
+        ],
     },
     Chapter {
         number: 7,
@@ -242,7 +253,10 @@ pub const CHAPTERS: &[Chapter] = &[
         stage: "stage7_gamma",
         page: "chapter7-gamma.md",
         functions: &[f("common/src/encode.rs", "channel", "Chapter 7: Gamma")],
-        checks: &[Check::Figure("fig08-gamma.png")],
+        checks: &[
+            Check::Figure("ch7-gamma-alone.png"),
+            Check::Figure("fig08-gamma.png"),
+        ],
     },
     Chapter {
         number: 8,
@@ -258,17 +272,17 @@ pub const CHAPTERS: &[Chapter] = &[
             f(
                 "stages/stage8_indirect/src/path.rs",
                 "radiance",
-                "A path, bounce by bounce",
+                "A path of light",
             ),
             f(
                 "stages/stage8_indirect/src/path.rs",
                 "Stage8::mean_radiance",
-                "A path, bounce by bounce",
+                "A path of light",
             ),
             f(
                 "stages/stage8_indirect/src/roulette.rs",
                 "survives",
-                "What goes wrong",
+                "A path of light",
             ),
         ],
         checks: &[

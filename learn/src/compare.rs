@@ -44,7 +44,8 @@ impl Comparison {
 
     /// Whether the images agree within the tolerance.
     pub fn passes(&self) -> bool {
-        self.fraction() <= ALLOWED && self.shift.iter().all(|s| s.abs() <= MAX_SHIFT)
+        self.fraction() <= ALLOWED
+            && self.shift.iter().all(|s| s.abs() <= MAX_SHIFT)
     }
 }
 

@@ -77,7 +77,10 @@ impl LearnerCopy {
 
     /// The copy named on the command line; without one, the copy the current folder is in,
     /// or else the repository's `learner/`.
-    pub fn find(named: Option<&Path>, repository: &Repository) -> Result<Self, Failure> {
+    pub fn find(
+        named: Option<&Path>,
+        repository: &Repository,
+    ) -> Result<Self, Failure> {
         if let Some(root) = named {
             return Self::open(root);
         }
@@ -96,7 +99,10 @@ impl LearnerCopy {
     }
 
     /// The functions of `chapter` whose bodies are still `todo!()` in the copy.
-    pub fn unwritten(&self, chapter: &Chapter) -> Result<Vec<&'static Function>, Failure> {
+    pub fn unwritten(
+        &self,
+        chapter: &Chapter,
+    ) -> Result<Vec<&'static Function>, Failure> {
         let mut todo = Vec::new();
         for function in chapter.functions {
             let path = self.path(function.file);
@@ -156,7 +162,10 @@ pub fn create(
 
 /// Adds the chapter after the copy's to it: its stage from the reference, its functions
 /// `todo!()` (also those in files the learner already has), the learner's answers kept.
-pub fn next(repository: &Repository, copy: &LearnerCopy) -> Result<LearnerCopy, Failure> {
+pub fn next(
+    repository: &Repository,
+    copy: &LearnerCopy,
+) -> Result<LearnerCopy, Failure> {
     let current = copy.record.chapter;
     let chapter = lookup::next_chapter(current).ok_or_else(|| {
         Failure::usage(format!(
@@ -292,7 +301,8 @@ fn id_of(root: &Path) -> String {
 
 /// Whether `folder` is inside the repository, whose `.cargo/config.toml` cargo then reads too.
 fn inside(folder: &Path, repository: &Path) -> bool {
-    let canonical = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
+    let canonical =
+        |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
     canonical(folder).starts_with(canonical(repository))
 }
 
@@ -302,11 +312,14 @@ fn is_empty_folder(path: &Path) -> bool {
 
 /// Copies a folder and everything in it, except build outputs.
 fn copy_tree(from: &Path, to: &Path) -> Result<(), Failure> {
-    let entries = std::fs::read_dir(from)
-        .map_err(|e| Failure::io(format!("cannot read {}: {}", from.display(), e.kind())))?;
-    std::fs::create_dir_all(to)
-        .map_err(|e| Failure::io(format!("cannot create {}: {}", to.display(), e.kind())))?;
-    let mut names: Vec<_> = entries.filter_map(Result::ok).map(|e| e.path()).collect();
+    let entries = std::fs::read_dir(from).map_err(|e| {
+        Failure::io(format!("cannot read {}: {}", from.display(), e.kind()))
+    })?;
+    std::fs::create_dir_all(to).map_err(|e| {
+        Failure::io(format!("cannot create {}: {}", to.display(), e.kind()))
+    })?;
+    let mut names: Vec<_> =
+        entries.filter_map(Result::ok).map(|e| e.path()).collect();
     names.sort();
     for path in names {
         let Some(name) = path.file_name() else {

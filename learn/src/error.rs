@@ -62,8 +62,9 @@ impl std::error::Error for Failure {}
 
 /// Reads a file, or says which could not be read.
 pub fn read(path: &std::path::Path) -> Result<String, Failure> {
-    std::fs::read_to_string(path)
-        .map_err(|e| Failure::io(format!("cannot read {}: {}", path.display(), e.kind())))
+    std::fs::read_to_string(path).map_err(|e| {
+        Failure::io(format!("cannot read {}: {}", path.display(), e.kind()))
+    })
 }
 
 /// Writes a file, or says which could not be written.
@@ -73,6 +74,7 @@ pub fn write(path: &std::path::Path, text: &str) -> Result<(), Failure> {
             Failure::io(format!("cannot create {}: {}", parent.display(), e.kind()))
         })?;
     }
-    std::fs::write(path, text)
-        .map_err(|e| Failure::io(format!("cannot write {}: {}", path.display(), e.kind())))
+    std::fs::write(path, text).map_err(|e| {
+        Failure::io(format!("cannot write {}: {}", path.display(), e.kind()))
+    })
 }

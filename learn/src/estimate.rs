@@ -41,7 +41,8 @@ pub fn likely_causes(result: &Converged) -> Vec<String> {
             result.noise
         ));
     }
-    let too_many = result.outlying as f64 > MAX_OUTLYING * result.blocks.len() as f64;
+    let too_many =
+        result.outlying as f64 > MAX_OUTLYING * result.blocks.len() as f64;
     if causes.is_empty() && too_many {
         let outlying: Vec<_> = result
             .blocks

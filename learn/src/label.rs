@@ -32,7 +32,14 @@ pub fn height(scale: u32) -> u32 {
 
 /// Writes `text` (capitals and spaces; anything else is a space) with its top-left corner at
 /// (x, y), each font pixel `scale` pixels wide.
-pub fn draw(image: &mut RgbImage, x: u32, y: u32, text: &str, scale: u32, colour: Rgb<u8>) {
+pub fn draw(
+    image: &mut RgbImage,
+    x: u32,
+    y: u32,
+    text: &str,
+    scale: u32,
+    colour: Rgb<u8>,
+) {
     for (i, letter) in text.chars().enumerate() {
         let Some((_, rows)) = GLYPHS.iter().find(|(c, _)| *c == letter) else {
             continue;
@@ -45,7 +52,10 @@ pub fn draw(image: &mut RgbImage, x: u32, y: u32, text: &str, scale: u32, colour
                 }
                 for dy in 0..scale {
                     for dx in 0..scale {
-                        let (px, py) = (left + column * scale + dx, y + row as u32 * scale + dy);
+                        let (px, py) = (
+                            left + column * scale + dx,
+                            y + row as u32 * scale + dy,
+                        );
                         if px < image.width() && py < image.height() {
                             image.put_pixel(px, py, colour);
                         }

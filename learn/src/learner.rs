@@ -18,7 +18,11 @@ use crate::repository::{Directories, cargo};
 pub const TIME_LIMIT: Duration = Duration::from_secs(300);
 
 /// Builds the learner's `stage` (dev profile, offline); cargo's messages go to the terminal.
-pub fn build(copy: &LearnerCopy, stage: &str, directories: &Directories) -> Result<(), Failure> {
+pub fn build(
+    copy: &LearnerCopy,
+    stage: &str,
+    directories: &Directories,
+) -> Result<(), Failure> {
     let status = Command::new(cargo())
         .args(["build", "--quiet", "--offline", "-p", stage])
         .current_dir(&copy.root)
@@ -61,7 +65,9 @@ pub fn run(
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
-        .map_err(|e| Failure::io(format!("cannot run {}: {e}", program.display())))?;
+        .map_err(|e| {
+            Failure::io(format!("cannot run {}: {e}", program.display()))
+        })?;
     let mut stderr = child.stderr.take();
     let reader = std::thread::spawn(move || {
         let mut text = String::new();
@@ -80,7 +86,9 @@ pub fn run(
                 break None;
             }
             Ok(None) => std::thread::sleep(Duration::from_millis(20)),
-            Err(e) => return Err(Failure::io(format!("cannot wait for {stage}: {e}"))),
+            Err(e) => {
+                return Err(Failure::io(format!("cannot wait for {stage}: {e}")));
+            }
         }
     };
     let stderr = reader.join().unwrap_or_default();
@@ -124,7 +132,9 @@ pub fn why_stopped(stderr: &str, code: Option<i32>) -> String {
     }
     let last = lines.iter().rev().find(|l| !l.trim().is_empty());
     match (code, last) {
-        (Some(code), Some(line)) => format!("failed with exit code {code}: {}", line.trim()),
+        (Some(code), Some(line)) => {
+            format!("failed with exit code {code}: {}", line.trim())
+        }
         (Some(code), None) => format!("failed with exit code {code}"),
         (None, _) => "was killed by a signal (a crash)".to_string(),
     }
@@ -141,13 +151,13 @@ mod tests {
             why_stopped(todo, Some(101)),
             "stopped at a todo!(): write Sphere::intersect (chapter 1); `cargo learn hint Sphere::intersect` says what it must do"
         );
-        let panic = "thread 'main' panicked at src/a.rs:1:2:\nindex out of bounds\n";
+        let panic =
+            "thread 'main' panicked at src/a.rs:1:2:\nindex out of bounds\n";
         assert_eq!(
             why_stopped(panic, Some(101)),
             "panicked: index out of bounds (thread 'main' panicked at src/a.rs:1:2:)"
         );
-        let overflow =
-            "\nthread '<unknown>' has overflowed its stack\nfatal runtime error: stack overflow\n";
+        let overflow = "\nthread '<unknown>' has overflowed its stack\nfatal runtime error: stack overflow\n";
         assert!(why_stopped(overflow, None).starts_with("crashed: stack overflow"));
         assert_eq!(
             why_stopped("error: bad\n", Some(2)),

@@ -11,7 +11,10 @@ use crate::repository::Repository;
 use crate::source::{self, FoundFn};
 
 /// The reference's source of a function: its file's text and where the function is in it.
-fn reference(repository: &Repository, function: &Function) -> Result<(String, FoundFn), Failure> {
+fn reference(
+    repository: &Repository,
+    function: &Function,
+) -> Result<(String, FoundFn), Failure> {
     let path = repository.path(function.file);
     let text = error::read(&path)?;
     let found = blank::locate(&text, &path, function)?;

@@ -67,18 +67,26 @@ pub fn function(
     match found.as_slice() {
         [] => Err(Failure::usage(match chapter {
             Some(n) => {
-                format!("chapter {n} has no function {name} to write (`learn list` shows them)")
+                format!(
+                    "chapter {n} has no function {name} to write (`learn list` shows them)"
+                )
             }
-            None => format!("no chapter has a function {name} to write (`learn list` shows them)"),
+            None => format!(
+                "no chapter has a function {name} to write (`learn list` shows them)"
+            ),
         })),
         [one] => Ok(*one),
         several => {
-            if let Some(one) = several.iter().find(|(c, _)| Some(c.number) == preferred) {
+            if let Some(one) =
+                several.iter().find(|(c, _)| Some(c.number) == preferred)
+            {
                 return Ok(*one);
             }
             let names: Vec<String> = several
                 .iter()
-                .map(|(c, f)| format!("{} (chapter {})", unique_name(c, f), c.number))
+                .map(|(c, f)| {
+                    format!("{} (chapter {})", unique_name(c, f), c.number)
+                })
                 .collect();
             Err(Failure::usage(format!(
                 "several chapters have a function {name}: say which, {}",

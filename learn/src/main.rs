@@ -111,7 +111,11 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result<bool, Failure> {
+fn run(
+    repository: &Repository,
+    command: Command,
+    out: &mut dyn Write,
+) -> Result<bool, Failure> {
     match command {
         Command::New { chapter, folder } => {
             let chapter = lookup::chapter(chapter)?;
@@ -149,7 +153,8 @@ fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result
                 ),
             );
             if !left.is_empty() {
-                let names: Vec<String> = left.iter().map(|f| f.name.to_string()).collect();
+                let names: Vec<String> =
+                    left.iter().map(|f| f.name.to_string()).collect();
                 say(
                     out,
                     &format!(
@@ -176,8 +181,10 @@ fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result
             copy,
         } => {
             let preferred = copy_chapter(copy.as_deref(), repository);
-            let (chapter, function) = lookup::function(&function, chapter, preferred)?;
-            let _ = write!(out, "{}", listing::hint(repository, chapter, function)?);
+            let (chapter, function) =
+                lookup::function(&function, chapter, preferred)?;
+            let _ =
+                write!(out, "{}", listing::hint(repository, chapter, function)?);
             Ok(true)
         }
         Command::Solution {
@@ -187,9 +194,14 @@ fn run(repository: &Repository, command: Command, out: &mut dyn Write) -> Result
             apply,
         } => {
             let preferred = copy_chapter(copy.as_deref(), repository);
-            let (chapter, function) = lookup::function(&function, chapter, preferred)?;
+            let (chapter, function) =
+                lookup::function(&function, chapter, preferred)?;
             if !apply {
-                let _ = write!(out, "{}", listing::solution(repository, chapter, function)?);
+                let _ = write!(
+                    out,
+                    "{}",
+                    listing::solution(repository, chapter, function)?
+                );
                 return Ok(true);
             }
             let learner = LearnerCopy::find(copy.as_deref(), repository)?;

@@ -53,7 +53,9 @@ impl Lines {
         let mut index = range.start;
         let mut end = range.end;
         while index < end {
-            if Self::key(&self.0[index]).is_some_and(|k| names.iter().any(|n| n == k)) {
+            if Self::key(&self.0[index])
+                .is_some_and(|k| names.iter().any(|n| n == k))
+            {
                 self.0.remove(index);
                 end -= 1;
             } else {
@@ -72,9 +74,13 @@ impl Lines {
             self.0.push(line);
             return;
         };
-        if let Some(at) = range.clone().find(|&i| Self::key(&self.0[i]) == Some(key)) {
+        if let Some(at) =
+            range.clone().find(|&i| Self::key(&self.0[i]) == Some(key))
+        {
             let mut last = at;
-            let depth = |s: &str| s.matches('[').count() as i64 - s.matches(']').count() as i64;
+            let depth = |s: &str| {
+                s.matches('[').count() as i64 - s.matches(']').count() as i64
+            };
             let mut open = depth(&self.0[at]);
             while open > 0 && last + 1 < range.end {
                 last += 1;
@@ -132,7 +138,11 @@ fn checked(text: String, what: &str) -> Result<String, Failure> {
 /// root, which are the same for `common` in the repository and in a copy. The copy shares the
 /// repository's build directory, so without its own version the two would overwrite each
 /// other's `common` at every switch, and rebuild it.
-pub fn workspace(repository: &str, members: &[String], id: &str) -> Result<String, Failure> {
+pub fn workspace(
+    repository: &str,
+    members: &[String],
+    id: &str,
+) -> Result<String, Failure> {
     let missing = missing_crates(repository, members)?;
     let doc = parse(repository, "Cargo.toml")?;
     let version = doc
@@ -173,7 +183,10 @@ pub fn stage(text: &str, missing: &[String]) -> Result<String, Failure> {
 
 /// The names of the repository's own crates (path dependencies of the workspace) that are not
 /// among the copy's `members`.
-pub fn missing_crates(repository: &str, members: &[String]) -> Result<Vec<String>, Failure> {
+pub fn missing_crates(
+    repository: &str,
+    members: &[String],
+) -> Result<Vec<String>, Failure> {
     let doc = parse(repository, "Cargo.toml")?;
     let Some(dependencies) = doc
         .get("workspace")
@@ -194,7 +207,11 @@ pub fn missing_crates(repository: &str, members: &[String]) -> Result<Vec<String
 /// The copy's `.cargo/config.toml`: the repository's settings (unless the copy is inside the
 /// repository, where cargo reads the repository's own as well, and the same flags given twice
 /// would rebuild everything), and `cargo learn` run from the repository.
-pub fn config(repository: &str, inside: bool, learn_manifest: &str) -> Result<String, Failure> {
+pub fn config(
+    repository: &str,
+    inside: bool,
+    learn_manifest: &str,
+) -> Result<String, Failure> {
     let mut lines = Lines::new(if inside { "" } else { repository });
     let alias = format!("run --manifest-path {learn_manifest} --");
     lines.set("[alias]", "learn", &quoted(&alias));
@@ -215,7 +232,9 @@ mod tests {
     fn the_workspace_keeps_its_profiles_and_loses_the_crates_it_lacks() {
         let members = vec!["common".to_string(), "stages/stage1_light".to_string()];
         let text = workspace(ROOT, &members, "00c0ffee").unwrap();
-        assert!(text.contains("[workspace.package]\nversion = \"0.1.0-learner-00c0ffee\"\n"));
+        assert!(text.contains(
+            "[workspace.package]\nversion = \"0.1.0-learner-00c0ffee\"\n"
+        ));
         assert!(
             text.contains("members = [\"common\", \"stages/stage1_light\"]\n"),
             "{text}"
@@ -235,7 +254,8 @@ mod tests {
 
     #[test]
     fn a_list_of_members_on_several_lines_is_replaced_whole() {
-        let root = "[workspace]\nmembers = [\n  \"a\",\n  \"b\",\n]\nresolver = \"3\"\n";
+        let root =
+            "[workspace]\nmembers = [\n  \"a\",\n  \"b\",\n]\nresolver = \"3\"\n";
         let text = workspace(root, &["common".to_string()], "1").unwrap();
         assert!(text.ends_with("[workspace]\nmembers = [\"common\"]\nresolver = \"3\"\n\n[workspace.package]\nversion = \"0.1.0-learner-1\"\n\n[workspace.lints.rust]\ndead_code = \"allow\"\nunused_imports = \"allow\"\n"), "{text}");
     }
@@ -255,15 +275,14 @@ mod tests {
         let repository = "[build]\nrustflags = [\"-C\", \"target-cpu=native\"]\n\n[alias]\n# The tool.\nlearn = \"run -p learn --\"\n";
         let outside = config(repository, false, "/r/learn/Cargo.toml").unwrap();
         assert!(outside.contains("rustflags = [\"-C\", \"target-cpu=native\"]"));
-        assert!(
-            outside
-                .contains("# The tool.\nlearn = \"run --manifest-path /r/learn/Cargo.toml --\"\n")
-        );
+        assert!(outside.contains(
+            "# The tool.\nlearn = \"run --manifest-path /r/learn/Cargo.toml --\"\n"
+        ));
         assert!(!outside.contains("-p learn"));
         let inside = config(repository, true, "/r/learn/Cargo.toml").unwrap();
         assert!(!inside.contains("rustflags"));
-        assert!(
-            inside.contains("[alias]\nlearn = \"run --manifest-path /r/learn/Cargo.toml --\"\n")
-        );
+        assert!(inside.contains(
+            "[alias]\nlearn = \"run --manifest-path /r/learn/Cargo.toml --\"\n"
+        ));
     }
 }

@@ -129,11 +129,13 @@ pub fn compare(converged: &Image, yours: &Image, same: &Image) -> Converged {
     for by in 0..rows {
         for bx in 0..columns {
             let pixels = f64::from(
-                (BLOCK.min(yours.width() - bx * BLOCK)) * (BLOCK.min(yours.height() - by * BLOCK)),
+                (BLOCK.min(yours.width() - bx * BLOCK))
+                    * (BLOCK.min(yours.height() - by * BLOCK)),
             );
             let mut z = [0.0; 3];
             for (c, value) in z.iter_mut().enumerate() {
-                let (mean, variance, finite) = residuals(converged, yours, bx, by, c);
+                let (mean, variance, finite) =
+                    residuals(converged, yours, bx, by, c);
                 *value = z_value(mean, variance, pixels, finite);
                 if finite {
                     your_variance += variance;
@@ -159,7 +161,8 @@ pub fn compare(converged: &Image, yours: &Image, same: &Image) -> Converged {
     // Relative noise: a picture twice as bright has twice the noise, and is already told.
     let brightness = |mean: common::DVec3| mean.element_sum().abs().max(1e-30);
     let noise = if same_variance > 0.0 {
-        (your_variance / same_variance).sqrt() * brightness(same.mean()) / brightness(yours_mean)
+        (your_variance / same_variance).sqrt() * brightness(same.mean())
+            / brightness(yours_mean)
     } else {
         1.0
     };
@@ -216,7 +219,9 @@ mod tests {
         let mut image = Image::new(64, 64);
         for y in 0..64 {
             for x in 0..64 {
-                let base = 0.2 + 0.5 * f64::from(x) / 64.0 + if y > 32 { 0.2 } else { 0.0 };
+                let base = 0.2
+                    + 0.5 * f64::from(x) / 64.0
+                    + if y > 32 { 0.2 } else { 0.0 };
                 let n = noise * (uniform() + uniform() + uniform() - 1.5);
                 image.set(x, y, DVec3::splat(scale * base + n));
             }

@@ -23,13 +23,18 @@ pub fn side_by_side(panels: &[(&str, &RgbImage)], scale: u32) -> RgbImage {
     let count = panels.len() as u32;
     let total = count * width * scale + count.saturating_sub(1) * GAP;
     let top = label::height(2);
-    let mut out = RgbImage::from_pixel(total, top + height * scale, Rgb([48, 48, 48]));
+    let mut out =
+        RgbImage::from_pixel(total, top + height * scale, Rgb([48, 48, 48]));
     for (i, (name, panel)) in panels.iter().enumerate() {
         let left = i as u32 * (width * scale + GAP);
         label::draw(&mut out, left + 4, 4, name, 2, Rgb([230, 230, 230]));
         for y in 0..height * scale {
             for x in 0..width * scale {
-                out.put_pixel(left + x, top + y, *panel.get_pixel(x / scale, y / scale));
+                out.put_pixel(
+                    left + x,
+                    top + y,
+                    *panel.get_pixel(x / scale, y / scale),
+                );
             }
         }
     }
@@ -39,7 +44,11 @@ pub fn side_by_side(panels: &[(&str, &RgbImage)], scale: u32) -> RgbImage {
 /// The map of where two 8-bit images differ: the reference dimmed to grey where they agree,
 /// red where yours is brighter and blue where it is darker (the larger the difference, the
 /// brighter the colour), yellow where your linear image is NaN.
-pub fn difference_map(reference: &RgbImage, yours: &RgbImage, linear: Option<&Image>) -> RgbImage {
+pub fn difference_map(
+    reference: &RgbImage,
+    yours: &RgbImage,
+    linear: Option<&Image>,
+) -> RgbImage {
     let (width, height) = reference.dimensions();
     let mut map = RgbImage::new(width, height);
     for y in 0..height {
@@ -50,7 +59,8 @@ pub fn difference_map(reference: &RgbImage, yours: &RgbImage, linear: Option<&Im
             let colour = if nan {
                 [255, 230, 0]
             } else if d <= LEVELS {
-                let grey = (u16::from(r[0]) + u16::from(r[1]) + u16::from(r[2])) / 12;
+                let grey =
+                    (u16::from(r[0]) + u16::from(r[1]) + u16::from(r[2])) / 12;
                 [grey as u8; 3]
             } else {
                 let brighter = m.iter().map(|&c| i32::from(c)).sum::<i32>()
@@ -77,8 +87,9 @@ pub fn write(path: &Path, picture: &RgbImage) -> Result<(), Failure> {
             Failure::io(format!("cannot create {}: {}", parent.display(), e.kind()))
         })?;
     }
-    let failed =
-        |e: &dyn std::fmt::Display| Failure::io(format!("cannot write {}: {e}", path.display()));
+    let failed = |e: &dyn std::fmt::Display| {
+        Failure::io(format!("cannot write {}: {e}", path.display()))
+    };
     let file = std::fs::File::create(path).map_err(|e| failed(&e))?;
     let encoder = PngEncoder::new_with_quality(
         std::io::BufWriter::new(file),

@@ -19,7 +19,8 @@ pub fn figure(file: &str) -> Result<&'static Figure, Failure> {
 
 /// The figure's arguments, at `size` x `size` pixels.
 pub fn arguments(base: &str, size: u32) -> Vec<String> {
-    let mut arguments: Vec<String> = base.split_whitespace().map(str::to_string).collect();
+    let mut arguments: Vec<String> =
+        base.split_whitespace().map(str::to_string).collect();
     let size = size.to_string();
     arguments.extend(["--width".into(), size.clone(), "--height".into(), size]);
     arguments
@@ -48,7 +49,11 @@ pub fn render(stage: &str, arguments: &[String]) -> Result<Linear, Failure> {
 /// The converged reference of `stage` with `arguments` (which set the size and the number of
 /// samples), from `cache` if it was rendered before by the same code, else rendered and kept
 /// there. The code is recognised by the hash of a tiny render of the stage.
-pub fn converged(stage: &str, arguments: &[String], cache: &Path) -> Result<Linear, Failure> {
+pub fn converged(
+    stage: &str,
+    arguments: &[String],
+    cache: &Path,
+) -> Result<Linear, Failure> {
     let fingerprint = render(stage, &self::arguments("--samples 2", 16))?;
     let hash = common::hash::pixel_hash(16, 16, &fingerprint.image.to_rgb8(1.0));
     let name = format!(
@@ -64,10 +69,12 @@ pub fn converged(stage: &str, arguments: &[String], cache: &Path) -> Result<Line
         });
     }
     let rendered = render(stage, arguments)?;
-    std::fs::create_dir_all(cache)
-        .map_err(|e| Failure::io(format!("cannot create {}: {}", cache.display(), e.kind())))?;
-    output::write(&path, &rendered.image, Format::Exr, rendered.gamma)
-        .map_err(|e| Failure::io(format!("cannot write {}: {e}", path.display())))?;
+    std::fs::create_dir_all(cache).map_err(|e| {
+        Failure::io(format!("cannot create {}: {}", cache.display(), e.kind()))
+    })?;
+    output::write(&path, &rendered.image, Format::Exr, rendered.gamma).map_err(
+        |e| Failure::io(format!("cannot write {}: {e}", path.display())),
+    )?;
     Ok(rendered)
 }
 

@@ -52,15 +52,18 @@ impl Repository {
             return Err(Failure::io(format!("cargo metadata failed: {first}")));
         }
         let metadata: serde_json::Value = serde_json::from_slice(&output.stdout)
-            .map_err(|e| Failure::io(format!("cargo metadata printed no JSON: {e}")))?;
+            .map_err(|e| {
+                Failure::io(format!("cargo metadata printed no JSON: {e}"))
+            })?;
         let folder = |key: &str| {
             metadata
                 .get(key)
                 .and_then(|v| v.as_str())
                 .map(PathBuf::from)
         };
-        let target = folder("target_directory")
-            .ok_or_else(|| Failure::io("cargo metadata gave no target directory"))?;
+        let target = folder("target_directory").ok_or_else(|| {
+            Failure::io("cargo metadata gave no target directory")
+        })?;
         let build = folder("build_directory").unwrap_or_else(|| target.clone());
         Ok(Directories { build, target })
     }

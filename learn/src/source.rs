@@ -4,7 +4,8 @@
 use std::ops::Range;
 
 use syn::{
-    Attribute, Block, Expr, FnArg, ImplItem, Item, Lit, Meta, Pat, Signature, Type, Visibility,
+    Attribute, Block, Expr, FnArg, ImplItem, Item, Lit, Meta, Pat, Signature, Type,
+    Visibility,
 };
 
 /// A function found in a source file.
@@ -53,7 +54,9 @@ pub fn find(text: &str, name: &str) -> Result<FoundFn, NotFound> {
             (None, Item::Fn(f)) if f.sig.ident == function => {
                 Some(describe(&f.attrs, &f.vis, &f.sig, &f.block))
             }
-            (Some(owner), Item::Impl(block)) if names_type(&block.self_ty, owner) => {
+            (Some(owner), Item::Impl(block))
+                if names_type(&block.self_ty, owner) =>
+            {
                 block.items.iter().find_map(|inner| match inner {
                     ImplItem::Fn(m) if m.sig.ident == function => {
                         Some(describe(&m.attrs, &m.vis, &m.sig, &m.block))
@@ -73,12 +76,19 @@ pub fn find(text: &str, name: &str) -> Result<FoundFn, NotFound> {
 /// Whether `ty` is the type called `name` (its last path segment, without generics).
 fn names_type(ty: &Type, name: &str) -> bool {
     match ty {
-        Type::Path(path) => path.path.segments.last().is_some_and(|s| s.ident == name),
+        Type::Path(path) => {
+            path.path.segments.last().is_some_and(|s| s.ident == name)
+        }
         _ => false,
     }
 }
 
-fn describe(attrs: &[Attribute], vis: &Visibility, sig: &Signature, block: &Block) -> FoundFn {
+fn describe(
+    attrs: &[Attribute],
+    vis: &Visibility,
+    sig: &Signature,
+    block: &Block,
+) -> FoundFn {
     let body = block.brace_token.span.join().byte_range();
     FoundFn {
         item: start(attrs, vis, sig)..body.end,
@@ -150,7 +160,10 @@ fn signature_start(text: &str, found: &FoundFn) -> usize {
     let mut offset = found.item.start;
     for line in text[found.item.start..found.body.start].split_inclusive('\n') {
         let trimmed = line.trim_start();
-        if trimmed.starts_with("///") || trimmed.starts_with("#[") || trimmed.is_empty() {
+        if trimmed.starts_with("///")
+            || trimmed.starts_with("#[")
+            || trimmed.is_empty()
+        {
             offset += line.len();
         } else {
             break;
@@ -209,7 +222,8 @@ mod tests {
 
     #[test]
     fn a_syntax_error_says_where() {
-        let Err(NotFound::Syntax(_, line)) = find("fn a() {}\nfn b( {\n", "a") else {
+        let Err(NotFound::Syntax(_, line)) = find("fn a() {}\nfn b( {\n", "a")
+        else {
             panic!("expected a syntax error");
         };
         assert_eq!(line, 2);

@@ -68,7 +68,11 @@ fn class(clean: &[u8], pixel: &[u8]) -> Class {
 }
 
 /// Checks `yours` against the clean figure, and counts the reference's speckle for the report.
-pub fn check(clean: &RgbImage, noisy_reference: &RgbImage, yours: &RgbImage) -> Speckle {
+pub fn check(
+    clean: &RgbImage,
+    noisy_reference: &RgbImage,
+    yours: &RgbImage,
+) -> Speckle {
     let mut out = Speckle {
         pixels: 0,
         lit: 0,

@@ -31,7 +31,9 @@ fn a_hint_names_the_section_and_says_what_the_function_does() {
     assert!(out.starts_with(
         "light_visible: the book's chapter 4, \"Shadows\" (book/src/chapter4-shadows.md), in stages/stage4_shadows/src/shading.rs\n\n    pub fn light_visible(scene: &Scene, hit: &Hit, epsilon: f64) -> bool\n\nWhether the light is in sight"
     ), "{out}");
-    assert!(out.ends_with("The reference's version: cargo learn solution light_visible\n"));
+    assert!(out.ends_with(
+        "The reference's version: cargo learn solution light_visible\n"
+    ));
 }
 
 #[test]
@@ -140,19 +142,25 @@ fn a_copy_is_made_with_todo_bodies_and_a_full_folder_is_refused_after() {
     let (code, out, err) = learn(&["new", "6", &folder]);
     assert_eq!(code, 0, "{err}");
     assert!(out.starts_with("Made your copy for chapter 6 (Glass) in learn-new-6. Chapters 1 to 5 are the reference's.\n"), "{out}");
-    let refract = std::fs::read_to_string(root.join("stages/stage6_refraction/src/refract.rs"))
-        .expect("refract.rs");
+    let refract = std::fs::read_to_string(
+        root.join("stages/stage6_refraction/src/refract.rs"),
+    )
+    .expect("refract.rs");
     assert!(refract.contains("pub fn refract(i: DVec3, n: DVec3, eta: f64) -> Option<DVec3> {\n    // Yours to write: the book's chapter 6, section \"The refracted direction\". Stuck? `cargo learn hint refract`\n    let _ = (i, n, eta); // delete this line when you use them\n    todo!(\"write refract (chapter 6, section \\\"The refracted direction\\\")\")\n}"), "{refract}");
     assert!(!root.join("stages/stage7_gamma").exists());
     assert!(!root.join("stages/stage6_refraction/tests").exists());
     let (code, out, _) = learn(&["list", &folder]);
     assert_eq!(code, 0);
     assert!(
-        out.contains("  refract  in stages/stage6_refraction/src/refract.rs  [todo]"),
+        out.contains(
+            "  refract  in stages/stage6_refraction/src/refract.rs  [todo]"
+        ),
         "{out}"
     );
     assert!(
-        out.contains("  reflect  in stages/stage5_mirror/src/reflect.rs  [written]"),
+        out.contains(
+            "  reflect  in stages/stage5_mirror/src/reflect.rs  [written]"
+        ),
         "{out}"
     );
     let (code, _, err) = learn(&["new", "6", &folder]);
@@ -165,7 +173,8 @@ fn a_copy_is_made_with_todo_bodies_and_a_full_folder_is_refused_after() {
             "error: your copy is at chapter 6: `cargo learn next` adds the next one"
         )
     );
-    let (code, _, err) = learn(&["solution", "channel", "--apply", "--copy", &folder]);
+    let (code, _, err) =
+        learn(&["solution", "channel", "--apply", "--copy", &folder]);
     assert_eq!(code, 2);
     assert!(
         err.contains("channel is in chapter 7, which your copy has not reached"),

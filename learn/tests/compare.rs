@@ -115,13 +115,15 @@ fn rounding_passes_and_more_fails() {
 #[test]
 fn a_constant_factor_is_named() {
     let scaled = |k: f64| move |image: &Image| map(image, |_, _, v| v * k);
-    let (passes, causes) = causes_of("fig01-light.png", scaled(1.0 / std::f64::consts::PI));
+    let (passes, causes) =
+        causes_of("fig01-light.png", scaled(1.0 / std::f64::consts::PI));
     assert!(!passes);
     assert!(
         says(&causes, "too dark by a factor pi (3.142)"),
         "{causes:?}"
     );
-    let (_, causes) = causes_of("fig03-colors.png", scaled(4.0 * std::f64::consts::PI));
+    let (_, causes) =
+        causes_of("fig03-colors.png", scaled(4.0 * std::f64::consts::PI));
     assert!(says(&causes, "too bright by a factor 4 pi"), "{causes:?}");
     let (_, causes) = causes_of("fig03-colors.png", scaled(1.37));
     assert!(says(&causes, "too bright by a factor 1.370"), "{causes:?}");
@@ -181,7 +183,9 @@ fn an_encoding_that_is_not_the_displays_is_named() {
         ("written linear", Box::new(|v| (v * 255.0).round())),
         (
             "gamma is applied twice",
-            Box::new(move |v| (libm::pow(v, 1.0 / (gamma * gamma)) * 255.0).round()),
+            Box::new(move |v| {
+                (libm::pow(v, 1.0 / (gamma * gamma)) * 255.0).round()
+            }),
         ),
         (
             "the power is gamma instead of 1/gamma",
@@ -197,7 +201,8 @@ fn an_encoding_that_is_not_the_displays_is_named() {
         for (pixel, linear) in yours.pixels_mut().zip(reference.image.pixels()) {
             pixel.0 = linear.map(|c| encode(f64::from(c).clamp(0.0, 1.0)) as u8);
         }
-        let (passes, causes) = causes_with(&stage, &reference, &reference.image, &yours);
+        let (passes, causes) =
+            causes_with(&stage, &reference, &reference.image, &yours);
         assert!(!passes, "{words}");
         assert!(says(&causes, words), "{words}: {causes:?}");
         assert!(
@@ -213,7 +218,8 @@ fn figure_4_passes_with_other_speckle_and_fails_without() {
         let (_, linear) = render(file);
         to_rgb8(&linear.image, linear.gamma)
     };
-    let (noisy, clean) = (eight("fig04-shadow-acne.png"), eight("fig05-shadows.png"));
+    let (noisy, clean) =
+        (eight("fig04-shadow-acne.png"), eight("fig05-shadows.png"));
     assert!(speckle::check(&clean, &noisy, &noisy).passes());
     // Other speckle: the reference's speckle moved by a pixel, as another order of the same
     // arithmetic would put it elsewhere (black only where Figure 5 is lit).
@@ -242,7 +248,10 @@ fn figure_4_passes_with_other_speckle_and_fails_without() {
 fn a_monte_carlo_estimate_passes_with_other_noise_and_fails_when_biased_or_noisy() {
     let size = 64;
     let at = |samples: u32, seed: u32| {
-        let arguments = reference::arguments(&format!("--samples {samples} --seed {seed}"), size);
+        let arguments = reference::arguments(
+            &format!("--samples {samples} --seed {seed}"),
+            size,
+        );
         reference::render("stage8_indirect", &arguments)
             .expect("render")
             .image

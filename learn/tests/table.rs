@@ -12,7 +12,8 @@ fn repository(relative: &str) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("..")
         .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 #[test]
@@ -95,7 +96,9 @@ fn the_chapters_follow_the_stages_and_check_their_own_figures() {
 
 #[test]
 fn every_figure_of_a_chapter_is_checked() {
-    for figure in &FIGURES {
+    // A mistake's picture is drawn by the reference only (`--mistake`); every other figure of
+    // a chapter must be checked.
+    for figure in FIGURES.iter().filter(|f| !f.is_mistake()) {
         let chapter = CHAPTERS.iter().find(|c| c.stage == figure.stage);
         let Some(chapter) = chapter else {
             continue; // a stage no learner writes yet

@@ -291,7 +291,8 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
             assert_eq!(code, 0, "{text}");
         }
         let fresh = base.join(format!("fresh-{n}"));
-        let (code, text) = learn(&["new", &n.to_string(), fresh.to_str().expect("utf-8")]);
+        let (code, text) =
+            learn(&["new", &n.to_string(), fresh.to_str().expect("utf-8")]);
         assert_eq!(code, 0, "{text}");
         assert!(
             tree(&copy) == tree(&fresh),
@@ -310,7 +311,8 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
 
         for function in chapter.functions {
             let name = unique_name(chapter, function);
-            let (code, text) = learn(&["solution", &name, "--apply", "--copy", copy_arg]);
+            let (code, text) =
+                learn(&["solution", &name, "--apply", "--copy", copy_arg]);
             assert_eq!(code, 0, "{text}");
         }
 

@@ -1,6 +1,9 @@
 //! The check of a Monte Carlo estimate.
 
-use super::{CONVERGED_SAMPLES, Context, MONTE_CARLO_SIZE, SAMPLES, Verdict, picture, yours_path};
+use super::{
+    CONVERGED_SAMPLES, Context, MONTE_CARLO_SIZE, SAMPLES, Verdict, picture,
+    yours_path,
+};
 use crate::error::Failure;
 use crate::learner;
 use crate::montecarlo;
@@ -8,10 +11,14 @@ use crate::reference;
 use crate::shown::shown;
 
 /// Checks a Monte Carlo estimate against a converged reference (`montecarlo`).
-pub(super) fn check(context: &Context, arguments: &str) -> Result<Verdict, Failure> {
+pub(super) fn check(
+    context: &Context,
+    arguments: &str,
+) -> Result<Verdict, Failure> {
     let stage = context.chapter.stage;
     let size = context.size.unwrap_or(MONTE_CARLO_SIZE);
-    let with = |extra: &str| reference::arguments(&format!("{arguments} {extra}"), size);
+    let with =
+        |extra: &str| reference::arguments(&format!("{arguments} {extra}"), size);
     let cache = reference::cache(&context.directories.target);
     let converged = reference::converged(
         stage,
@@ -19,12 +26,14 @@ pub(super) fn check(context: &Context, arguments: &str) -> Result<Verdict, Failu
         &cache,
     )?;
     let same = reference::render(stage, &with(&format!("--samples {SAMPLES}")))?;
-    let entry = figures::stages::find(stage).map_err(|e| Failure::io(e.to_string()))?;
+    let entry =
+        figures::stages::find(stage).map_err(|e| Failure::io(e.to_string()))?;
     let plain = if entry.fast_engine { "--plain" } else { "" };
     let file = format!("{stage}{}.exr", arguments.replace(' ', ""));
     let exr = yours_path(context, &file, "exr")?;
     let your_arguments = with(&format!("--samples {SAMPLES} {plain}"));
-    if let Err(stopped) = learner::run(context.copy, stage, &your_arguments, &exr)? {
+    if let Err(stopped) = learner::run(context.copy, stage, &your_arguments, &exr)?
+    {
         return Ok(Verdict::stopped(stage, &stopped));
     }
     let yours = reference::read_exr(&exr)?;

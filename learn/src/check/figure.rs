@@ -20,7 +20,9 @@ pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
     let reference = picture::to_rgb8(&linear, gamma);
     let yours = match yours(context, file, &arguments)? {
         Ok(rendered) => rendered,
-        Err(stopped) => return Ok(Verdict::stopped(context.chapter.stage, &stopped)),
+        Err(stopped) => {
+            return Ok(Verdict::stopped(context.chapter.stage, &stopped));
+        }
     };
     if yours.dimensions() != reference.dimensions() {
         return Ok(Verdict::wrong_size(yours.dimensions(), size));
@@ -33,7 +35,8 @@ pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
         yours_linear(context, file, &arguments)?
             .filter(|l| (l.width(), l.height()) == yours.dimensions())
     };
-    let stage = figures::stages::find(figure.stage).map_err(|e| Failure::io(e.to_string()))?;
+    let stage = figures::stages::find(figure.stage)
+        .map_err(|e| Failure::io(e.to_string()))?;
     let scene = stage.scene().map_err(|e| Failure::io(e.to_string()))?;
     let surfaces = Surfaces::of(&scene, size, size);
     let evidence = Evidence {
@@ -75,7 +78,10 @@ pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
         }
         let causes = diagnose::likely_causes(&evidence);
         if causes.is_empty() {
-            lines.push("likely cause: none recognised; the picture shows where".to_string());
+            lines.push(
+                "likely cause: none recognised; the picture shows where"
+                    .to_string(),
+            );
         }
         for cause in causes {
             lines.push(format!("likely cause: {cause}"));

@@ -116,7 +116,8 @@ pub fn run(
     );
     let todo = copy.unwritten(chapter)?;
     if !todo.is_empty() {
-        let names: Vec<String> = todo.iter().map(|f| unique_name(chapter, f)).collect();
+        let names: Vec<String> =
+            todo.iter().map(|f| unique_name(chapter, f)).collect();
         say(out, &format!("still todo!(): {}", names.join(", ")));
     }
     let directories = repository.directories()?;
@@ -132,7 +133,9 @@ pub fn run(
     let mut failed = 0;
     for check in chapter.checks {
         let (title, verdict) = match *check {
-            Check::Figure(file) => (title_of(file)?, figure::check(&context, file)?),
+            Check::Figure(file) => {
+                (title_of(file)?, figure::check(&context, file)?)
+            }
             Check::Speckle { noisy, clean } => {
                 (title_of(noisy)?, speckled::check(&context, noisy, clean)?)
             }
@@ -177,7 +180,7 @@ fn title_of(file: &str) -> Result<String, Failure> {
     } else {
         format!(", {}", figure.arguments)
     };
-    Ok(format!("Figure {} ({file}{options})", figure.number))
+    Ok(format!("{} ({file}{options})", figure.label()))
 }
 
 /// The learner's renders of a figure go to `check/yours/<name>.png` (and `.exr`).
@@ -187,8 +190,9 @@ pub(super) fn yours_path(
     extension: &str,
 ) -> Result<PathBuf, Failure> {
     let folder = context.folder.join("yours");
-    std::fs::create_dir_all(&folder)
-        .map_err(|e| Failure::io(format!("cannot create {}: {}", folder.display(), e.kind())))?;
+    std::fs::create_dir_all(&folder).map_err(|e| {
+        Failure::io(format!("cannot create {}: {}", folder.display(), e.kind()))
+    })?;
     Ok(folder.join(Path::new(name).with_extension(extension)))
 }
 
@@ -199,7 +203,9 @@ pub(super) fn yours(
     arguments: &[String],
 ) -> Result<Result<RgbImage, Stopped>, Failure> {
     let png = yours_path(context, name, "png")?;
-    if let Err(stopped) = learner::run(context.copy, context.chapter.stage, arguments, &png)? {
+    if let Err(stopped) =
+        learner::run(context.copy, context.chapter.stage, arguments, &png)?
+    {
         return Ok(Err(stopped));
     }
     let image = image::open(&png)

@@ -17,7 +17,9 @@ fn candidates(gamma: f64) -> Vec<(&'static str, Encoding)> {
         ),
         (
             "gamma is applied twice (the power 1/gamma taken twice)",
-            Box::new(move |v| to_u8(libm::pow(libm::pow(clamp(v), 1.0 / gamma), 1.0 / gamma))),
+            Box::new(move |v| {
+                to_u8(libm::pow(libm::pow(clamp(v), 1.0 / gamma), 1.0 / gamma))
+            }),
         ),
         (
             "the power is gamma instead of 1/gamma",

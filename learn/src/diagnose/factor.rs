@@ -43,7 +43,11 @@ const FACTORS: [(f64, &str, &str, &str); 5] = [
 
 /// The median ratio of yours to the reference over the channels of lit pixels, and the
 /// fraction of them within 2 % of it; `None` if there are too few to tell.
-pub fn ratio(reference: &Image, yours: &Image, pick: impl Fn(usize) -> bool) -> Option<(f64, f64)> {
+pub fn ratio(
+    reference: &Image,
+    yours: &Image,
+    pick: impl Fn(usize) -> bool,
+) -> Option<(f64, f64)> {
     let mut ratios: Vec<f64> = Vec::new();
     for (i, (r, y)) in reference.pixels().iter().zip(yours.pixels()).enumerate() {
         if !pick(i) {

@@ -18,7 +18,8 @@ pub(super) fn surfaces_of(e: &Evidence, pick: impl Fn(u32, u32) -> bool) -> Stri
         .filter(|&i| counts[i] * 20 >= total.max(1))
         .collect();
     order.sort_by_key(|&i| std::cmp::Reverse(counts[i]));
-    let names: Vec<&str> = order.iter().take(4).map(|&i| e.surfaces.name(i)).collect();
+    let names: Vec<&str> =
+        order.iter().take(4).map(|&i| e.surfaces.name(i)).collect();
     names.join(", ")
 }
 
@@ -35,7 +36,8 @@ pub fn places(e: &Evidence) -> Vec<String> {
             }
         }
     }
-    let mut order: Vec<usize> = (0..sizes.len()).filter(|&i| differing[i] > 0).collect();
+    let mut order: Vec<usize> =
+        (0..sizes.len()).filter(|&i| differing[i] > 0).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(differing[i]));
     order
         .iter()
@@ -49,8 +51,11 @@ pub fn places(e: &Evidence) -> Vec<String> {
                 thousands(sizes[i])
             );
             if let Some(linear) = e.yours_linear {
-                let on = |p: usize| e.surfaces.at(p as u32 % width, p as u32 / width) == i;
-                if let Some((median, consistent)) = ratio(e.reference_linear, linear, on)
+                let on = |p: usize| {
+                    e.surfaces.at(p as u32 % width, p as u32 / width) == i
+                };
+                if let Some((median, consistent)) =
+                    ratio(e.reference_linear, linear, on)
                     && (median - 1.0).abs() > 0.02
                     && consistent > 0.8
                 {

@@ -57,7 +57,8 @@ pub(super) fn orientation(e: &Evidence) -> Option<String> {
             }
         }
         let fraction = differing as f64 / f64::from(width * height);
-        (fraction < 0.02 && fraction < here / 4.0).then(|| format!("your image is {what}"))
+        (fraction < 0.02 && fraction < here / 4.0)
+            .then(|| format!("your image is {what}"))
     })
 }
 
@@ -120,7 +121,9 @@ pub(super) fn shadows(e: &Evidence) -> Option<String> {
     let mut lit_where_dark = 0usize;
     for y in 0..height {
         for x in 0..width {
-            if dark(&e.reference.get_pixel(x, y).0) && lit(&e.yours.get_pixel(x, y).0) {
+            if dark(&e.reference.get_pixel(x, y).0)
+                && lit(&e.yours.get_pixel(x, y).0)
+            {
                 lit_where_dark += 1;
             }
         }
