@@ -180,7 +180,7 @@ fn title_of(file: &str) -> Result<String, Failure> {
     } else {
         format!(", {}", figure.arguments)
     };
-    Ok(format!("Figure {} ({file}{options})", figure.number))
+    Ok(format!("{} ({file}{options})", figure.label()))
 }
 
 /// The learner's renders of a figure go to `check/yours/<name>.png` (and `.exr`).

@@ -40,12 +40,12 @@ pub(super) fn check(
     let check = speckle::check(&reference_clean, &reference_noisy, &yours);
     let (your_share, reference_share) = check.fractions();
     let mut lines = vec![format!(
-        "speckle on {:.1} % of the lit pixels (the reference's: {:.1} %; at least {:.0} %), {} pixels neither Figure {}'s colour nor speckle ({:.1} % may)",
+        "speckle on {:.1} % of the lit pixels (the reference's: {:.1} %; at least {:.0} %), {} pixels neither {}'s colour nor speckle ({:.1} % may)",
         100.0 * your_share,
         100.0 * reference_share,
         100.0 * speckle::MIN_SPECKLE,
         thousands(check.other),
-        clean_figure.number,
+        clean_figure.label(),
         100.0 * ALLOWED
     )];
     let passed = check.passes();
@@ -58,8 +58,8 @@ pub(super) fn check(
     }
     if !passed && check.other as f64 > ALLOWED * check.pixels as f64 {
         lines.push(format!(
-            "likely cause: away from the speckle your image is not Figure {}: check that figure first",
-            clean_figure.number
+            "likely cause: away from the speckle your image is not {}: check that figure first",
+            clean_figure.label()
         ));
     }
     let map = speckle::map(&reference_clean, &yours);
