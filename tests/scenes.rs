@@ -237,7 +237,9 @@ fn light_on_pixel(json: &mut Value, x: u32, y: u32, offset: f64) {
     let Some(hit) = scene.hit(&ray) else {
         return;
     };
-    let common::Surface::Sphere { index } = hit.surface;
+    let common::Surface::Sphere { index } = hit.surface else {
+        return; // the scenes mutated here have no meshes
+    };
     let point = hit.point + offset * scene.spheres[index].radius * hit.normal;
     set_vector(json, "/light/position", point.to_array());
 }

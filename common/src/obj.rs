@@ -111,8 +111,7 @@ f 1/1 2/2 3/3 4/4
 ";
 
     #[test]
-    fn a_quad_becomes_two_triangles_with_normals_and_texture_coordinates()
-     {
+    fn a_quad_becomes_two_triangles_with_normals_and_texture_coordinates() {
         let mesh = read(QUAD, "quad.obj").unwrap();
         assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 2, 3]]);
         assert_eq!(mesh.positions[2], DVec3::new(1.0, 1.0, 0.0));

@@ -4,11 +4,13 @@
 //! The patches are those of POV-Ray's `teapot.inc` (Alexander Enzmann's
 //! adaptation), embedded from `common/models/teapot.inc` as Debian's package
 //! `povray-examples` ships it: 16 control points per patch, written `<x, y, z>`,
-//! with z up. A patch is the surface `P(u, v) = sum of B_i(v) B_j(u) P_ij` over its
-//! 4 x 4 control points, with the cubic Bernstein polynomials `B_0 = (1-t)^3, B_1 =
-//! 3t(1-t)^2, B_2 = 3t^2(1-t), B_3 = t^3`. Cutting each patch into a grid of `steps
-//! x steps` squares, each of two triangles, gives a mesh whose vertices lie exactly
-//! on the surface, with its exact normals (the cross product of the two
+//! with z up: the rim (patches 0 to 3), the body (4 to 11), the handle (12 to 15),
+//! the spout (16 to 19), the lid (20 to 27) and the bottom (28 to 31). A patch is
+//! the surface `P(u, v) = sum of B_i(v) B_j(u) P_ij` over its 4 x 4 control points,
+//! with the cubic Bernstein polynomials `B_0 = (1-t)^3`, `B_1 = 3t(1-t)^2`,
+//! `B_2 = 3t^2(1-t)`, `B_3 = t^3`. Cutting each patch into a grid of
+//! `steps x steps` squares, each of two triangles, gives a mesh whose vertices lie
+//! exactly on the surface, with its exact normals (the cross product of the two
 //! derivatives) and the patch's own `(u, v)` as texture coordinates.
 
 use glam::{DVec2, DVec3};
@@ -96,11 +98,11 @@ fn y_up(p: DVec3) -> DVec3 {
 }
 
 // ANCHOR: tessellate
-/// The teapot as triangles: each patch cut into `steps x steps` squares of its `(u,
-/// v)` square, each square two triangles. The vertices lie on the patch, with its
-/// exact normal and its `(u, v)`. Triangles of no area (where a patch's edge is a
-/// single point) are left out. `steps` of 0 counts as 1. The teapot stands on the
-/// plane y = 0, 3.15 units high.
+/// The teapot as triangles: each patch cut into `steps x steps` squares of its
+/// `(u, v)` square, each square two triangles. The vertices lie on the patch,
+/// with its exact normal and its `(u, v)`. Triangles of no area (where a patch's
+/// edge is a single point) are left out. `steps` of 0 counts as 1. The teapot
+/// stands on the plane y = 0, 3.15 units high.
 pub fn tessellate(steps: u32) -> TriangleMesh {
     let n = steps.max(1);
     let (mut positions, mut normals, mut uvs) =

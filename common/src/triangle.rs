@@ -4,10 +4,10 @@ use glam::DVec3;
 
 use crate::ray::Ray;
 
-/// Where a ray meets a triangle `p0 p1 p2`: at distance `t`, at the point `(1 - b1
-/// - b2) p0 + b1 p1 + b2 p2`. The barycentric coordinates `b1` and `b2` say how far
-/// the point is towards `p1` and towards `p2`; all three weights lie between 0 and
-/// 1.
+/// Where a ray meets a triangle `p0 p1 p2`: at distance `t`, at the point
+/// `(1 - b1 - b2) p0 + b1 p1 + b2 p2`. The barycentric coordinates `b1` and `b2`
+/// say how far the point is towards `p1` and towards `p2`; all three weights lie
+/// between 0 and 1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TriangleHit {
     /// Distance along the ray.
@@ -26,8 +26,8 @@ pub struct TriangleHit {
 /// and `e2 = p2 - p0`; the ray meets it where `o + t d = p0 + b1 e1 + b2 e2`. That
 /// is three linear equations in `t`, `b1`, `b2`, solved by Cramer's rule: each
 /// unknown is a ratio of triple products, and the products shared between them are
-/// computed once (`p`, `q`). The point is inside the triangle when `b1 >= 0`, `b2
-/// >= 0` and `b1 + b2 <= 1`.
+/// computed once (`p`, `q`). The point is inside the triangle when `b1 >= 0`,
+/// `b2 >= 0` and `b1 + b2 <= 1`.
 pub fn intersect(ray: &Ray, [p0, p1, p2]: [DVec3; 3]) -> Option<TriangleHit> {
     let e1 = p1 - p0;
     let e2 = p2 - p0;

@@ -112,9 +112,9 @@ impl TriangleMesh {
 
     // ANCHOR: normal_at
     /// The smooth surface's unit normal at the point `(b1, b2)` of triangle
-    /// `index`: the vertices' normals weighted by the barycentric coordinates, `(1
-    /// - b1 - b2) n0 + b1 n1 + b2 n2`, made unit length again. (Where they cancel
-    /// out, the plane's normal.)
+    /// `index`: the vertices' normals weighted by the barycentric coordinates,
+    /// `(1 - b1 - b2) n0 + b1 n1 + b2 n2`, made unit length again. (Where they
+    /// cancel out, the plane's normal.)
     pub fn normal_at(&self, index: usize, b1: f64, b2: f64) -> DVec3 {
         let [n0, n1, n2] = self.triangles[index].map(|v| self.normals[v as usize]);
         let blend = (1.0 - b1 - b2) * n0 + b1 * n1 + b2 * n2;

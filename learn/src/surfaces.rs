@@ -39,7 +39,8 @@ impl Surfaces {
                 let hit = scene.closest_hit(&camera.through_pixel(x, y));
                 index.push(match hit.map(|h| h.surface) {
                     Some(Surface::Sphere { index }) => index,
-                    None => nothing,
+                    // `closest_hit` meets spheres only (Part I's scenes).
+                    Some(Surface::Triangle { .. }) | None => nothing,
                 });
             }
         }
