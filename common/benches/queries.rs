@@ -20,6 +20,7 @@ fn room() -> Scene {
     let light = PointLight {
         position: DVec3::new(-10.0, 20.0, 40.0),
         power: 1e4,
+        radius: 0.0,
     };
     Scene::new(
         Camera::course(),

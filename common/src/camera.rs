@@ -1,4 +1,8 @@
 //! The pinhole camera of the course, and the ray through each pixel.
+//!
+//! From chapter 11 on, the camera may have a lens instead of a pinhole: an aperture of some
+//! radius, focused at some distance. The lens's rays are chapter 11's code; the camera here
+//! holds its two numbers and the frame they are measured in.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -17,6 +21,14 @@ pub struct Camera {
     pub up: DVec3,
     /// Horizontal field of view, in degrees, between 0 and 180.
     pub fov_degrees: f64,
+    /// The radius of the lens's aperture, in scene units: 0 (the default, left out of scene
+    /// files) for a pinhole, where everything is sharp. Chapter 11 and later render a lens.
+    #[serde(default, skip_serializing_if = "crate::light::is_zero")]
+    pub aperture_radius: f64,
+    /// How far in front of the lens, along the view direction, the plane in focus lies. Left
+    /// out, it is the distance to `look_at`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub focus_distance: Option<f64>,
 }
 
 impl Camera {
@@ -27,7 +39,16 @@ impl Camera {
             look_at: DVec3::ZERO,
             up: DVec3::Y,
             fov_degrees: 60.0,
+            aperture_radius: 0.0,
+            focus_distance: None,
         }
+    }
+
+    /// The distance from the lens to the plane in focus: `focus_distance`, or the distance to
+    /// `look_at` when it is not given.
+    pub fn focus(&self) -> f64 {
+        self.focus_distance
+            .unwrap_or_else(|| (self.look_at - self.position).length())
     }
 
     /// The rays of this camera for an image of `width` x `height` pixels.
@@ -79,6 +100,45 @@ impl CameraRays {
         Ray::new(self.origin, direction.normalize())
     }
     // ANCHOR_END: through_pixel
+
+    /// The point `(u, v)` of the image plane, as the vector from the eye to it: the direction
+    /// of [`through`](Self::through) before it is normalised. Its component along
+    /// [`forward`](Self::forward) is [`depth`](Self::depth).
+    pub fn towards(&self, u: f64, v: f64) -> DVec3 {
+        (u - self.half_width) * self.right
+            + (self.half_height - v) * self.up
+            + self.depth * self.forward
+    }
+
+    /// Where the eye (the pinhole, or the centre of the lens) is.
+    pub fn origin(&self) -> DVec3 {
+        self.origin
+    }
+
+    /// The unit vector to the right in the image.
+    pub fn right(&self) -> DVec3 {
+        self.right
+    }
+
+    /// The unit vector up in the image.
+    pub fn up(&self) -> DVec3 {
+        self.up
+    }
+
+    /// The unit view direction.
+    pub fn forward(&self) -> DVec3 {
+        self.forward
+    }
+
+    /// The distance from the eye to the image plane, in pixels: `W / (2 tan(fov / 2))`.
+    pub fn depth(&self) -> f64 {
+        self.depth
+    }
+
+    /// The image's width and height in pixels.
+    pub fn size(&self) -> (f64, f64) {
+        (2.0 * self.half_width, 2.0 * self.half_height)
+    }
 }
 
 #[cfg(test)]
@@ -119,12 +179,32 @@ mod tests {
     }
 
     #[test]
+    fn towards_is_the_unnormalised_direction_of_through() {
+        let rays = Camera::course().rays(64, 48);
+        for (u, v) in [(0.0, 0.0), (10.5, 40.25), (64.0, 48.0)] {
+            let towards = rays.towards(u, v);
+            assert_eq!(towards.normalize(), rays.through(u, v).direction);
+            assert!((towards.dot(rays.forward()) - rays.depth()).abs() < 1e-9);
+        }
+        assert_eq!(rays.size(), (64.0, 48.0));
+    }
+
+    #[test]
+    fn the_focus_is_at_look_at_unless_given() {
+        let mut camera = Camera::course();
+        assert_eq!(camera.focus(), 55.0);
+        camera.focus_distance = Some(30.0);
+        assert_eq!(camera.focus(), 30.0);
+    }
+
+    #[test]
     fn a_turned_camera_looks_at_its_target() {
         let camera = Camera {
             position: DVec3::new(10.0, 5.0, 0.0),
             look_at: DVec3::new(10.0, 5.0, -1.0) + DVec3::new(3.0, 0.0, 0.0),
             up: DVec3::Y,
             fov_degrees: 90.0,
+            ..Camera::course()
         };
         let ray = camera.rays(100, 100).through(50.0, 50.0);
         let expected = DVec3::new(3.0, 0.0, -1.0).normalize();

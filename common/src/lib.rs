@@ -8,6 +8,8 @@
 pub mod camera;
 pub mod cli;
 pub mod encode;
+pub mod feature;
+pub mod filter;
 pub mod hash;
 pub mod hit;
 pub mod image;
@@ -31,6 +33,8 @@ pub use glam;
 pub use glam::DVec3;
 
 pub use camera::{Camera, CameraRays};
+pub use feature::Feature;
+pub use filter::Filter;
 pub use hit::{Hit, Surface};
 pub use image::Image;
 pub use light::PointLight;

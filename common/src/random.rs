@@ -23,12 +23,26 @@ impl PixelRng {
         ))))
     }
 
+    /// The stream of the camera's choices for sample `sample` of pixel (x, y): where in the
+    /// pixel the path starts (chapter 9) and where on the lens (chapter 11). It is another
+    /// stream than the path's own ([`new`](Self::new)), so that a chapter which starts drawing
+    /// camera samples leaves the numbers of every bounce as the chapter before drew them.
+    pub fn camera(seed: u64, x: u32, y: u32, sample: u32) -> Self {
+        let pixel = (u64::from(y) << 32) | u64::from(x);
+        let path = mix(mix(mix(seed) ^ pixel) ^ u64::from(sample));
+        PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(path ^ CAMERA)))
+    }
+
     /// A number uniformly distributed in [0, 1), with 53 random bits.
     pub fn uniform(&mut self) -> f64 {
         const SCALE: f64 = 1.0 / (1u64 << 53) as f64;
         (self.0.next_u64() >> 11) as f64 * SCALE
     }
 }
+
+/// Told apart from the path's stream by one more mixing with this constant (the first 64 bits
+/// of the fractional part of pi).
+const CAMERA: u64 = 0x243f_6a88_85a3_08d3;
 
 /// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2, 3) far apart.
 fn mix(mut z: u64) -> u64 {
@@ -59,6 +73,17 @@ mod tests {
         assert_ne!(base, first(7, 4, 3, 0));
         assert_ne!(base, first(7, 3, 5, 0));
         assert_ne!(base, first(7, 3, 4, 1));
+    }
+
+    #[test]
+    fn the_camera_stream_is_not_the_path_stream() {
+        let mut path = PixelRng::new(7, 3, 4, 5);
+        let mut camera = PixelRng::camera(7, 3, 4, 5);
+        let path: Vec<f64> = (0..8).map(|_| path.uniform()).collect();
+        let camera: Vec<f64> = (0..8).map(|_| camera.uniform()).collect();
+        assert!(path.iter().all(|u| !camera.contains(u)));
+        let mut again = PixelRng::camera(7, 3, 4, 5);
+        assert_eq!(again.uniform(), camera[0]);
     }
 
     #[test]

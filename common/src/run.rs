@@ -81,7 +81,7 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<Option<String>, Fai
         println!("{}", scene_file::describe(&scene));
         return Ok(None);
     }
-    check_materials(stage, &scene)?;
+    check_scene(stage, &scene).map_err(Failure::Usage)?;
     check_size(args.width, args.height)?;
     let path = args
         .output
@@ -120,17 +120,30 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<Option<String>, Fai
     )))
 }
 
-fn check_materials<S: Stage>(stage: &S, scene: &Scene) -> Result<(), Failure> {
+/// Whether the stage can render the scene: every material one it shades, every feature (a pixel
+/// filter, a lamp, a lens) one it renders. If not, the one-line reason, naming the stage where
+/// what it lacks arrives.
+pub fn check_scene<S: Stage>(stage: &S, scene: &Scene) -> Result<(), String> {
     for (index, sphere) in scene.spheres.iter().enumerate() {
         let material = &sphere.material;
         if !stage.shades(material) {
-            return Err(Failure::Usage(format!(
+            return Err(format!(
                 "spheres[{index}] is {}, which {} cannot shade ({} surfaces arrive in {})",
                 material.name(),
                 S::NAME,
                 material.name(),
                 material.first_stage(),
-            )));
+            ));
+        }
+    }
+    for (feature, field) in scene.features() {
+        if !stage.renders(feature) {
+            return Err(format!(
+                "{field}, which {} cannot render ({} arrive in {})",
+                S::NAME,
+                feature.name(),
+                feature.first_stage(),
+            ));
         }
     }
     Ok(())

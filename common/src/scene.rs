@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::camera::Camera;
+use crate::filter::Filter;
 use crate::hit::Hit;
 use crate::light::PointLight;
 use crate::ray::Ray;
@@ -27,6 +28,10 @@ pub struct Scene {
     /// The display's gamma: pixel values are encoded with the power `1 / gamma`. 1 means the
     /// linear values are written as they are (stages 1 to 6); chapter 7 sets 2.2.
     pub gamma: f64,
+    /// How the paths of a pixel are spread over it (chapter 9): through its centre by default,
+    /// which is left out of scene files.
+    #[serde(default, skip_serializing_if = "Filter::is_centre")]
+    pub filter: Filter,
 }
 
 impl Scene {
@@ -40,6 +45,7 @@ impl Scene {
             spheres: spheres.into(),
             bounces: 0,
             gamma: 1.0,
+            filter: Filter::Centre,
         }
     }
     // ANCHOR_END: new
@@ -80,6 +86,7 @@ mod tests {
         let light = PointLight {
             position: DVec3::ZERO,
             power: 1.0,
+            radius: 0.0,
         };
         Scene::new(Camera::course(), light, spheres)
     }

@@ -1,16 +1,25 @@
 //! Scenes as data: reading a scene from JSON (`--scene`), checking it, and printing one
 //! (`--describe`).
 
+use std::f64::consts::PI;
 use std::fmt;
 use std::path::Path;
 
 use glam::DVec3;
 
+use crate::filter::Filter;
 use crate::material::Material;
 use crate::scene::Scene;
 
 /// The most bounces a scene may ask for; each one is a level of recursion.
 pub const MAX_BOUNCES: u32 = 64;
+
+/// The widest pixel filter a scene may ask for, in pixels.
+pub const MAX_FILTER_SIZE: f64 = 100.0;
+
+/// The brightest a spherical lamp may be: its radiance `power / (4 pi^2 radius^2)` must stay far
+/// inside what a 32-bit pixel holds (3.4e38).
+pub const MAX_LAMP_RADIANCE: f64 = 1e30;
 
 /// A scene that cannot be read or cannot be rendered, with where the problem is.
 #[derive(Debug, PartialEq)]
@@ -78,9 +87,27 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
         );
     }
     open_range("camera.fov_degrees", camera.fov_degrees, 0.0, 180.0)?;
+    at_least("camera.aperture_radius", camera.aperture_radius, 0.0)?;
+    if let Some(focus) = camera.focus_distance {
+        positive("camera.focus_distance", focus)?;
+    }
 
-    vector("light.position", scene.light.position)?;
-    at_least("light.power", scene.light.power, 0.0)?;
+    let light = &scene.light;
+    vector("light.position", light.position)?;
+    at_least("light.power", light.power, 0.0)?;
+    at_least("light.radius", light.radius, 0.0)?;
+    if light.is_lamp() {
+        let radiance = light.power / (4.0 * PI * PI * light.radius * light.radius);
+        if radiance.is_nan() || radiance > MAX_LAMP_RADIANCE {
+            return fail(
+                "light.radius",
+                &format!(
+                    "must be 0 (a point) or large enough that the lamp's radiance, power / (4 pi^2 radius^2), is at most {MAX_LAMP_RADIANCE:e} (it is {radiance:e})"
+                ),
+                light.radius,
+            );
+        }
+    }
 
     for (index, sphere) in scene.spheres.iter().enumerate() {
         let field = |name: &str| format!("spheres[{index}].{name}");
@@ -111,6 +138,11 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
         );
     }
     open_range("gamma", scene.gamma, 0.0, 10.0)?;
+    match scene.filter {
+        Filter::Box { width } => up_to("filter.width", width, MAX_FILTER_SIZE)?,
+        Filter::Gaussian { sigma } => up_to("filter.sigma", sigma, MAX_FILTER_SIZE)?,
+        _ => {}
+    }
     Ok(())
 }
 
@@ -131,6 +163,14 @@ fn positive(field: &str, value: f64) -> Result<(), SceneError> {
         Ok(())
     } else {
         fail(field, "must be a finite number > 0", value)
+    }
+}
+
+fn up_to(field: &str, value: f64, high: f64) -> Result<(), SceneError> {
+    if value > 0.0 && value <= high {
+        Ok(())
+    } else {
+        fail(field, &format!("must be > 0 and at most {high}"), value)
     }
 }
 
@@ -196,6 +236,7 @@ mod tests {
             light: PointLight {
                 position: DVec3::new(-10.0, 20.0, 40.0),
                 power: 1e5,
+                radius: 0.0,
             },
             spheres: vec![
                 Sphere::new(
@@ -212,6 +253,7 @@ mod tests {
             .into(),
             bounces: 5,
             gamma: 2.2,
+            filter: crate::filter::Filter::Centre,
         }
     }
 
@@ -267,6 +309,32 @@ mod tests {
                 |j| j["spheres"][0]["center"] = serde_json::json!([1.0, 2.0]),
                 "spheres[0].center",
             ),
+            (|j| j["light"]["radius"] = (-1.0).into(), "light.radius"),
+            (|j| j["light"]["radius"] = 1e-20.into(), "light.radius"),
+            (
+                |j| j["camera"]["aperture_radius"] = (-0.5).into(),
+                "camera.aperture_radius",
+            ),
+            (
+                |j| j["camera"]["focus_distance"] = 0.0.into(),
+                "camera.focus_distance",
+            ),
+            (
+                |j| j["filter"] = serde_json::json!({"type": "box", "width": 0.0}),
+                "filter.width",
+            ),
+            (
+                |j| j["filter"] = serde_json::json!({"type": "gaussian", "sigma": 1e9}),
+                "filter.sigma",
+            ),
+            (
+                |j| j["filter"] = serde_json::json!({"type": "tent"}),
+                "unknown variant `tent`",
+            ),
+            (
+                |j| j["filter"] = serde_json::json!({"type": "gaussian"}),
+                "missing field `sigma`",
+            ),
         ];
         for (edit, expected) in cases {
             let error = error_of(edit);
@@ -276,6 +344,26 @@ mod tests {
             );
             assert!(!error.contains('\n'), "{error}");
         }
+    }
+
+    #[test]
+    fn the_fields_of_later_chapters_read_back_and_are_left_out_when_unused() {
+        let plain = describe(&scene());
+        let json: serde_json::Value = serde_json::from_str(&plain).unwrap();
+        assert!(json["light"].get("radius").is_none(), "{plain}");
+        assert!(json.get("filter").is_none(), "{plain}");
+        for field in ["aperture_radius", "focus_distance"] {
+            assert!(json["camera"].get(field).is_none(), "{field} in {plain}");
+        }
+        let mut later = scene();
+        later.light.radius = 2.0;
+        later.camera.aperture_radius = 0.5;
+        later.camera.focus_distance = Some(40.0);
+        later.filter = Filter::Gaussian { sigma: 0.5 };
+        let text = describe(&later);
+        assert!(text.contains("\"radius\": 2.0"), "{text}");
+        assert!(text.contains("\"type\": \"gaussian\""), "{text}");
+        assert_eq!(parse(&text).unwrap(), later);
     }
 
     #[test]

@@ -6,6 +6,7 @@ use std::time::Duration;
 use glam::DVec3;
 
 use crate::camera::CameraRays;
+use crate::feature::Feature;
 use crate::material::Material;
 use crate::scene::Scene;
 
@@ -21,6 +22,13 @@ pub trait Stage: Sync {
     /// Whether this chapter's shading knows the material. A scene with a material it does not
     /// know is refused before rendering, rather than drawn wrong.
     fn shades(&self, material: &Material) -> bool;
+
+    /// Whether this chapter renders the scene feature (a pixel filter, a spherical lamp, a
+    /// lens). A scene that uses one it does not is refused before rendering, like a material
+    /// it cannot shade. None, by default: chapters 1 to 8 render none of them.
+    fn renders(&self, _feature: Feature) -> bool {
+        false
+    }
 
     /// The linear radiance of pixel (x, y), row 0 at the top.
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3;

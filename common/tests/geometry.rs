@@ -43,10 +43,12 @@ fn scene(spheres: Vec<Sphere>) -> Scene {
         light: PointLight {
             position: DVec3::ZERO,
             power: 1.0,
+            radius: 0.0,
         },
         spheres: spheres.into(),
         bounces: 0,
         gamma: 1.0,
+        filter: common::Filter::Centre,
     }
 }
 

@@ -7,6 +7,7 @@ use std::time::Instant;
 use common::cli::StageCommand;
 use common::hash::pixel_hash;
 use common::render::{self, Watch};
+use common::run::check_scene;
 use common::scene_file;
 use common::{Scene, Stage};
 
@@ -56,6 +57,10 @@ pub const STAGES: &[StageEntry] = &[
     entry::<stage6_refraction::Options>(false),
     entry::<stage7_gamma::Options>(false),
     entry::<stage8_indirect::Options>(true),
+    entry::<stage9_antialiasing::Options>(false),
+    entry::<stage10_area_light::Options>(false),
+    entry::<stage11_depth_of_field::Options>(false),
+    entry::<stage12_fresnel::Options>(false),
 ];
 
 /// The stage called `name`.
@@ -90,6 +95,7 @@ fn render_with<C: StageCommand>(
         Some(path) => scene_file::load(path).map_err(|e| FigureError(e.to_string()))?,
         None => stage.scene(),
     };
+    check_scene(&stage, &scene).map_err(FigureError)?;
     let start = Instant::now();
     let rendered = render::render(
         &stage,

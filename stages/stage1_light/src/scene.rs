@@ -12,6 +12,7 @@ pub fn scene() -> Scene {
     let light = PointLight {
         position: DVec3::new(-10.0, 20.0, 40.0),
         power: POWER,
+        radius: 0.0, // a point: chapter 10 gives the light a size
     };
     let white = Material::Diffuse { albedo: DVec3::ONE }; // this chapter has no colours yet
     let sphere = Sphere::new("centre", DVec3::ZERO, 10.0, white);

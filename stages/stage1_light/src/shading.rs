@@ -46,6 +46,7 @@ mod tests {
         PointLight {
             position,
             power: 4.0 * PI,
+            radius: 0.0,
         }
     }
 

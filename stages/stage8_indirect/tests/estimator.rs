@@ -33,10 +33,12 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
             look_at: DVec3::new(0.0, 0.0, -1.0),
             up: DVec3::Y,
             fov_degrees: 60.0,
+            ..Camera::course()
         },
         light: PointLight {
             position: light,
             power: POWER,
+            radius: 0.0,
         },
         spheres: vec![Sphere::new(
             "inside",
@@ -49,6 +51,7 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
         .into(),
         bounces,
         gamma: 1.0,
+        filter: common::Filter::Centre,
     }
 }
 

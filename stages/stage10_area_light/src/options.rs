@@ -1,0 +1,75 @@
+//! The command line of `stage10_area_light`: the options every stage shares, chapters 8 and 9's,
+//! and this chapter's own.
+
+use clap::{Args, Parser};
+use common::cli::{self, CommonArgs, StageCommand};
+use stage4_shadows::Offset;
+use stage9_antialiasing::{FilterOption, PathOptions};
+
+use crate::{Mistake, Stage10};
+
+/// Chapter 10, a spherical lamp: soft shadows by next-event estimation.
+///
+/// Run with no options to render the chapter's figure (a lamp of radius 5, 100 paths per
+/// pixel) to stage10_area_light.png; --lamp-radius 0 gives chapter 9's figure, bit for bit.
+/// This chapter runs its own code (no fast engine).
+#[derive(Parser)]
+#[command(name = "stage10_area_light", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+
+    /// How many paths, and their random numbers.
+    #[command(flatten)]
+    pub paths: PathOptions,
+
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
+
+    /// The pixel filter.
+    #[command(flatten)]
+    pub filter: FilterOption,
+
+    /// The lamp's size.
+    #[command(flatten)]
+    pub lamp: LampOption,
+
+    /// Gather the lamp's light only when a bounce happens to meet it, without shadow rays: the
+    /// same image on average, far noisier
+    #[arg(long)]
+    pub by_chance: bool,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME", conflicts_with = "by_chance")]
+    pub mistake: Option<Mistake>,
+}
+
+impl StageCommand for Options {
+    type Stage = Stage10;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Stage10 {
+        Stage10 {
+            paths: self.paths.paths(&self.offset),
+            filter: self.filter.filter(),
+            lamp_radius: self.lamp.lamp_radius,
+            by_chance: self.by_chance,
+            mistake: self.mistake,
+        }
+    }
+}
+
+/// The size of the chapter's lamp, chosen on the command line: an option of chapters 10 to 12.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct LampOption {
+    /// The radius of the chapter's lamp; 0 makes it chapter 9's point light [default: 5]. A
+    /// --scene file gives its own
+    #[arg(long, value_name = "R", allow_negative_numbers = true,
+          value_parser = cli::non_negative, conflicts_with = "scene")]
+    pub lamp_radius: Option<f64>,
+}

@@ -1,0 +1,146 @@
+//! # Chapter 11: depth of field
+//!
+//! A pinhole lets through one ray per point of the image, so everything is sharp, near and far.
+//! A camera has a lens: light from one point of the scene enters over the whole aperture and is
+//! bent to meet again at one point of the image, if the point lies at the distance the lens is
+//! focused at; from nearer or farther, it spreads over a small disc, the circle of confusion.
+//! Here the eye becomes a thin lens: each path starts from a random point of the aperture and is
+//! aimed at the point of the plane in focus that the pinhole's ray would reach. With an aperture
+//! of radius 0 the stage draws no point of the lens and renders chapter 10's pixels, bit for bit.
+
+mod lens;
+mod mistakes;
+mod options;
+mod scene;
+
+pub use lens::{Lens, disc_point, through_lens};
+pub use mistakes::Mistake;
+pub use options::{LensOptions, Options, positive};
+pub use scene::{APERTURE_RADIUS, FOCUS_DISTANCE, scene};
+
+use std::time::Duration;
+
+use common::random::PixelRng;
+use common::{CameraRays, DVec3, Feature, Filter, Material, PointLight, Ray, Scene, Stage};
+use stage9_antialiasing::{Paths, Stage9, pixel_point};
+use stage10_area_light::radiance;
+
+/// The stage: the chapter's figure.
+#[derive(Clone, Copy, Debug)]
+pub struct Stage11 {
+    /// How the paths of a pixel are traced.
+    pub paths: Paths,
+    /// The filter of the chapter's scene, if not its own.
+    pub filter: Option<Filter>,
+    /// The aperture radius of the chapter's lens, if not its own.
+    pub aperture_radius: Option<f64>,
+    /// The focus distance of the chapter's lens, if not its own.
+    pub focus_distance: Option<f64>,
+    /// The radius of the chapter's lamp, if not its own.
+    pub lamp_radius: Option<f64>,
+    /// Draw one of the chapter's classic mistakes instead.
+    pub mistake: Option<Mistake>,
+}
+
+impl Default for Stage11 {
+    fn default() -> Self {
+        Stage11 {
+            paths: Stage9::default().paths,
+            filter: None,
+            aperture_radius: None,
+            focus_distance: None,
+            lamp_radius: None,
+            mistake: None,
+        }
+    }
+}
+
+impl Stage11 {
+    // ANCHOR: mean_radiance
+    /// The estimate of pixel (x, y): chapter 9's mean of paths through points of the pixel,
+    /// each starting from a point of the lens and followed by chapter 10's loop.
+    pub fn mean_radiance(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        self.mean_of(scene, camera, x, y, radiance)
+    }
+
+    /// The mean of paths through points of the pixel and of the lens, each followed by `path`.
+    pub fn mean_of(
+        &self,
+        scene: &Scene,
+        camera: &CameraRays,
+        x: u32,
+        y: u32,
+        path: impl Fn(&Scene, Ray, &mut PixelRng, f64, bool) -> DVec3,
+    ) -> DVec3 {
+        let Paths {
+            epsilon, roulette, ..
+        } = self.paths;
+        let lens = Lens::of(&scene.camera);
+        self.paths.mean(x, y, |camera_rng, rng| {
+            let (u, v) = pixel_point(&scene.filter, x, y, camera_rng);
+            let ray = match &lens {
+                Some(lens) => self.lens_ray(camera, lens, u, v, camera_rng),
+                None => camera.through(u, v), // a pinhole
+            };
+            path(scene, ray, rng, epsilon, roulette)
+        })
+    }
+    // ANCHOR_END: mean_radiance
+
+    fn lens_ray(
+        &self,
+        camera: &CameraRays,
+        lens: &Lens,
+        u: f64,
+        v: f64,
+        rng: &mut PixelRng,
+    ) -> Ray {
+        match self.mistake {
+            Some(mistake) => mistake.through_lens(camera, lens, u, v, rng),
+            None => through_lens(camera, lens, u, v, rng),
+        }
+    }
+}
+
+impl Stage for Stage11 {
+    const NAME: &'static str = "stage11_depth_of_field";
+
+    fn scene(&self) -> Scene {
+        let scene = scene();
+        Scene {
+            filter: self.filter.unwrap_or(scene.filter),
+            light: PointLight {
+                radius: self.lamp_radius.unwrap_or(scene.light.radius),
+                ..scene.light
+            },
+            camera: common::Camera {
+                aperture_radius: self.aperture_radius.unwrap_or(scene.camera.aperture_radius),
+                focus_distance: self.focus_distance.or(scene.camera.focus_distance),
+                ..scene.camera
+            },
+            ..scene
+        }
+    }
+
+    fn shades(&self, material: &Material) -> bool {
+        matches!(
+            material,
+            Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
+        )
+    }
+
+    fn renders(&self, feature: Feature) -> bool {
+        matches!(
+            feature,
+            Feature::PixelFilter | Feature::SphericalLamp | Feature::ThinLens
+        )
+    }
+
+    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        self.mean_radiance(scene, camera, x, y)
+    }
+
+    fn summary(&self, _scene: &Scene, _width: u32, _height: u32, elapsed: Duration) -> String {
+        self.paths.summary(elapsed)
+    }
+}

@@ -1,0 +1,90 @@
+//! The command line of `stage11_depth_of_field`: the options every stage shares, chapters 8 to
+//! 10's, and this chapter's own.
+
+use clap::{Args, Parser};
+use common::cli::{self, CommonArgs, StageCommand};
+use stage4_shadows::Offset;
+use stage9_antialiasing::{FilterOption, PathOptions};
+use stage10_area_light::LampOption;
+
+use crate::{Mistake, Stage11};
+
+/// Chapter 11, depth of field: a thin lens, focused on the front of the centre sphere.
+///
+/// Run with no options to render the chapter's figure (aperture radius 1.5, focus distance 45)
+/// to stage11_depth_of_field.png; --aperture 0 gives chapter 10's figure, bit for bit. This
+/// chapter runs its own code (no fast engine).
+#[derive(Parser)]
+#[command(name = "stage11_depth_of_field", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+
+    /// How many paths, and their random numbers.
+    #[command(flatten)]
+    pub paths: PathOptions,
+
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
+
+    /// The pixel filter.
+    #[command(flatten)]
+    pub filter: FilterOption,
+
+    /// The lamp's size.
+    #[command(flatten)]
+    pub lamp: LampOption,
+
+    /// The lens.
+    #[command(flatten)]
+    pub lens: LensOptions,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
+}
+
+/// A value parser for a finite number greater than 0.
+pub fn positive(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
+        _ => Err("must be a finite number > 0".to_string()),
+    }
+}
+
+impl StageCommand for Options {
+    type Stage = Stage11;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Stage11 {
+        Stage11 {
+            paths: self.paths.paths(&self.offset),
+            filter: self.filter.filter(),
+            aperture_radius: self.lens.aperture,
+            focus_distance: self.lens.focus,
+            lamp_radius: self.lamp.lamp_radius,
+            mistake: self.mistake,
+        }
+    }
+}
+
+/// The lens of the chapter's scene, chosen on the command line: options of chapters 11 and 12.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct LensOptions {
+    /// The radius of the chapter's lens aperture; 0 makes it chapter 10's pinhole [default:
+    /// 1.5]. A --scene file gives its own
+    #[arg(long, value_name = "R", allow_negative_numbers = true,
+          value_parser = cli::non_negative, conflicts_with = "scene")]
+    pub aperture: Option<f64>,
+
+    /// The distance from the lens to the plane in focus, along the view direction [default:
+    /// 45, the front of the centre sphere]
+    #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = positive,
+          conflicts_with = "scene")]
+    pub focus: Option<f64>,
+}

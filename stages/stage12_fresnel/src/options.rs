@@ -1,0 +1,76 @@
+//! The command line of `stage12_fresnel`: the options every stage shares, chapters 8 to 11's,
+//! and this chapter's own.
+
+use clap::Parser;
+use common::cli::{CommonArgs, StageCommand};
+use stage4_shadows::Offset;
+use stage9_antialiasing::{FilterOption, PathOptions};
+use stage10_area_light::LampOption;
+use stage11_depth_of_field::{LensOptions, Stage11};
+
+use crate::{Mistake, Stage12};
+
+/// Chapter 12, Fresnel: glass that reflects as well as refracts.
+///
+/// Run with no options to render the chapter's figure to stage12_fresnel.png; a scene without
+/// glass gives chapter 11's image, bit for bit. This chapter runs its own code (no fast
+/// engine).
+#[derive(Parser)]
+#[command(name = "stage12_fresnel", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+
+    /// How many paths, and their random numbers.
+    #[command(flatten)]
+    pub paths: PathOptions,
+
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
+
+    /// The pixel filter.
+    #[command(flatten)]
+    pub filter: FilterOption,
+
+    /// The lamp's size.
+    #[command(flatten)]
+    pub lamp: LampOption,
+
+    /// The lens.
+    #[command(flatten)]
+    pub lens: LensOptions,
+
+    /// Render a glass ball inside a furnace, a sphere glowing evenly all around it, instead of
+    /// the chapter's scene: glass that loses or makes no light vanishes
+    #[arg(long, conflicts_with_all = ["scene", "lamp_radius", "aperture", "focus"])]
+    pub furnace: bool,
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
+}
+
+impl StageCommand for Options {
+    type Stage = Stage12;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Stage12 {
+        Stage12 {
+            chapter11: Stage11 {
+                paths: self.paths.paths(&self.offset),
+                filter: self.filter.filter(),
+                aperture_radius: self.lens.aperture,
+                focus_distance: self.lens.focus,
+                lamp_radius: self.lamp.lamp_radius,
+                mistake: None,
+            },
+            furnace: self.furnace,
+            mistake: self.mistake,
+        }
+    }
+}

@@ -1,0 +1,157 @@
+//! The command line of `stage9_antialiasing`: the options every stage shares, chapter 8's, and
+//! this chapter's own. Chapters 10 to 12 reuse [`PathOptions`] and [`FilterOption`].
+
+use clap::{Args, Parser, ValueEnum};
+use common::Filter;
+use common::cli::{CommonArgs, StageCommand};
+use stage4_shadows::Offset;
+
+use crate::magnify::Magnifier;
+use crate::pixel::Paths;
+use crate::scene::{BOX_WIDTH, SIGMA};
+use crate::{Mistake, SAMPLES, Stage9};
+
+/// Chapter 9, anti-aliasing: each path through its own point of the pixel, drawn from a filter.
+///
+/// Run with no options to render the chapter's figure (a Gaussian filter, 100 paths per pixel)
+/// to stage9_antialiasing.png; --filter centre gives chapter 8's Figure 11, bit for bit. This
+/// chapter runs its own code (no fast engine).
+#[derive(Parser)]
+#[command(name = "stage9_antialiasing", version)]
+pub struct Options {
+    /// The options every stage shares.
+    #[command(flatten)]
+    pub common: CommonArgs,
+
+    /// How many paths, and their random numbers.
+    #[command(flatten)]
+    pub paths: PathOptions,
+
+    /// Where rays leaving a surface start.
+    #[command(flatten)]
+    pub offset: Offset,
+
+    /// The pixel filter.
+    #[command(flatten)]
+    pub filter: FilterOption,
+
+    /// Draw a part of the image K times larger, each pixel as a K x K block (the same pixels
+    /// as the full image): aliasing is too small to see otherwise
+    #[arg(long, value_name = "K", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(2..=64))]
+    pub magnify: Option<u32>,
+
+    /// The top-left corner of the part --magnify draws, as fractions of the image's width and
+    /// height
+    #[arg(long, value_name = "X,Y", default_value = "0.5,0.5", value_parser = fractions,
+          requires = "magnify")]
+    pub magnify_at: (f64, f64),
+
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
+}
+
+/// Chapter 8's options for the paths of a pixel, shared by chapters 9 to 12.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct PathOptions {
+    /// Paths per pixel, averaged
+    #[arg(long, default_value_t = SAMPLES, value_name = "N", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub samples: u32,
+
+    /// Seed of the random numbers: the same seed gives the same image, on any number of threads
+    #[arg(
+        long,
+        default_value_t = 0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
+    pub seed: u64,
+
+    /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased, noisier
+    #[arg(long)]
+    pub roulette: bool,
+}
+
+impl PathOptions {
+    /// The paths these options and the offset ask for.
+    pub fn paths(&self, offset: &Offset) -> Paths {
+        Paths {
+            samples: self.samples,
+            seed: self.seed,
+            epsilon: offset.epsilon,
+            roulette: self.roulette,
+        }
+    }
+}
+
+/// The filter of the chapter's scene, chosen on the command line.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct FilterOption {
+    /// The pixel filter of the chapter's scene: centre (every path through the pixel's centre,
+    /// as in chapter 8), box (spread evenly over the pixel) or gaussian (sigma 0.5 pixel)
+    /// [default: the scene's, gaussian]. A --scene file gives its own
+    #[arg(long, value_name = "FILTER", conflicts_with = "scene")]
+    pub filter: Option<FilterKind>,
+}
+
+impl FilterOption {
+    /// The filter asked for, if any.
+    pub fn filter(&self) -> Option<Filter> {
+        self.filter.map(FilterKind::filter)
+    }
+}
+
+/// The filters `--filter` names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum FilterKind {
+    /// Every path through the pixel's centre: chapter 8's pixels
+    Centre,
+    /// Points spread evenly over the pixel
+    Box,
+    /// Points spread as a normal distribution of standard deviation 0.5 pixel
+    Gaussian,
+}
+
+impl FilterKind {
+    /// The filter, with the chapter's size.
+    pub fn filter(self) -> Filter {
+        match self {
+            FilterKind::Centre => Filter::Centre,
+            FilterKind::Box => Filter::Box { width: BOX_WIDTH },
+            FilterKind::Gaussian => Filter::Gaussian { sigma: SIGMA },
+        }
+    }
+}
+
+/// Parses `X,Y`, two numbers from 0 to 1.
+fn fractions(text: &str) -> Result<(f64, f64), String> {
+    let wrong = || "must be two numbers from 0 to 1, as X,Y".to_string();
+    let (x, y) = text.split_once(',').ok_or_else(wrong)?;
+    let parse = |s: &str| match s.trim().parse::<f64>() {
+        Ok(v) if (0.0..=1.0).contains(&v) => Ok(v),
+        _ => Err(wrong()),
+    };
+    Ok((parse(x)?, parse(y)?))
+}
+
+impl StageCommand for Options {
+    type Stage = Stage9;
+
+    fn common(&self) -> &CommonArgs {
+        &self.common
+    }
+
+    fn stage(&self) -> Stage9 {
+        Stage9 {
+            paths: self.paths.paths(&self.offset),
+            filter: self.filter.filter(),
+            magnifier: self.magnify.map(|factor| Magnifier {
+                factor,
+                at: self.magnify_at,
+            }),
+            mistake: self.mistake,
+        }
+    }
+}
