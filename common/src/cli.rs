@@ -93,9 +93,17 @@ fn one_line(error: &clap::Error) -> String {
         .unwrap_or("error: invalid arguments")
         .trim_end();
     match error.kind() {
-        ErrorKind::UnknownArgument
-        | ErrorKind::InvalidSubcommand
-        | ErrorKind::MissingRequiredArgument => {
+        ErrorKind::MissingRequiredArgument => {
+            // clap lists the missing arguments on the lines after the first, indented.
+            let missing: Vec<&str> = text
+                .lines()
+                .skip(1)
+                .take_while(|line| line.starts_with("  "))
+                .map(str::trim)
+                .collect();
+            format!("{first} {} (see --help)", missing.join(", "))
+        }
+        ErrorKind::UnknownArgument | ErrorKind::InvalidSubcommand => {
             format!("{first} (see --help)")
         }
         _ => first.to_string(),

@@ -120,6 +120,31 @@ mod tests {
     }
 
     #[test]
+    fn directions_spread_evenly_over_the_cone() {
+        // Evenly over the solid angle: 1 - cos(theta) is uniform between 0 and 1 - cos(max),
+        // of mean half of it and variance a twelfth of its square; and no side is favoured.
+        let lamp = lamp(3.0);
+        let cone = Cone::towards(&lamp, DVec3::new(-4.0, 1.0, 9.0)).unwrap();
+        let (t1, t2) = tangent_frame(cone.axis);
+        let mut rng = PixelRng::new(8, 7, 6, 5);
+        let n = 100_000;
+        let (mut sum, mut sum_t1, mut sum_t2) = (0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let (direction, _) = cone.sample(&mut rng);
+            sum += (1.0 - direction.dot(cone.axis)) / cone.one_minus_cos_max;
+            sum_t1 += direction.dot(t1);
+            sum_t2 += direction.dot(t2);
+        }
+        let n = f64::from(n);
+        let bound = 5.0 * (1.0 / 12.0 / n).sqrt();
+        assert!((sum / n - 0.5).abs() < bound, "{}", sum / n);
+        let sin_max = (cone.one_minus_cos_max * (2.0 - cone.one_minus_cos_max)).sqrt();
+        for side in [sum_t1, sum_t2] {
+            assert!((side / n).abs() < 5.0 * sin_max / n.sqrt(), "{}", side / n);
+        }
+    }
+
+    #[test]
     fn from_inside_the_lamp_there_is_no_cone() {
         let lamp = lamp(2.0);
         assert!(Cone::towards(&lamp, DVec3::new(1.0, 2.0, 4.0)).is_none());
