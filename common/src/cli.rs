@@ -113,9 +113,17 @@ fn one_line(error: &clap::Error) -> String {
         .unwrap_or("error: invalid arguments")
         .trim_end();
     match error.kind() {
-        ErrorKind::UnknownArgument
-        | ErrorKind::InvalidSubcommand
-        | ErrorKind::MissingRequiredArgument => {
+        ErrorKind::MissingRequiredArgument => {
+            // clap lists the missing arguments on the lines after the first, indented.
+            let missing: Vec<&str> = text
+                .lines()
+                .skip(1)
+                .take_while(|line| line.starts_with("  "))
+                .map(str::trim)
+                .collect();
+            format!("{first} {} (see --help)", missing.join(", "))
+        }
+        ErrorKind::UnknownArgument | ErrorKind::InvalidSubcommand => {
             format!("{first} (see --help)")
         }
         _ => first.to_string(),
@@ -137,6 +145,13 @@ pub fn offset(text: &str) -> Result<f64, String> {
 /// `#[arg(value_parser = cli::power)]`.
 pub fn power(text: &str) -> Result<f64, String> {
     number_in(text, 0.0, crate::scene_file::limits::MAX_POWER)
+}
+
+/// A value parser for a length of at least 0 (a lamp's radius, a lens's aperture),
+/// up to the largest radius a scene file may give: `#[arg(value_parser =
+/// cli::non_negative)]`.
+pub fn non_negative(text: &str) -> Result<f64, String> {
+    number_in(text, 0.0, crate::scene_file::limits::MAX_RADIUS)
 }
 
 fn number_in(text: &str, low: f64, high: f64) -> Result<f64, String> {

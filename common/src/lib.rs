@@ -13,6 +13,8 @@ pub mod bvh;
 pub mod camera;
 pub mod cli;
 pub mod encode;
+pub mod feature;
+pub mod filter;
 pub mod hash;
 pub mod hit;
 pub mod icosphere;
@@ -44,6 +46,8 @@ pub use glam;
 pub use glam::DVec3;
 
 pub use camera::{Camera, CameraRays};
+pub use feature::Feature;
+pub use filter::Filter;
 pub use hit::{Hit, Surface};
 pub use image::Image;
 pub use light::PointLight;

@@ -17,6 +17,7 @@ pub use limits::{
     MAX_POWER, MAX_RADIUS, MAX_SUBDIVISIONS, MAX_TEAPOT_STEPS, MIN_CAMERA_LENGTH,
     MIN_FOV_DEGREES, MIN_IOR, MIN_RADIUS, validate,
 };
+pub use limits::{MAX_FILTER_SIZE, MAX_LAMP_RADIANCE};
 pub use read::{MAX_MODEL_BYTES, MAX_SCENE_BYTES};
 
 /// A scene that cannot be rendered, with where the problem is.
@@ -156,6 +157,7 @@ mod tests {
             light: PointLight {
                 position: DVec3::new(-10.0, 20.0, 40.0),
                 power: 1e5,
+                radius: 0.0,
             },
             spheres: vec![
                 Sphere::new(
@@ -177,6 +179,7 @@ mod tests {
             .into(),
             bounces: 5,
             gamma: 2.2,
+            filter: crate::filter::Filter::Centre,
             meshes: Vec::new(),
             textures: Vec::new(),
         }
@@ -235,6 +238,35 @@ mod tests {
                 |j| j["spheres"][0]["center"] = serde_json::json!([1.0, 2.0]),
                 "spheres[0].center",
             ),
+            (|j| j["light"]["radius"] = (-1.0).into(), "light.radius"),
+            (|j| j["light"]["radius"] = 1e-20.into(), "light.radius"),
+            (
+                |j| j["camera"]["aperture_radius"] = (-0.5).into(),
+                "camera.aperture_radius",
+            ),
+            (
+                |j| j["camera"]["focus_distance"] = 0.0.into(),
+                "camera.focus_distance",
+            ),
+            (
+                |j| j["filter"] = serde_json::json!({"type": "box", "width": 0.0}),
+                "filter.width",
+            ),
+            (
+                |j| {
+                    j["filter"] =
+                        serde_json::json!({"type": "gaussian", "sigma": 1e9})
+                },
+                "filter.sigma",
+            ),
+            (
+                |j| j["filter"] = serde_json::json!({"type": "tent"}),
+                "unknown variant `tent`",
+            ),
+            (
+                |j| j["filter"] = serde_json::json!({"type": "gaussian"}),
+                "missing field `sigma`",
+            ),
         ];
         for (edit, expected) in cases {
             let error = error_of(edit);
@@ -244,6 +276,26 @@ mod tests {
             );
             assert!(!error.contains('\n'), "{error}");
         }
+    }
+
+    #[test]
+    fn the_fields_of_later_chapters_read_back_and_are_left_out_when_unused() {
+        let plain = describe(&scene());
+        let json: serde_json::Value = serde_json::from_str(&plain).unwrap();
+        assert!(json["light"].get("radius").is_none(), "{plain}");
+        assert!(json.get("filter").is_none(), "{plain}");
+        for field in ["aperture_radius", "focus_distance"] {
+            assert!(json["camera"].get(field).is_none(), "{field} in {plain}");
+        }
+        let mut later = scene();
+        later.light.radius = 2.0;
+        later.camera.aperture_radius = 0.5;
+        later.camera.focus_distance = Some(40.0);
+        later.filter = crate::filter::Filter::Gaussian { sigma: 0.5 };
+        let text = describe(&later);
+        assert!(text.contains("\"radius\": 2.0"), "{text}");
+        assert!(text.contains("\"type\": \"gaussian\""), "{text}");
+        assert_eq!(parse(&text).unwrap(), later);
     }
 
     #[test]

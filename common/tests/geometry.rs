@@ -47,12 +47,14 @@ fn scene(spheres: Vec<Sphere>) -> Scene {
         light: PointLight {
             position: DVec3::ZERO,
             power: 1.0,
+            radius: 0.0,
         },
         spheres: spheres.into(),
         bounces: 0,
         gamma: 1.0,
         meshes: Vec::new(),
         textures: Vec::new(),
+        filter: common::Filter::Centre,
     }
 }
 

@@ -7,6 +7,7 @@ use std::time::Instant;
 use common::cli::StageCommand;
 use common::hash::pixel_hash;
 use common::render::{self, Watch};
+use common::run::check_scene;
 use common::scene_file;
 use common::{Scene, Stage};
 
@@ -68,6 +69,10 @@ pub const STAGES: &[StageEntry] = &[
     entry::<stage6_refraction::Options>(false),
     entry::<stage7_gamma::Options>(false),
     entry::<stage8_indirect::Options>(true),
+    entry::<stage9_antialiasing::Options>(false),
+    entry::<stage10_area_light::Options>(false),
+    entry::<stage11_depth_of_field::Options>(false),
+    entry::<stage12_fresnel::Options>(false),
 ];
 
 /// The stage called `name`.
@@ -116,6 +121,7 @@ fn render_with<C: StageCommand>(
         }
         None => stage.scene(),
     };
+    check_scene(&stage, &scene).map_err(FigureError)?;
     let start = Instant::now();
     let rendered = render::render(
         &stage,

@@ -8,11 +8,13 @@
 //! at least `1e-6` from every surface, with a power of at most `1e12`, bounds its
 //! `power / d^2` by `1e24`.
 
+use std::f64::consts::PI;
 use std::fmt;
 
 use glam::DVec3;
 
 use super::SceneError;
+use crate::filter::Filter;
 use crate::material::Material;
 use crate::mesh::{Mesh, Model};
 use crate::scene::Scene;
@@ -55,6 +57,12 @@ pub const MAX_TEAPOT_STEPS: u32 = 128;
 pub const MAX_SUBDIVISIONS: u32 = 7;
 /// The most squares of a checker texture across `u` or `v`.
 pub const MAX_SQUARES: u32 = 10_000;
+/// The widest pixel filter a scene may ask for, in pixels (chapter 9).
+pub const MAX_FILTER_SIZE: f64 = 100.0;
+/// The brightest a spherical lamp may be (chapter 10): its radiance
+/// `power / (4 pi^2 radius^2)` must stay far inside what a 32-bit pixel holds
+/// (3.4e38).
+pub const MAX_LAMP_RADIANCE: f64 = 1e30;
 
 /// Checks the scene's numbers against the limits above, naming the first field out
 /// of them.
@@ -63,6 +71,7 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
     let light = &scene.light;
     position("light.position", light.position)?;
     within("light.power", light.power, 0.0, MAX_POWER, "1e12")?;
+    lamp(scene)?;
     for (index, sphere) in scene.spheres.iter().enumerate() {
         let field = |name: &str| format!("spheres[{index}].{name}");
         position(&field("center"), sphere.center)?;
@@ -123,7 +132,39 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
     if !(scene.gamma > 0.0 && scene.gamma < 10.0) {
         return fail("gamma", "must be between 0 and 10 (exclusive)", scene.gamma);
     }
+    match scene.filter {
+        Filter::Box { width } => up_to("filter.width", width, MAX_FILTER_SIZE),
+        Filter::Gaussian { sigma } => up_to("filter.sigma", sigma, MAX_FILTER_SIZE),
+        _ => Ok(()),
+    }
+}
+
+/// A light's radius (chapter 10): 0 for a point, or a lamp not too bright.
+fn lamp(scene: &Scene) -> Result<(), SceneError> {
+    let light = &scene.light;
+    within("light.radius", light.radius, 0.0, MAX_RADIUS, "1e6")?;
+    if light.is_lamp() {
+        let radiance = light.power / (4.0 * PI * PI * light.radius * light.radius);
+        if radiance.is_nan() || radiance > MAX_LAMP_RADIANCE {
+            return fail(
+                "light.radius",
+                &format!(
+                    "must be 0 (a point) or large enough that the lamp's radiance, power / (4 pi^2 radius^2), is at most {MAX_LAMP_RADIANCE:e} (it is {radiance:e})"
+                ),
+                light.radius,
+            );
+        }
+    }
     Ok(())
+}
+
+/// `0 < value <= high`.
+fn up_to(field: &str, value: f64, high: f64) -> Result<(), SceneError> {
+    if value > 0.0 && value <= high {
+        Ok(())
+    } else {
+        fail(field, &format!("must be > 0 and at most {high}"), value)
+    }
 }
 
 /// A mesh's model and placement (its triangles, once made, are checked by
@@ -248,7 +289,20 @@ fn camera(scene: &Scene) -> Result<(), SceneError> {
         MIN_FOV_DEGREES,
         MAX_FOV_DEGREES,
         "179",
-    )
+    )?;
+    // The lens of chapter 11.
+    let aperture = camera.aperture_radius;
+    within("camera.aperture_radius", aperture, 0.0, MAX_RADIUS, "1e6")?;
+    if let Some(focus) = camera.focus_distance
+        && !(focus > 0.0 && focus <= MAX_COORDINATE)
+    {
+        return fail(
+            "camera.focus_distance",
+            "must be > 0 and at most 1e6",
+            focus,
+        );
+    }
+    Ok(())
 }
 
 fn fail<T: fmt::Debug>(
@@ -299,6 +353,7 @@ mod tests {
             light: PointLight {
                 position: DVec3::new(-10.0, 20.0, 40.0),
                 power: 1e5,
+                radius: 0.0,
             },
             spheres: vec![Sphere::new(
                 "ball",
@@ -309,6 +364,7 @@ mod tests {
             .into(),
             bounces: 5,
             gamma: 2.2,
+            filter: Filter::Centre,
             meshes: Vec::new(),
             textures: Vec::new(),
         }

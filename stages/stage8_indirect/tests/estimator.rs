@@ -34,10 +34,12 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
             look_at: DVec3::new(0.0, 0.0, -1.0),
             up: DVec3::Y,
             fov_degrees: 60.0,
+            ..Camera::course()
         },
         light: PointLight {
             position: light,
             power: POWER,
+            radius: 0.0,
         },
         spheres: vec![Sphere::new(
             "inside",
@@ -52,6 +54,7 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
         gamma: 1.0,
         meshes: Vec::new(),
         textures: Vec::new(),
+        filter: common::Filter::Centre,
     }
 }
 
