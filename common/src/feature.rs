@@ -14,6 +14,8 @@ pub enum Feature {
     SphericalLamp,
     /// A lens with an aperture (`camera.aperture_radius`): chapter 11.
     ThinLens,
+    /// A mesh of triangles (`meshes`): chapter 13.
+    TriangleMesh,
 }
 
 impl Feature {
@@ -23,6 +25,7 @@ impl Feature {
             Feature::PixelFilter => "pixel filters",
             Feature::SphericalLamp => "spherical lamps",
             Feature::ThinLens => "thin lenses",
+            Feature::TriangleMesh => "triangle meshes",
         }
     }
 
@@ -32,6 +35,7 @@ impl Feature {
             Feature::PixelFilter => "stage9_antialiasing",
             Feature::SphericalLamp => "stage10_area_light",
             Feature::ThinLens => "stage11_depth_of_field",
+            Feature::TriangleMesh => "stage13_meshes",
         }
     }
 }
@@ -61,6 +65,10 @@ impl Scene {
                     self.camera.aperture_radius
                 ),
             ));
+        }
+        for (index, mesh) in self.meshes.iter().enumerate() {
+            let model = mesh.model.name();
+            used.push((Feature::TriangleMesh, format!("meshes[{index}] is {model}")));
         }
         used
     }

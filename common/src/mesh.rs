@@ -82,6 +82,20 @@ pub struct Mesh {
 }
 // ANCHOR_END: mesh
 
+impl Model {
+    /// The model as a message names it: "the bunny", "the OBJ model cube.obj".
+    pub fn name(&self) -> String {
+        match self {
+            Model::Bunny => "the bunny".to_string(),
+            Model::Teapot { steps } => format!("the teapot of {steps} steps"),
+            Model::Icosphere { subdivisions } => {
+                format!("the icosphere of {subdivisions} subdivisions")
+            }
+            Model::Obj { file } => format!("the OBJ model {}", file.display()),
+        }
+    }
+}
+
 fn one() -> f64 {
     1.0
 }

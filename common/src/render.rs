@@ -83,6 +83,8 @@ pub fn render<S: Stage>(
     threads: usize,
     watch: &Watch<'_>,
 ) -> Result<Rendered, RenderError> {
+    let prepared = stage.prepare(scene); // chapter 14: each mesh's BVH
+    let scene = &*prepared;
     let camera = scene.camera.rays(width, height);
     let mut image = Image::try_new(width, height)
         .map_err(|bytes| RenderError::OutOfMemory { bytes })?;

@@ -168,6 +168,18 @@ pub fn check_scene<S: Stage>(stage: &S, scene: &Scene) -> Result<(), String> {
             ));
         }
     }
+    for (index, mesh) in scene.meshes.iter().enumerate() {
+        let material = &mesh.material;
+        if !stage.shades(material) {
+            return Err(format!(
+                "meshes[{index}] is {}, which {} cannot shade ({} surfaces arrive in {})",
+                material.name(),
+                S::NAME,
+                material.name(),
+                material.first_stage(),
+            ));
+        }
+    }
     for (feature, field) in scene.features() {
         if !stage.renders(feature) {
             return Err(format!(

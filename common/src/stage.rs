@@ -1,6 +1,7 @@
 //! What a stage is to the rest of the course: a scene, the materials it can shade,
 //! and the radiance of a pixel.
 
+use std::borrow::Cow;
 use std::time::Duration;
 
 use glam::DVec3;
@@ -31,6 +32,12 @@ pub trait Stage: Sync {
     /// it cannot shade. None, by default: chapters 1 to 8 render none of them.
     fn renders(&self, _feature: Feature) -> bool {
         false
+    }
+
+    /// The scene made ready to render, before the first pixel: chapter 14 builds a
+    /// bounding volume hierarchy over each mesh here. By default, the scene as it is.
+    fn prepare<'a>(&self, scene: &'a Scene) -> Cow<'a, Scene> {
+        Cow::Borrowed(scene)
     }
 
     /// The linear radiance of pixel (x, y), row 0 at the top.

@@ -1,0 +1,103 @@
+//! Chapter 13's paths: chapter 12's loop, with rays leaving a surface offset along
+//! the geometric normal.
+
+use common::random::PixelRng;
+use common::{DVec3, Hit, Material, Ray, Scene};
+use stage5_mirror::reflect;
+use stage8_indirect::{cosine_direction, survives};
+use stage10_area_light::Lamp;
+
+use crate::glass::glass;
+use crate::light::{above, direct_from_lamp, direct_light};
+
+/// What a path makes of each hit before shading it (the scene is the one hit).
+pub type Seen = for<'a> fn(&'a Scene, Hit<'a>) -> Hit<'a>;
+
+/// The light one random path brings back along `ray`: [`path`] with every hit
+/// shaded as it is.
+pub fn radiance(
+    scene: &Scene,
+    ray: Ray,
+    rng: &mut PixelRng,
+    epsilon: f64,
+    roulette: bool,
+) -> DVec3 {
+    path(scene, ray, rng, epsilon, roulette, |_, hit| hit)
+}
+
+// ANCHOR: path
+/// The light one random path brings back along `ray`: chapter 12's loop, where
+/// meshes are hit like spheres (`scene.hit` meets both), shaded with their smooth
+/// normal, and every ray leaving a surface starts along its geometric normal
+/// ([`above`]). `seen` is what the loop makes of each hit (the chapter's mistakes
+/// change it; [`radiance`] leaves it alone). Without meshes, this is chapter 12's
+/// loop exactly: for a sphere both normals are the same.
+pub fn path(
+    scene: &Scene,
+    ray: Ray,
+    rng: &mut PixelRng,
+    epsilon: f64,
+    roulette: bool,
+    seen: Seen,
+) -> DVec3 {
+    let lamp = Lamp::of(&scene.light);
+    let mut radiance = DVec3::ZERO;
+    let mut weight = DVec3::ONE;
+    let mut ray = ray;
+    let mut bounces_left = scene.bounces;
+    let mut lamp_counts = true; // whether the lamp's light is still to be added
+    loop {
+        let hit = scene.hit(&ray);
+        if let Some(lamp) = &lamp
+            && lamp.met_first(&ray, hit.map(|hit| hit.t))
+        {
+            if lamp_counts {
+                radiance += weight * lamp.radiance;
+            }
+            return radiance; // the lamp is black: nothing goes on from it
+        }
+        let Some(hit) = hit.map(|hit| seen(scene, hit)) else {
+            return radiance; // the path leaves the scene
+        };
+        let (normal, lift) = (hit.normal, above(&hit, epsilon));
+        ray = match *hit.material {
+            Material::Diffuse { albedo } => {
+                match &lamp {
+                    None => {
+                        radiance +=
+                            weight * direct_light(scene, &hit, albedo, epsilon)
+                    }
+                    Some(lamp) => match direct_from_lamp(
+                        scene, &hit, albedo, lamp, epsilon, rng,
+                    ) {
+                        Some(direct) => {
+                            radiance += weight * direct;
+                            lamp_counts = false; // counted: not again if met
+                        }
+                        None => lamp_counts = true, // inside the lamp
+                    },
+                }
+                if bounces_left == 0 {
+                    return radiance;
+                }
+                weight *= albedo;
+                if roulette && !survives(&mut weight, albedo, rng) {
+                    return radiance;
+                }
+                Ray::new(lift, cosine_direction(normal, rng))
+            }
+            _ if bounces_left == 0 => return radiance,
+            Material::Mirror => {
+                lamp_counts = true; // a mirror shows the lamp
+                Ray::new(lift, reflect(ray.direction, normal))
+            }
+            Material::Glass { ior } => {
+                lamp_counts = true;
+                glass(&ray, &hit, ior, epsilon, rng)
+            }
+            _ => return radiance, // not shaded here: refused before rendering
+        };
+        bounces_left -= 1;
+    }
+}
+// ANCHOR_END: path
