@@ -14,6 +14,19 @@ pub struct Aabb {
     pub max: DVec3,
 }
 
+// ANCHOR: inverse
+/// `1 / d` for each component of a ray's direction, for [`Aabb::entry`]. Where a
+/// component is 0 (a ray parallel to a face), its inverse is made the largest
+/// finite number rather than infinity, so that no `0 * infinity` (NaN) arises: a
+/// ray in the plane of a face then counts as inside the slab (a slab of some
+/// thickness, as every padded box has), and a ray beside it enters it at a distance
+/// so great that it never does.
+pub fn inverse(direction: DVec3) -> DVec3 {
+    let largest = DVec3::splat(f64::MAX);
+    direction.recip().clamp(-largest, largest)
+}
+// ANCHOR_END: inverse
+
 impl Aabb {
     /// The box that holds nothing: any point or box added to it is the new box.
     pub const EMPTY: Aabb = Aabb {
@@ -95,37 +108,20 @@ impl Aabb {
 
     // ANCHOR: entry
     /// Where the ray enters the box, if it meets it between its origin and `t_max`
-    /// (a ray that starts inside enters at 0). The box must not be empty.
+    /// (a ray that starts inside enters at 0). `inverse` is [`inverse`] of the
+    /// ray's direction, worked out once per ray, since a ray meets many boxes.
     ///
-    /// The box is the overlap of three slabs, one per axis, such as `min.x <= x <=
-    /// max.x`. The ray is inside the x slab for `t` between `(min.x - o.x) / d.x`
-    /// and `(max.x - o.x) / d.x`, and inside the box where it is inside all three:
-    /// from the latest entry to the earliest exit. A ray parallel to a slab (`d.x =
-    /// 0`) is inside it for every `t` or for none.
-    pub fn entry(&self, ray: &Ray, t_max: f64) -> Option<f64> {
-        debug_assert!(!self.is_empty(), "an empty box has no entry");
-        let mut near = 0.0;
-        let mut far = t_max;
-        for axis in 0..3 {
-            let (o, d) = (ray.origin[axis], ray.direction[axis]);
-            let (low, high) = (self.min[axis], self.max[axis]);
-            if d == 0.0 {
-                if o < low || o > high {
-                    return None; // parallel to this slab and outside it
-                }
-                continue;
-            }
-            let (mut t0, mut t1) = ((low - o) / d, (high - o) / d);
-            if t0 > t1 {
-                std::mem::swap(&mut t0, &mut t1); // the ray goes towards -axis
-            }
-            near = f64::max(near, t0);
-            far = f64::min(far, t1);
-            if near > far {
-                return None; // it leaves one slab before it enters another
-            }
-        }
-        Some(near)
+    /// The box is the overlap of three slabs, one per axis, such as
+    /// `min.x <= x <= max.x`. The ray is inside the x slab for `t` between
+    /// `(min.x - o.x) / d.x` and `(max.x - o.x) / d.x` (in either order, as it
+    /// goes towards +x or -x), and inside the box where it is inside all three:
+    /// from the latest entry to the earliest exit.
+    pub fn entry(&self, ray: &Ray, inverse: DVec3, t_max: f64) -> Option<f64> {
+        let t0 = (self.min - ray.origin) * inverse;
+        let t1 = (self.max - ray.origin) * inverse;
+        let near = t0.min(t1).max_element().max(0.0);
+        let far = t0.max(t1).min_element().min(t_max);
+        (near <= far).then_some(near)
     }
     // ANCHOR_END: entry
 }
@@ -141,33 +137,64 @@ mod tests {
     #[test]
     fn a_ray_through_the_box_enters_where_it_crosses_the_first_face() {
         let ray = Ray::new(DVec3::new(0.5, 0.5, 5.0), DVec3::NEG_Z);
-        assert_eq!(unit_box().entry(&ray, f64::INFINITY), Some(4.0));
-        assert_eq!(unit_box().entry(&ray, 3.0), None, "the box is beyond t_max");
+        assert_eq!(
+            unit_box().entry(&ray, inverse(ray.direction), f64::INFINITY),
+            Some(4.0)
+        );
+        assert_eq!(
+            unit_box().entry(&ray, inverse(ray.direction), 3.0),
+            None,
+            "the box is beyond t_max"
+        );
     }
 
     #[test]
     fn a_ray_from_inside_enters_at_zero_and_one_beside_the_box_misses() {
         let inside = Ray::new(DVec3::splat(0.5), DVec3::X);
-        assert_eq!(unit_box().entry(&inside, 10.0), Some(0.0));
+        assert_eq!(
+            unit_box().entry(&inside, inverse(inside.direction), 10.0),
+            Some(0.0)
+        );
         let beside = Ray::new(DVec3::new(2.0, 0.5, 5.0), DVec3::NEG_Z);
-        assert_eq!(unit_box().entry(&beside, 10.0), None);
+        assert_eq!(
+            unit_box().entry(&beside, inverse(beside.direction), 10.0),
+            None
+        );
         let behind = Ray::new(DVec3::new(0.5, 0.5, 5.0), DVec3::Z);
-        assert_eq!(unit_box().entry(&behind, 10.0), None);
+        assert_eq!(
+            unit_box().entry(&behind, inverse(behind.direction), 10.0),
+            None
+        );
     }
 
     #[test]
     fn rays_along_an_axis_and_flat_boxes_are_handled() {
-        // A flat box in the plane z = 0: a ray in that plane along x, and one
-        // across it.
+        // A flat box in the plane z = 0, and padded: rays in that plane along x,
+        // across it, and just above it.
         let flat =
             Aabb::around([DVec3::new(0.0, 0.0, 0.0), DVec3::new(1.0, 1.0, 0.0)]);
+        let padded = flat.padded();
+        let entry = |ray: &Ray| padded.entry(ray, inverse(ray.direction), 10.0);
         let along = Ray::new(DVec3::new(-1.0, 0.5, 0.0), DVec3::X);
-        assert_eq!(flat.entry(&along, 10.0), Some(1.0));
+        assert!((entry(&along).unwrap() - 1.0).abs() < 1e-8);
         let across = Ray::new(DVec3::new(0.5, 0.5, 1.0), DVec3::NEG_Z);
-        assert_eq!(flat.entry(&across, 10.0), Some(1.0));
-        let above = Ray::new(DVec3::new(-1.0, 0.5, 1e-300), DVec3::X);
-        assert_eq!(flat.entry(&above, 10.0), None);
-        assert!(flat.padded().entry(&above, 10.0).is_some());
+        assert!((entry(&across).unwrap() - 1.0).abs() < 1e-8);
+        let just_above = Ray::new(DVec3::new(-1.0, 0.5, 1e-300), DVec3::X);
+        assert!(entry(&just_above).is_some());
+        let above = Ray::new(DVec3::new(-1.0, 0.5, 1e-3), DVec3::X);
+        assert_eq!(entry(&above), None);
+        // On a face of a box with thickness, a ray along the face is inside.
+        let on_face = Ray::new(DVec3::new(-1.0, 0.0, 0.5), DVec3::X);
+        let unit = Aabb::around([DVec3::ZERO, DVec3::ONE]);
+        assert_eq!(
+            unit.entry(&on_face, inverse(on_face.direction), 10.0),
+            Some(1.0)
+        );
+        // Without padding, a flat box is met only by rays that cross its plane.
+        assert_eq!(
+            flat.entry(&across, inverse(across.direction), 10.0),
+            Some(1.0)
+        );
     }
 
     #[test]

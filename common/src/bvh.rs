@@ -11,7 +11,7 @@
 
 use glam::DVec3;
 
-use crate::aabb::Aabb;
+use crate::aabb::{self, Aabb};
 use crate::ray::Ray;
 use crate::triangle::{self, TriangleHit};
 use crate::triangle_mesh::TriangleMesh;
@@ -46,6 +46,18 @@ pub struct Bvh {
     nodes: Vec<Node>,
     /// Triangle numbers, grouped so that each leaf's are together.
     order: Vec<u32>,
+    /// The corners of those triangles, in the same order: a leaf's lie side by side
+    /// in memory, where the traversal reads them.
+    corners: Vec<[DVec3; 3]>,
+}
+
+/// What a node's box is drawn around.
+#[derive(Clone, Copy)]
+enum Boxes {
+    /// Every corner of its triangles: the box holds them.
+    AroundTriangles,
+    /// Only their centres (the mistake).
+    AroundCentres,
 }
 
 /// A triangle as the build sees it: its box and the centre of that box.
@@ -63,6 +75,10 @@ impl Bvh {
     /// ([`Aabb::padded`]), so that rounding never lets a box turn away a ray that
     /// hits a triangle inside it.
     pub fn build(mesh: &TriangleMesh) -> Bvh {
+        Bvh::build_with(mesh, Boxes::AroundTriangles)
+    }
+
+    fn build_with(mesh: &TriangleMesh, boxes: Boxes) -> Bvh {
         let mut items: Vec<Item> = (0..mesh.triangles.len())
             .map(|index| {
                 let bounds = Aabb::around(mesh.corners(index));
@@ -77,22 +93,31 @@ impl Bvh {
             .collect();
         let mut bvh = Bvh::default();
         if !items.is_empty() {
-            bvh.grow(&mut items, 0);
+            bvh.grow(&mut items, 0, boxes);
         }
+        bvh.corners = bvh
+            .order
+            .iter()
+            .map(|&i| mesh.corners(i as usize))
+            .collect();
         bvh
     }
 
     /// Adds the node over `items` and, below it, its children; returns its number.
     /// Leaves are made left to right, so each one's triangles go on at the end of
     /// `order`.
-    fn grow(&mut self, items: &mut [Item], depth: usize) -> usize {
+    fn grow(&mut self, items: &mut [Item], depth: usize, boxes: Boxes) -> usize {
         let offset = self.order.len();
         let bounds = items
             .iter()
             .fold(Aabb::EMPTY, |b, item| b.union(item.bounds));
+        let drawn = match boxes {
+            Boxes::AroundTriangles => bounds.padded(),
+            Boxes::AroundCentres => Aabb::around(items.iter().map(|i| i.centre)),
+        };
         let node = self.nodes.len();
         self.nodes.push(Node {
-            bounds: bounds.padded(),
+            bounds: drawn,
             first: offset as u32,
             count: items.len() as u32,
             axis: 0,
@@ -107,10 +132,10 @@ impl Bvh {
             return node;
         };
         let (low, high) = items.split_at_mut(middle);
-        self.grow(low, depth + 1); // the first child, at node + 1
-        let second = self.grow(high, depth + 1);
+        self.grow(low, depth + 1, boxes); // the first child, at node + 1
+        let second = self.grow(high, depth + 1, boxes);
         self.nodes[node] = Node {
-            bounds: bounds.padded(),
+            bounds: drawn,
             first: second as u32,
             count: 0,
             axis: axis as u8,
@@ -118,6 +143,14 @@ impl Bvh {
         node
     }
     // ANCHOR_END: build
+
+    /// The tree built with its boxes drawn around the triangles' centres, not their
+    /// corners: chapter 14's classic mistake (`--mistake centre-boxes`), drawn on
+    /// purpose. A triangle reaches out of such a box, and a ray through the part
+    /// that reaches out never tests it.
+    pub fn build_around_centres(mesh: &TriangleMesh) -> Bvh {
+        Bvh::build_with(mesh, Boxes::AroundCentres)
+    }
 
     /// Number of boxes in the tree.
     pub fn node_count(&self) -> usize {
@@ -142,16 +175,12 @@ impl Bvh {
     }
 
     // ANCHOR: closest
-    /// The triangle of `mesh` (the mesh the tree was built over) that the ray meets
-    /// first, closer than `t_max`: [`TriangleMesh::closest`]'s answer, found by
+    /// The triangle that the ray meets first, closer than `t_max`: the answer of
+    /// [`TriangleMesh::closest`] on the mesh the tree was built over, found by
     /// visiting only the boxes the ray crosses before the nearest hit so far, the
     /// nearer child first.
-    pub fn closest(
-        &self,
-        mesh: &TriangleMesh,
-        ray: &Ray,
-        t_max: f64,
-    ) -> Option<(usize, TriangleHit)> {
+    pub fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)> {
+        let inverse = aabb::inverse(ray.direction); // for every box the ray meets
         let mut closest: Option<(usize, TriangleHit)> = None;
         let mut nearest = t_max;
         let mut stack = [0u32; MAX_DEPTH]; // nodes still to visit
@@ -159,7 +188,7 @@ impl Bvh {
         let mut node = 0;
         while !self.nodes.is_empty() {
             let n = &self.nodes[node];
-            if n.bounds.entry(ray, nearest).is_some() {
+            if n.bounds.entry(ray, inverse, nearest).is_some() {
                 if n.count == 0 {
                     // Visit the child on the ray's side of the split first; the
                     // other waits.
@@ -173,16 +202,14 @@ impl Bvh {
                     node = near;
                     continue;
                 }
-                for &index in
-                    &self.order[n.first as usize..(n.first + n.count) as usize]
-                {
-                    let index = index as usize;
-                    let Some(hit) = triangle::intersect(ray, mesh.corners(index))
+                for i in n.first as usize..(n.first + n.count) as usize {
+                    let Some(hit) = triangle::intersect(ray, self.corners[i])
                     else {
                         continue;
                     };
                     // Nearer, or as near and first in the mesh: the brute-force
                     // loop's winner.
+                    let index = self.order[i] as usize;
                     let wins = hit.t < nearest
                         || closest.is_some_and(|(best, _)| {
                             hit.t == nearest && index < best
@@ -204,25 +231,25 @@ impl Bvh {
     // ANCHOR_END: closest
 
     // ANCHOR: any_closer
-    /// Whether the ray meets a triangle of `mesh` closer than `t_max`: the shadow
-    /// ray's question, answered at the first such triangle found (any-hit).
-    pub fn any_closer(&self, mesh: &TriangleMesh, ray: &Ray, t_max: f64) -> bool {
+    /// Whether the ray meets a triangle closer than `t_max`: the shadow ray's
+    /// question, answered at the first such triangle found (any-hit).
+    pub fn any_closer(&self, ray: &Ray, t_max: f64) -> bool {
+        let inverse = aabb::inverse(ray.direction);
         let mut stack = [0u32; MAX_DEPTH];
         let mut waiting = 0;
         let mut node = 0;
         while !self.nodes.is_empty() {
             let n = &self.nodes[node];
-            if n.bounds.entry(ray, t_max).is_some() {
+            if n.bounds.entry(ray, inverse, t_max).is_some() {
                 if n.count == 0 {
                     stack[waiting] = n.first;
                     waiting += 1;
                     node += 1;
                     continue;
                 }
-                let leaf =
-                    &self.order[n.first as usize..(n.first + n.count) as usize];
-                if leaf.iter().any(|&index| {
-                    triangle::intersect(ray, mesh.corners(index as usize))
+                let leaf = n.first as usize..(n.first + n.count) as usize;
+                if self.corners[leaf].iter().any(|&corners| {
+                    triangle::intersect(ray, corners)
                         .is_some_and(|hit| hit.t < t_max)
                 }) {
                     return true;
@@ -343,7 +370,7 @@ mod tests {
         let mesh = TriangleMesh::default();
         let bvh = Bvh::build(&mesh);
         let ray = Ray::new(DVec3::ZERO, DVec3::X);
-        assert_eq!(bvh.closest(&mesh, &ray, f64::INFINITY), None);
-        assert!(!bvh.any_closer(&mesh, &ray, f64::INFINITY));
+        assert_eq!(bvh.closest(&ray, f64::INFINITY), None);
+        assert!(!bvh.any_closer(&ray, f64::INFINITY));
     }
 }

@@ -68,7 +68,10 @@ impl Scene {
         }
         for (index, mesh) in self.meshes.iter().enumerate() {
             let model = mesh.model.name();
-            used.push((Feature::TriangleMesh, format!("meshes[{index}] is {model}")));
+            used.push((
+                Feature::TriangleMesh,
+                format!("meshes[{index}] is {model}"),
+            ));
         }
         used
     }

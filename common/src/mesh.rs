@@ -177,7 +177,7 @@ impl Mesh {
     /// answer.
     pub fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)> {
         match &self.bvh {
-            Some(bvh) => bvh.closest(&self.triangles, ray, t_max),
+            Some(bvh) => bvh.closest(ray, t_max),
             None => self.triangles.closest(ray, t_max),
         }
     }
@@ -185,7 +185,7 @@ impl Mesh {
     /// Whether the ray meets a triangle closer than `t_max`.
     pub fn any_closer(&self, ray: &Ray, t_max: f64) -> bool {
         match &self.bvh {
-            Some(bvh) => bvh.any_closer(&self.triangles, ray, t_max),
+            Some(bvh) => bvh.any_closer(ray, t_max),
             None => self.triangles.any_closer(ray, t_max),
         }
     }

@@ -132,10 +132,10 @@ proptest! {
         for (ray, t_max) in rays {
             for limit in [f64::INFINITY, t_max] {
                 let brute = bits(mesh.closest(&ray, limit));
-                let tree = bits(bvh.closest(&mesh, &ray, limit));
+                let tree = bits(bvh.closest(&ray, limit));
                 prop_assert_eq!(tree, brute, "ray {:?}, t_max {}", ray, limit);
                 prop_assert_eq!(
-                    bvh.any_closer(&mesh, &ray, limit),
+                    bvh.any_closer(&ray, limit),
                     mesh.any_closer(&ray, limit),
                     "ray {:?}, t_max {}", ray, limit
                 );
@@ -163,7 +163,7 @@ fn ties_on_shared_edges_go_to_the_first_triangle_as_in_brute_force() {
         let brute = bits(mesh.closest(&ray, f64::INFINITY));
         assert!(brute.is_some());
         assert_eq!(
-            bits(bvh.closest(&mesh, &ray, f64::INFINITY)),
+            bits(bvh.closest(&ray, f64::INFINITY)),
             brute,
             "x = {}",
             f64::from(i) * 0.5

@@ -19,7 +19,13 @@ pub fn below(hit: &Hit, epsilon: f64) -> common::DVec3 {
 /// Chapter 12's glass: reflected with the Fresnel probability, refracted otherwise,
 /// about the smooth normal; the reflected ray starts [`above`] the surface and the
 /// refracted one [`below`] it.
-pub fn glass(ray: &Ray, hit: &Hit, ior: f64, epsilon: f64, rng: &mut PixelRng) -> Ray {
+pub fn glass(
+    ray: &Ray,
+    hit: &Hit,
+    ior: f64,
+    epsilon: f64,
+    rng: &mut PixelRng,
+) -> Ray {
     let eta = if hit.outside { 1.0 / ior } else { ior };
     let normal = hit.normal;
     // The smooth normal may lean past a grazing ray: then the ray arrives along the

@@ -55,7 +55,9 @@ impl Stage13 {
         x: u32,
         y: u32,
     ) -> DVec3 {
-        self.chapter12.chapter11.mean_of(scene, camera, x, y, radiance)
+        self.chapter12
+            .chapter11
+            .mean_of(scene, camera, x, y, radiance)
     }
     // ANCHOR_END: mean_radiance
 }

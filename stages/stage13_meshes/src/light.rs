@@ -23,7 +23,12 @@ pub fn above(hit: &Hit, epsilon: f64) -> DVec3 {
 /// behind the surface or something lies between. The shadow ray starts
 /// [`above`] the surface and asks only whether something is in the way
 /// ([`Scene::blocked`]).
-pub fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DVec3 {
+pub fn direct_light(
+    scene: &Scene,
+    hit: &Hit,
+    albedo: DVec3,
+    epsilon: f64,
+) -> DVec3 {
     let light = &scene.light;
     let to_light = light.position - hit.point;
     let d2 = to_light.length_squared();

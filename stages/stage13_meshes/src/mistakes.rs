@@ -36,4 +36,3 @@ impl Mistake {
     }
     // ANCHOR_END: seen
 }
-

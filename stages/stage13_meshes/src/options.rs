@@ -44,7 +44,12 @@ pub struct Options {
     pub lens: LensOptions,
 
     /// What stands in the middle of the chapter's room
-    #[arg(long, value_name = "MODEL", default_value = "teapot", conflicts_with = "scene")]
+    #[arg(
+        long,
+        value_name = "MODEL",
+        default_value = "teapot",
+        conflicts_with = "scene"
+    )]
     pub model: Centre,
 
     /// How finely the teapot or the icosphere is made: squares along each side of a

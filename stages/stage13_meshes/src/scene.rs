@@ -54,7 +54,8 @@ pub fn in_room(mut room: Scene, centre: Centre, detail: Option<u32>) -> Scene {
             (Model::Teapot { steps }, 5.0, -40.0, floor)
         }
     };
-    room.meshes.push(placed(centre, model, scale, turn, position, ball.material));
+    room.meshes
+        .push(placed(centre, model, scale, turn, position, ball.material));
     room
 }
 // ANCHOR_END: in_room

@@ -1,0 +1,109 @@
+//! # Chapter 14: a bounding volume hierarchy
+//!
+//! Chapter 13 tests every triangle for every ray: the bunny's 3674 triangles make
+//! each ray thousands of times dearer than in a room of spheres. A bounding volume
+//! hierarchy (BVH) puts the triangles in boxes, two boxes in a bigger box, up to one
+//! box around the whole mesh. A ray that misses a box skips everything in it, so a
+//! ray tests a few dozen boxes and a few triangles. The tree is built once per mesh
+//! before rendering (`Stage::prepare`), by the surface area heuristic, the same way
+//! every time; it is walked near child first for the closest hit, and shadow rays
+//! stop at the first triangle in the way. It finds exactly the hits that testing
+//! every triangle finds (a property test checks it), so the stage renders chapter
+//! 13's pixels, bit for bit, only sooner.
+
+mod mistakes;
+mod options;
+
+pub use mistakes::Mistake;
+pub use options::Options;
+
+use std::borrow::Cow;
+use std::sync::Arc;
+use std::time::Duration;
+
+use common::bvh::Bvh;
+use common::{CameraRays, DVec3, Feature, Material, Scene, Stage};
+use stage13_meshes::{Centre, Stage13, in_room};
+
+/// The stage: the chapter's figure, the bunny, or another model.
+#[derive(Clone, Copy, Debug)]
+pub struct Stage14 {
+    /// Chapter 13's paths, filter, lamp, lens and model.
+    pub chapter13: Stage13,
+    /// Draw the chapter's classic mistake instead.
+    pub mistake: Option<Mistake>,
+}
+
+impl Default for Stage14 {
+    fn default() -> Self {
+        Stage14 {
+            chapter13: Stage13 {
+                centre: Centre::Bunny,
+                ..Stage13::default()
+            },
+            mistake: None,
+        }
+    }
+}
+
+impl Stage14 {
+    // ANCHOR: prepare
+    /// The scene with a BVH built over each of its meshes that has none; the mesh's
+    /// queries use it from then on ([`Mesh::closest`](common::Mesh::closest)).
+    pub fn with_bvhs(&self, scene: &Scene) -> Scene {
+        let mut scene = scene.clone();
+        for mesh in scene.meshes.iter_mut().filter(|mesh| mesh.bvh.is_none()) {
+            let bvh = match self.mistake {
+                Some(mistake) => mistake.build(&mesh.triangles),
+                None => Bvh::build(&mesh.triangles),
+            };
+            mesh.bvh = Some(Arc::new(bvh));
+        }
+        scene
+    }
+    // ANCHOR_END: prepare
+}
+
+impl Stage for Stage14 {
+    const NAME: &'static str = "stage14_bvh";
+
+    fn scene(&self) -> Scene {
+        let chapter13 = &self.chapter13;
+        in_room(
+            chapter13.chapter12.scene(),
+            chapter13.centre,
+            chapter13.detail,
+        )
+    }
+
+    fn shades(&self, material: &Material) -> bool {
+        self.chapter13.shades(material)
+    }
+
+    fn renders(&self, feature: Feature) -> bool {
+        self.chapter13.renders(feature)
+    }
+
+    fn prepare<'a>(&self, scene: &'a Scene) -> Cow<'a, Scene> {
+        if scene.meshes.iter().all(|mesh| mesh.bvh.is_some()) {
+            return Cow::Borrowed(scene); // no mesh, or every tree built already
+        }
+        Cow::Owned(self.with_bvhs(scene))
+    }
+
+    /// Chapter 13's pixel: its loop asks the scene, whose meshes now answer through
+    /// their BVH.
+    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        self.chapter13.pixel(scene, camera, x, y)
+    }
+
+    fn summary(
+        &self,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        elapsed: Duration,
+    ) -> String {
+        self.chapter13.summary(scene, width, height, elapsed)
+    }
+}
