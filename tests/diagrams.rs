@@ -118,9 +118,9 @@ fn every_diagram_is_a_well_formed_svg_that_scales() {
         }
         let elements = balanced(&svg).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(elements > 10, "{name} has {elements} elements");
-        assert!(diagram.chapter >= 1 && diagram.chapter <= 8, "{name}");
+        assert!(diagram.chapter >= 1 && diagram.chapter <= 15, "{name}");
     }
-    for chapter in 1..=8 {
+    for chapter in (1..=8).chain(13..=15) {
         assert!(
             DIAGRAMS.iter().any(|d| d.chapter == chapter),
             "chapter {chapter} has no diagram"

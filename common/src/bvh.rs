@@ -152,6 +152,30 @@ impl Bvh {
         Bvh::build_with(mesh, Boxes::AroundCentres)
     }
 
+    /// The boxes of the tree down to `deepest` levels below the root, each with its
+    /// level (0 for the root), in depth-first order: for the book's diagram.
+    pub fn boxes(&self, deepest: usize) -> Vec<(usize, Aabb)> {
+        fn visit(
+            bvh: &Bvh,
+            node: usize,
+            level: usize,
+            deepest: usize,
+            out: &mut Vec<(usize, Aabb)>,
+        ) {
+            let n = bvh.nodes[node];
+            out.push((level, n.bounds));
+            if n.count == 0 && level < deepest {
+                visit(bvh, node + 1, level + 1, deepest, out);
+                visit(bvh, n.first as usize, level + 1, deepest, out);
+            }
+        }
+        let mut out = Vec::new();
+        if !self.nodes.is_empty() {
+            visit(self, 0, 0, deepest, &mut out);
+        }
+        out
+    }
+
     /// Number of boxes in the tree.
     pub fn node_count(&self) -> usize {
         self.nodes.len()

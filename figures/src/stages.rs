@@ -73,6 +73,9 @@ pub const STAGES: &[StageEntry] = &[
     entry::<stage10_area_light::Options>(false),
     entry::<stage11_depth_of_field::Options>(false),
     entry::<stage12_fresnel::Options>(false),
+    entry::<stage13_meshes::Options>(false),
+    entry::<stage14_bvh::Options>(false),
+    entry::<stage15_textures::Options>(false),
 ];
 
 /// The stage called `name`.

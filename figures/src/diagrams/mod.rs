@@ -5,6 +5,8 @@
 //! compares them with the committed files.
 
 pub mod albedo;
+pub mod barycentric;
+pub mod bvh;
 pub mod camera_fov;
 pub mod camera_grid;
 pub mod gamma;
@@ -16,6 +18,7 @@ pub mod reflection;
 pub mod refraction;
 pub mod room;
 pub mod shadow_acne;
+pub mod sphere_uv;
 pub mod style;
 pub mod svg;
 
@@ -38,7 +41,25 @@ pub struct Diagram {
 pub const FOLDER: &str = "diagrams";
 
 /// Every diagram, in the book's order.
-pub const DIAGRAMS: [Diagram; 12] = [
+pub const DIAGRAMS: [Diagram; 15] = [
+    Diagram {
+        file: "sphere-uv.svg",
+        chapter: 15,
+        caption: sphere_uv::CAPTION,
+        draw: sphere_uv::draw,
+    },
+    Diagram {
+        file: "bvh.svg",
+        chapter: 14,
+        caption: bvh::CAPTION,
+        draw: bvh::draw,
+    },
+    Diagram {
+        file: "barycentric.svg",
+        chapter: 13,
+        caption: barycentric::CAPTION,
+        draw: barycentric::draw,
+    },
     Diagram {
         file: "path.svg",
         chapter: 8,

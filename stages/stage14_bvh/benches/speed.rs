@@ -32,8 +32,8 @@ fn cores() -> usize {
 /// Rays per second of one render of `scene` by `stage`.
 fn rays_per_second<S: Stage>(stage: &S, scene: &Scene) -> f64 {
     let start = Instant::now();
-    let rendered =
-        render(stage, scene, SIZE, SIZE, cores(), &Watch::default()).expect("render");
+    let rendered = render(stage, scene, SIZE, SIZE, cores(), &Watch::default())
+        .expect("render");
     rendered.rays as f64 / start.elapsed().as_secs_f64()
 }
 
@@ -43,7 +43,11 @@ fn median(mut values: Vec<f64>) -> f64 {
 }
 
 /// Medians of `rounds` measurements of `a` and `b`, taken in turn.
-fn alternate(rounds: usize, a: impl Fn() -> f64, b: impl Fn() -> f64) -> (f64, f64) {
+fn alternate(
+    rounds: usize,
+    a: impl Fn() -> f64,
+    b: impl Fn() -> f64,
+) -> (f64, f64) {
     let (mut first, mut second) = (Vec::new(), Vec::new());
     for _ in 0..rounds {
         first.push(a());
@@ -81,7 +85,9 @@ fn main() {
     let triangles = bunny.meshes[0].triangles.triangles.len();
     let built = bvh.with_bvhs(&bunny);
     let build = build_time(&bunny);
-    println!("bunny: {triangles} triangles, BVH built in {build:.2?} (median of 7)");
+    println!(
+        "bunny: {triangles} triangles, BVH built in {build:.2?} (median of 7)"
+    );
     let (brute_rate, bvh_rate) = alternate(
         3,
         || rays_per_second(&brute, &bunny),
@@ -107,7 +113,9 @@ fn main() {
     };
     let build = build_time(&teapot);
     let teapot = stage.with_bvhs(&teapot);
-    println!("teapot of {FINE} steps: {triangles} triangles, BVH built in {build:.2?}");
+    println!(
+        "teapot of {FINE} steps: {triangles} triangles, BVH built in {build:.2?}"
+    );
     let plain = Stage8 {
         samples: 4,
         plain: true,

@@ -1,0 +1,114 @@
+//! The `stage13_meshes` binary as a user runs it: built-in models from any folder,
+//! OBJ files beside the scene file, one-line errors for a model that is missing or
+//! malformed.
+
+use course_tests::cli::{
+    Case, check_describe_round_trip, check_failures, common_cases, describe,
+    edited, run_in,
+};
+use serde_json::json;
+
+const BINARY: &str = env!("CARGO_BIN_EXE_stage13_meshes");
+
+fn args(list: &[&str]) -> Vec<String> {
+    list.iter().map(|a| a.to_string()).collect()
+}
+
+/// A tetrahedron as an OBJ file: four corners, four faces, no normals.
+const TETRAHEDRON: &str =
+    "v 0 0 0\nv 8 0 0\nv 0 8 0\nv 0 0 8\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+
+/// The chapter's scene with its mesh read from `file`.
+fn scene_with_obj(file: &str) -> String {
+    edited(&describe(BINARY), |scene| {
+        scene["meshes"][0]["model"] = json!({"type": "obj", "file": file});
+    })
+}
+
+#[test]
+fn the_built_in_teapot_renders_from_any_folder() {
+    let folder = tempfile::tempdir().expect("folder");
+    let run = args(&["--width", "16", "--height", "12", "--samples", "1"]);
+    let output = run_in(BINARY, folder.path(), &run);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(folder.path().join("stage13_meshes.png").is_file());
+    let scene = describe(BINARY);
+    assert!(scene.contains("\"type\": \"teapot\""), "{scene}");
+}
+
+#[test]
+fn an_obj_file_is_found_beside_the_scene_file_whatever_the_folder() {
+    let folder = tempfile::tempdir().expect("folder");
+    let models = folder.path().join("scenes/models");
+    std::fs::create_dir_all(&models).expect("folders");
+    std::fs::write(models.join("tetra.obj"), TETRAHEDRON).expect("model");
+    let scene = folder.path().join("scenes/tetra.json");
+    std::fs::write(&scene, scene_with_obj("models/tetra.obj")).expect("scene");
+    let run = args(&[
+        "--scene",
+        "scenes/tetra.json",
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "--samples",
+        "1",
+    ]);
+    let output = run_in(BINARY, folder.path(), &run);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+#[test]
+fn bad_invocations_fail_with_one_line_and_write_nothing() {
+    let scene = describe(BINARY);
+    let mut cases = common_cases(&scene);
+    cases.extend([
+        Case::new(&["--model", "dragon"], 2, "--model"),
+        Case::new(&["--detail", "200"], 2, "--detail"),
+        Case::new(&["--mistake", "inverted"], 2, "--mistake"),
+        Case::new(&["--model", "bunny", "--scene", "s.json"], 2, "cannot be used with")
+            .with_file("s.json", &scene),
+        Case::new(
+            &["--scene", "s.json"],
+            2,
+            "meshes[0]: cannot read model ./missing.obj: no such file",
+        )
+        .with_file("s.json", &scene_with_obj("missing.obj")),
+        Case::new(
+            &["--scene", "s.json"],
+            2,
+            "meshes[0]: ./bad.obj: line 3: position parse error",
+        )
+        .with_file("s.json", &scene_with_obj("bad.obj"))
+        .with_file("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 x 0\nf 1 2 3\n"),
+        Case::new(&["--scene", "s.json"], 2, "./empty.obj: no faces: not a mesh")
+            .with_file("s.json", &scene_with_obj("empty.obj"))
+            .with_file("empty.obj", "# nothing\n"),
+        Case::new(
+            &["--scene", "s.json"],
+            2,
+            "meshes[0] is textured, which stage13_meshes cannot shade (textured surfaces arrive in stage15_textures)",
+        )
+        .with_file(
+            "s.json",
+            &edited(&scene, |s| {
+                s["meshes"][0]["material"] = json!({"type": "textured", "texture": 0});
+                s["textures"] = json!([{"type": "test_card"}]);
+            }),
+        ),
+    ]);
+    check_failures(BINARY, &cases);
+}
+
+#[test]
+fn the_described_scene_renders_the_same_image() {
+    check_describe_round_trip(BINARY, &["--samples", "1"]);
+}

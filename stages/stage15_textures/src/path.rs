@@ -1,0 +1,109 @@
+//! Chapter 15's paths: chapter 13's loop, where a textured surface is diffuse with
+//! the albedo its texture has at the hit.
+
+use common::glam::DVec2;
+use common::random::PixelRng;
+use common::{DVec3, Material, Ray, Scene, Texture};
+use stage5_mirror::reflect;
+use stage8_indirect::{cosine_direction, survives};
+use stage10_area_light::Lamp;
+use stage13_meshes::{above, direct_from_lamp, direct_light, glass};
+
+use crate::uv::uv;
+
+/// How a path reads a texture's albedo at texture coordinates.
+pub type LookUp = fn(&Texture, DVec2) -> DVec3;
+
+/// The light one random path brings back along `ray`: [`path`] with textures
+/// looked up as they should be ([`Texture::albedo`]).
+pub fn radiance(
+    scene: &Scene,
+    ray: Ray,
+    rng: &mut PixelRng,
+    epsilon: f64,
+    roulette: bool,
+) -> DVec3 {
+    path(scene, ray, rng, epsilon, roulette, Texture::albedo)
+}
+
+// ANCHOR: path
+/// The light one random path brings back along `ray`: chapter 13's loop, where a
+/// textured surface is diffuse, its albedo the texture's at the hit's texture
+/// coordinates ([`uv`]), read by `look_up`. Without textures in the scene it draws
+/// the same random numbers as chapter 13's loop, and gives its light exactly.
+pub fn path(
+    scene: &Scene,
+    ray: Ray,
+    rng: &mut PixelRng,
+    epsilon: f64,
+    roulette: bool,
+    look_up: LookUp,
+) -> DVec3 {
+    let lamp = Lamp::of(&scene.light);
+    let mut radiance = DVec3::ZERO;
+    let mut weight = DVec3::ONE;
+    let mut ray = ray;
+    let mut bounces_left = scene.bounces;
+    let mut lamp_counts = true; // whether the lamp's light is still to be added
+    loop {
+        let hit = scene.hit(&ray);
+        if let Some(lamp) = &lamp
+            && lamp.met_first(&ray, hit.map(|hit| hit.t))
+        {
+            if lamp_counts {
+                radiance += weight * lamp.radiance;
+            }
+            return radiance; // the lamp is black: nothing goes on from it
+        }
+        let Some(hit) = hit else {
+            return radiance; // the path leaves the scene
+        };
+        let (normal, lift) = (hit.normal, above(&hit, epsilon));
+        let diffuse = match *hit.material {
+            Material::Diffuse { albedo } => Some(albedo),
+            Material::Textured { texture } => {
+                Some(look_up(&scene.textures[texture], uv(scene, &hit)))
+            }
+            _ => None,
+        };
+        ray = match (diffuse, *hit.material) {
+            (Some(albedo), _) => {
+                match &lamp {
+                    None => {
+                        radiance +=
+                            weight * direct_light(scene, &hit, albedo, epsilon)
+                    }
+                    Some(lamp) => match direct_from_lamp(
+                        scene, &hit, albedo, lamp, epsilon, rng,
+                    ) {
+                        Some(direct) => {
+                            radiance += weight * direct;
+                            lamp_counts = false; // counted: not again if met
+                        }
+                        None => lamp_counts = true, // inside the lamp
+                    },
+                }
+                if bounces_left == 0 {
+                    return radiance;
+                }
+                weight *= albedo;
+                if roulette && !survives(&mut weight, albedo, rng) {
+                    return radiance;
+                }
+                Ray::new(lift, cosine_direction(normal, rng))
+            }
+            _ if bounces_left == 0 => return radiance,
+            (None, Material::Mirror) => {
+                lamp_counts = true; // a mirror shows the lamp
+                Ray::new(lift, reflect(ray.direction, normal))
+            }
+            (None, Material::Glass { ior }) => {
+                lamp_counts = true;
+                glass(&ray, &hit, ior, epsilon, rng)
+            }
+            _ => return radiance, // not shaded here: refused before rendering
+        };
+        bounces_left -= 1;
+    }
+}
+// ANCHOR_END: path

@@ -1,0 +1,75 @@
+//! The scene of chapter 15: chapter 14's room, its centre wearing a texture.
+
+use clap::ValueEnum;
+use common::{DVec3, Material, Scene, Texture};
+use stage13_meshes::{Centre, in_room};
+
+/// The texture the centre of the room wears.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum Pattern {
+    /// The built-in picture, a card marked TL, TR, BL, BR in its corners
+    #[default]
+    TestCard,
+    /// A checkerboard of light grey and dark red
+    Checker,
+}
+
+impl Pattern {
+    /// The texture; a checker of 16 x 8 squares on a sphere, 4 x 4 on each of a
+    /// teapot's patches.
+    pub fn texture(self, on_mesh: bool) -> Texture {
+        match self {
+            Pattern::TestCard => Texture::TestCard {
+                picture: Default::default(),
+            },
+            Pattern::Checker => Texture::Checker {
+                even: DVec3::splat(0.8),
+                odd: DVec3::new(0.6, 0.1, 0.1),
+                squares: if on_mesh { [4, 4] } else { [16, 8] },
+            },
+        }
+    }
+}
+
+/// The chapter's scene: chapter 12's room, its centre sphere wearing the test card.
+pub fn scene() -> Scene {
+    dressed(
+        stage12_fresnel::scene(),
+        Centre::Sphere,
+        None,
+        Pattern::TestCard,
+    )
+}
+
+// ANCHOR: dressed
+/// Chapter 13's room with `centre` in the middle (see [`in_room`]), wearing
+/// `pattern`: the centre sphere, or a mesh that has texture coordinates (the
+/// teapot; the bunny and the icosphere have none, and stay plain).
+pub fn dressed(
+    room: Scene,
+    centre: Centre,
+    detail: Option<u32>,
+    pattern: Pattern,
+) -> Scene {
+    let mut scene = in_room(room, centre, detail);
+    let on_mesh = !scene.meshes.is_empty();
+    let mut texture = pattern.texture(on_mesh);
+    texture
+        .load(std::path::Path::new("."))
+        .expect("the built-in picture decodes (common's tests check it)");
+    scene.textures.push(texture);
+    let textured = Material::Textured { texture: 0 };
+    if on_mesh {
+        for mesh in &mut scene.meshes {
+            if !mesh.triangles.uvs.is_empty() {
+                mesh.material = textured;
+            }
+        }
+    } else {
+        let mut spheres = scene.spheres.to_vec();
+        spheres[0].material = textured; // the centre sphere
+        scene.spheres = spheres.into();
+    }
+    scene
+}
+// ANCHOR_END: dressed
