@@ -114,9 +114,9 @@ fn every_diagram_is_a_well_formed_svg_that_scales() {
         }
         let elements = balanced(&svg).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(elements > 10, "{name} has {elements} elements");
-        assert!(diagram.chapter >= 1 && diagram.chapter <= 8, "{name}");
+        assert!(diagram.chapter >= 1 && diagram.chapter <= 12, "{name}");
     }
-    for chapter in 1..=8 {
+    for chapter in 1..=12 {
         assert!(
             DIAGRAMS.iter().any(|d| d.chapter == chapter),
             "chapter {chapter} has no diagram"
@@ -503,4 +503,151 @@ fn the_path_is_the_one_chapter_8_traces_and_its_hits_lie_on_their_spheres() {
         let (_, end) = line(&svg, &format!("segment-{k}"));
         assert!((end - mark).length() < 40.0, "segment {k} ends at its hit");
     }
+}
+
+#[test]
+fn the_pixels_paths_go_where_the_filters_put_them() {
+    use figures::diagrams::pixel_filter::{CENTRES, COUNT, PIXEL, at, offsets};
+    let svg = drawn("pixel-filter.svg");
+    let (boxed, normal) = offsets();
+    for k in 0..COUNT {
+        let (dot, _) = circle(&svg, &format!("box-{k}"));
+        let inside = (dot - CENTRES[1]).abs();
+        assert!(
+            inside.x <= PIXEL / 2.0 + 0.01 && inside.y <= PIXEL / 2.0 + 0.01,
+            "box point {k} outside its pixel"
+        );
+        assert!((dot - at(CENTRES[1], boxed[k])).length() < 0.01);
+        let (dot, _) = circle(&svg, &format!("gaussian-{k}"));
+        assert!((dot - at(CENTRES[2], normal[k])).length() < 0.01);
+    }
+    let outside = normal
+        .iter()
+        .filter(|(x, y)| x.abs() > 0.5 || y.abs() > 0.5)
+        .count();
+    assert!(
+        outside > 5,
+        "the Gaussian reaches the neighbours: {outside} of {COUNT}"
+    );
+    let (centre, _) = circle(&svg, "centre");
+    assert!((centre - CENTRES[0]).length() < 0.01);
+}
+
+#[test]
+fn the_cone_touches_the_lamp_and_its_shadow_rays_end_on_the_lamp_or_the_ball() {
+    use figures::diagrams::lamp_cone::{COUNT, lamp, shadow_rays};
+    let svg = drawn("lamp-cone.svg");
+    let (lamp_centre, lamp_radius) = circle(&svg, "lamp");
+    let (ball_centre, ball_radius) = circle(&svg, "ball");
+    for edge in ["edge-left", "edge-right"] {
+        let distance = off_line(lamp_centre, line(&svg, edge));
+        assert!(
+            (distance - lamp_radius).abs() < 0.05,
+            "{edge} passes {distance} from the lamp's centre"
+        );
+    }
+    let lamp = lamp();
+    let half_angle = libm::asin(lamp.ball.radius / lamp.ball.center.length()).to_degrees();
+    let drawn_angle = degrees_between(direction(&svg, "edge-left"), direction(&svg, "edge-right"));
+    assert!(
+        (drawn_angle - 2.0 * half_angle).abs() < 0.05,
+        "{drawn_angle}"
+    );
+    let rays = shadow_rays();
+    assert_eq!(rays.len(), COUNT);
+    let blocked = rays.iter().filter(|r| r.blocked).count();
+    assert!(
+        blocked > 0 && blocked < COUNT,
+        "{blocked} blocked: in the penumbra"
+    );
+    for (k, ray) in rays.iter().enumerate() {
+        let (_, end) = line(&svg, &format!("ray-{k}"));
+        let (centre, radius) = if ray.blocked {
+            (ball_centre, ball_radius)
+        } else {
+            (lamp_centre, lamp_radius)
+        };
+        assert!(
+            (end - centre).length() <= radius + 0.05,
+            "ray {k} ends off its sphere"
+        );
+        // Seen in the plane, a direction of the cone is within the cone's edges.
+        let seen = DVec2::new(ray.direction.x, ray.direction.y);
+        let axis = DVec2::new(lamp.ball.center.x, lamp.ball.center.y);
+        assert!(
+            degrees_between(seen, axis) <= half_angle + 1e-9,
+            "ray {k} outside the cone"
+        );
+    }
+}
+
+#[test]
+fn the_lens_rays_meet_on_the_plane_in_focus_and_spread_as_predicted() {
+    use figures::diagrams::thin_lens::{DEPTHS, FROM, LENS, spread};
+    let svg = drawn("thin-lens.svg");
+    let (focus, _) = circle(&svg, "in-focus");
+    for k in 0..FROM.len() {
+        let ray = line(&svg, &format!("ray-{k}"));
+        assert!(
+            off_line(focus, ray) < 0.05,
+            "ray {k} misses the focus point"
+        );
+    }
+    let lens = points(&svg, "lens");
+    let lens_height = lens.iter().map(|p| p.y).fold(f64::MIN, f64::max)
+        - lens.iter().map(|p| p.y).fold(f64::MAX, f64::min);
+    let scale = lens_height / (2.0 * LENS.aperture_radius);
+    for (k, z) in DEPTHS.iter().enumerate() {
+        let (a, b) = line(&svg, &format!("spread-{k}"));
+        let drawn_radius = (a - b).length() / 2.0 / scale;
+        assert!(
+            (drawn_radius - spread(*z)).abs() < 1e-3,
+            "at z = {z}: {drawn_radius}"
+        );
+        // The same radius, in pixels, as the lens of chapter 11 computes it for an image plane
+        // at depth 1: A |z - f| / (z f) times z.
+        let pixels = LENS.circle_of_confusion(1.0, *z) * z;
+        assert!((pixels - spread(*z)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn the_fresnel_curves_are_the_code_s_and_mark_brewster_and_the_critical_angle() {
+    use figures::diagrams::fresnel_curve::{ETAS, PLOT_HEIGHT, PLOT_LEFT, PLOT_TOPS, PLOT_WIDTH};
+    use stage12_fresnel::{fresnel, schlick};
+    let svg = drawn("fresnel.svg");
+    for (k, eta) in ETAS.into_iter().enumerate() {
+        let value = |p: DVec2| {
+            (
+                (p.x - PLOT_LEFT) / PLOT_WIDTH * 90.0,
+                1.0 - (p.y - PLOT_TOPS[k]) / PLOT_HEIGHT,
+            )
+        };
+        for (id, f) in [
+            (
+                "exact",
+                &(|c: f64| fresnel(c, eta).unpolarised()) as &dyn Fn(f64) -> f64,
+            ),
+            ("schlick", &|c: f64| schlick(c, eta)),
+        ] {
+            let curve = points(&svg, &format!("{id}-{k}"));
+            assert!(curve.len() > 300);
+            for p in curve {
+                let (degrees, r) = value(p);
+                let expected = f(libm::cos(degrees.to_radians()));
+                // Two decimals of the picture's units: 1/190 of the plot's height, about.
+                assert!(
+                    (r - expected).abs() < 0.01,
+                    "{id}-{k} at {degrees}: {r} vs {expected}"
+                );
+            }
+        }
+        let (brewster, _) = circle(&svg, &format!("brewster-{k}"));
+        let (degrees, _) = value(brewster);
+        let p = fresnel(libm::cos(degrees.to_radians()), eta).p;
+        assert!(p < 1e-4, "R_p at the drawn Brewster angle {degrees}: {p}");
+    }
+    let (top, _) = line(&svg, "critical");
+    let degrees = (top.x - PLOT_LEFT) / PLOT_WIDTH * 90.0;
+    assert!((degrees - 50.28).abs() < 0.01, "{degrees}");
 }

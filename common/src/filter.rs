@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+// ANCHOR: filter
 /// The pixel filter: the density of the points, around a pixel's centre, that its paths go
 /// through. Chapter 9 draws them; earlier chapters know only the centre.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -26,6 +27,7 @@ pub enum Filter {
         sigma: f64,
     },
 }
+// ANCHOR_END: filter
 
 impl Filter {
     /// The filter's name as scene files and `--filter` spell it.

@@ -23,6 +23,7 @@ impl PixelRng {
         ))))
     }
 
+    // ANCHOR: camera_stream
     /// The stream of the camera's choices for sample `sample` of pixel (x, y): where in the
     /// pixel the path starts (chapter 9) and where on the lens (chapter 11). It is another
     /// stream than the path's own ([`new`](Self::new)), so that a chapter which starts drawing
@@ -32,6 +33,7 @@ impl PixelRng {
         let path = mix(mix(mix(seed) ^ pixel) ^ u64::from(sample));
         PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(path ^ CAMERA)))
     }
+    // ANCHOR_END: camera_stream
 
     /// A number uniformly distributed in [0, 1), with 53 random bits.
     pub fn uniform(&mut self) -> f64 {

@@ -6,10 +6,13 @@
 pub mod albedo;
 pub mod camera_fov;
 pub mod camera_grid;
+pub mod fresnel_curve;
 pub mod gamma;
 pub mod hemisphere;
+pub mod lamp_cone;
 pub mod normal;
 pub mod path;
+pub mod pixel_filter;
 pub mod ray_sphere;
 pub mod reflection;
 pub mod refraction;
@@ -17,6 +20,7 @@ pub mod room;
 pub mod shadow_acne;
 pub mod style;
 pub mod svg;
+pub mod thin_lens;
 
 use std::path::Path;
 
@@ -37,7 +41,31 @@ pub struct Diagram {
 pub const FOLDER: &str = "diagrams";
 
 /// Every diagram, in the book's order.
-pub const DIAGRAMS: [Diagram; 12] = [
+pub const DIAGRAMS: [Diagram; 16] = [
+    Diagram {
+        file: "fresnel.svg",
+        chapter: 12,
+        caption: fresnel_curve::CAPTION,
+        draw: fresnel_curve::draw,
+    },
+    Diagram {
+        file: "thin-lens.svg",
+        chapter: 11,
+        caption: thin_lens::CAPTION,
+        draw: thin_lens::draw,
+    },
+    Diagram {
+        file: "lamp-cone.svg",
+        chapter: 10,
+        caption: lamp_cone::CAPTION,
+        draw: lamp_cone::draw,
+    },
+    Diagram {
+        file: "pixel-filter.svg",
+        chapter: 9,
+        caption: pixel_filter::CAPTION,
+        draw: pixel_filter::draw,
+    },
     Diagram {
         file: "path.svg",
         chapter: 8,

@@ -49,6 +49,9 @@ impl Cone {
         })
     }
 
+    // ANCHOR_END: cone
+
+    // ANCHOR: sample
     /// The cone's solid angle, `2 pi (1 - cos(theta_max))`.
     pub fn solid_angle(&self) -> f64 {
         2.0 * PI * self.one_minus_cos_max
@@ -71,8 +74,8 @@ impl Cone {
         let across = (r * r - d * d * sin2).max(0.0).sqrt();
         (direction, d * cos - across)
     }
+    // ANCHOR_END: sample
 }
-// ANCHOR_END: cone
 
 #[cfg(test)]
 mod tests {

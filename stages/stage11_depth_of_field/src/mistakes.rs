@@ -10,13 +10,13 @@ use crate::lens::{Lens, disc_point};
 /// A mistake of chapter 11.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// The ray starts from a point of the lens but keeps the pinhole's direction: the image is
-    /// only shifted a little, sample by sample, and everything is equally blurred, nothing in
-    /// focus
+    /// The ray starts from a point of the lens but keeps the pinhole's direction, as if the lens
+    /// were focused at infinity: nothing is in focus, and what is near is the most blurred
     PinholeDirection,
-    /// The focus distance measured along each ray instead of along the view direction: what is
-    /// in focus is a sphere around the camera, not a plane, and the edges of the image lose it
-    FocusSphere,
+    /// The point of the lens drawn on the unit disc and not scaled by the aperture: a lens of
+    /// radius 1 whatever the scene asks (see it with --aperture 0.25, which should be nearly
+    /// sharp)
+    UnscaledLens,
 }
 
 impl Mistake {
@@ -31,15 +31,16 @@ impl Mistake {
         rng: &mut PixelRng,
     ) -> Ray {
         let towards = camera.towards(u, v);
+        let in_focus = camera.origin() + towards * (lens.focus_distance / camera.depth());
         let (a, b) = disc_point(rng);
-        let on_lens =
-            camera.origin() + lens.aperture_radius * (a * camera.right() + b * camera.up());
+        let radius = match self {
+            Mistake::UnscaledLens => 1.0, // the mistake: the unit disc as it was drawn
+            Mistake::PinholeDirection => lens.aperture_radius,
+        };
+        let on_lens = camera.origin() + radius * (a * camera.right() + b * camera.up());
         match self {
             Mistake::PinholeDirection => Ray::new(on_lens, towards.normalize()),
-            Mistake::FocusSphere => {
-                let in_focus = camera.origin() + lens.focus_distance * towards.normalize();
-                Ray::new(on_lens, (in_focus - on_lens).normalize())
-            }
+            Mistake::UnscaledLens => Ray::new(on_lens, (in_focus - on_lens).normalize()),
         }
     }
 }

@@ -67,10 +67,12 @@ pub fn radiance(
                 lamp_counts = true; // a mirror shows the lamp: no shadow ray looked there
                 Ray::new(point + epsilon * normal, reflect(ray.direction, normal))
             }
+            // ANCHOR: glass_arm
             Material::Glass { ior } => {
                 lamp_counts = true;
                 fresnel_glass(&ray, &hit, ior, epsilon, rng) // reflected or refracted, at random
             }
+            // ANCHOR_END: glass_arm
             _ => return radiance, // not shaded here: `Stage::shades` refuses such scenes first
         };
         bounces_left -= 1;
