@@ -323,3 +323,76 @@ fn every_listing_fits_the_page() {
         wide.join("\n")
     );
 }
+
+/// Chapters 9 to 12, Part II.
+fn part_two() -> Vec<(PathBuf, String)> {
+    let mut part: Vec<(PathBuf, String)> = chapters()
+        .into_iter()
+        .filter(|(path, _)| {
+            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            (9..=12).any(|n| name.starts_with(&format!("chapter{n}-")))
+        })
+        .collect();
+    part.sort();
+    assert_eq!(part.len(), 4, "chapters 9 to 12");
+    part
+}
+
+#[test]
+fn every_chapter_of_part_two_has_a_diagram_its_mistakes_a_summary_and_exercises() {
+    for (chapter, text) in part_two() {
+        let shown = chapter.display();
+        let section = |title: &str| {
+            let start = text
+                .find(&format!("\n## {title}\n"))
+                .unwrap_or_else(|| panic!("{shown}: no section {title}"));
+            let rest = &text[start + 4..];
+            rest[..rest.find("\n## ").unwrap_or(rest.len())].to_string()
+        };
+        assert!(
+            section("What goes wrong").contains("figures/mistakes/"),
+            "{shown}: no picture of a mistake"
+        );
+        assert!(text.contains("figures/diagrams/"), "{shown}: no diagram");
+        assert!(text.contains("<b>Listing "), "{shown}: no listing");
+        section("Summary");
+        let exercises = section("Exercises");
+        let answers = exercises
+            .matches("<details><summary>Answer</summary>")
+            .count();
+        assert!(answers >= 2, "{shown}: {answers} exercises with answers");
+        assert!(
+            exercises.contains("```sh"),
+            "{shown}: no exercise checked by a command"
+        );
+    }
+    let summary = std::fs::read_to_string(book().join("SUMMARY.md")).expect("SUMMARY.md");
+    for (chapter, _) in part_two() {
+        let name = chapter.file_name().and_then(|n| n.to_str()).expect("name");
+        assert!(
+            summary.contains(&format!("({name})")),
+            "{name} is not in SUMMARY.md"
+        );
+    }
+}
+
+#[test]
+fn the_part_two_listings_show_the_plain_code() {
+    // Part II runs its chapters' own code: none of chapter 8's fast machinery in its listings.
+    for (chapter, text) in part_two() {
+        for (target, listing) in listings(&chapter, &text) {
+            for word in [
+                "side_by_side",
+                "SIDE_BY_SIDE",
+                "any_between",
+                "closest_of_four",
+            ] {
+                assert!(
+                    !listing.contains(word),
+                    "{}: {target} shows {word}",
+                    chapter.display()
+                );
+            }
+        }
+    }
+}

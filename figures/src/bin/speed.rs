@@ -4,8 +4,8 @@
 //! `book/src/figures/speed.md` (Appendix A) and prints it.
 //!
 //! A pass is one path per pixel: the time of a render divided by its samples per pixel. Each
-//! measurement is the median of `--repeat` renders; the machine is shared, so the two engines
-//! are measured in turn, render after render, rather than one after the other.
+//! measurement is the median of `--repeat` rounds; the machine is shared, so each round renders
+//! every stage and engine in turn, rather than one stage's renders one after the other.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -50,38 +50,45 @@ fn main() -> ExitCode {
     }
 }
 
-/// Seconds per pass of `stage` with `arguments`, for each of the `engines` (extra arguments),
-/// rendered in turn `repeat` times; the median of each.
-fn passes(
-    stage: &StageEntry,
-    arguments: &[&str],
-    engines: &[&[&str]],
-    repeat: u32,
-    samples: u32,
-) -> Result<Vec<f64>, figures::FigureError> {
+/// What is measured: a stage, its arguments, and the engines (extra arguments) compared.
+struct Measured<'a> {
+    stage: &'a StageEntry,
+    arguments: Vec<&'a str>,
+    engines: &'static [&'static [&'static str]],
+    per_pass: u32,
+    times: Vec<Vec<f64>>,
+}
+
+/// Renders every measured stage with each of its engines, one after the other, `repeat` rounds:
+/// a change of the shared machine's load during the run falls on every stage alike, not on the
+/// stages measured while it lasted. Keeps the median of each.
+fn measure_in_turn(all: &mut [Measured<'_>], repeat: u32) -> Result<(), figures::FigureError> {
     let threads = figures::cores();
-    let mut times = vec![Vec::new(); engines.len()];
     for _ in 0..repeat {
-        for (engine, extra) in engines.iter().enumerate() {
-            let all: Vec<&str> = arguments.iter().chain(extra.iter()).copied().collect();
-            let rendered = stage.render(&all, threads)?;
-            times[engine].push(rendered.seconds / f64::from(samples));
+        for measured in all.iter_mut() {
+            for (engine, extra) in measured.engines.iter().enumerate() {
+                let arguments: Vec<&str> = measured
+                    .arguments
+                    .iter()
+                    .chain(extra.iter())
+                    .copied()
+                    .collect();
+                let rendered = measured.stage.render(&arguments, threads)?;
+                measured.times[engine].push(rendered.seconds / f64::from(measured.per_pass));
+            }
         }
     }
-    Ok(times
-        .into_iter()
-        .map(|mut t| {
-            t.sort_by(f64::total_cmp);
-            t[t.len() / 2]
-        })
-        .collect())
+    Ok(())
+}
+
+fn median(mut times: Vec<f64>) -> f64 {
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
 }
 
 fn run(options: &Options) -> Result<String, Box<dyn std::error::Error>> {
     let samples = options.samples.to_string();
-    let mut table = String::from(
-        "| stage | the chapter's code | the fast engine | ratio |\n|---|---|---|---|\n",
-    );
+    let mut all = Vec::new();
     for stage in STAGES {
         let mut arguments = vec![];
         let mut per_pass = 1;
@@ -89,26 +96,39 @@ fn run(options: &Options) -> Result<String, Box<dyn std::error::Error>> {
             arguments.extend(["--samples", samples.as_str()]);
             per_pass = options.samples;
         }
-        let engines: &[&[&str]] = if stage.fast_engine {
+        let engines: &'static [&'static [&'static str]] = if stage.fast_engine {
             &[&["--plain"], &[]]
         } else {
             &[&[]]
         };
-        let times = passes(stage, &arguments, engines, options.repeat, per_pass)?;
+        all.push(Measured {
+            stage,
+            arguments,
+            engines,
+            per_pass,
+            times: vec![Vec::new(); engines.len()],
+        });
+    }
+    measure_in_turn(&mut all, options.repeat)?;
+    let mut table = String::from(
+        "| stage | the chapter's code | the fast engine | ratio |\n|---|---|---|---|\n",
+    );
+    for measured in all {
+        let name = measured.stage.name;
+        let times: Vec<f64> = measured.times.into_iter().map(median).collect();
         let row = match times.as_slice() {
             [plain, fast] => format!(
-                "| `{}` | {plain:.4} s | {fast:.4} s | {:.1} |\n",
-                stage.name,
+                "| `{name}` | {plain:.4} s | {fast:.4} s | {:.1} |\n",
                 plain / fast
             ),
-            _ => format!("| `{}` | {:.4} s | | |\n", stage.name, times[0]),
+            _ => format!("| `{name}` | {:.4} s | | |\n", times[0]),
         };
         eprint!("{row}");
         table.push_str(&row);
     }
     table.push_str(&format!(
         "\nSeconds per pass at 512 x 512 (one path per pixel; a render of {} samples divided by {}), \
-         median of {} renders, the engines measured in turn; {}.\n",
+         median of {} rounds in which every stage and engine is rendered in turn; {}.\n",
         options.samples,
         options.samples,
         options.repeat,

@@ -79,27 +79,13 @@ impl Stage11 {
         self.paths.mean(x, y, |camera_rng, rng| {
             let (u, v) = pixel_point(&scene.filter, x, y, camera_rng);
             let ray = match &lens {
-                Some(lens) => self.lens_ray(camera, lens, u, v, camera_rng),
+                Some(lens) => through_lens(camera, lens, u, v, camera_rng),
                 None => camera.through(u, v), // a pinhole
             };
             path(scene, ray, rng, epsilon, roulette)
         })
     }
     // ANCHOR_END: mean_radiance
-
-    fn lens_ray(
-        &self,
-        camera: &CameraRays,
-        lens: &Lens,
-        u: f64,
-        v: f64,
-        rng: &mut PixelRng,
-    ) -> Ray {
-        match self.mistake {
-            Some(mistake) => mistake.through_lens(camera, lens, u, v, rng),
-            None => through_lens(camera, lens, u, v, rng),
-        }
-    }
 }
 
 impl Stage for Stage11 {
@@ -137,7 +123,10 @@ impl Stage for Stage11 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        self.mean_radiance(scene, camera, x, y)
+        match self.mistake {
+            Some(mistake) => mistake.mean_radiance(self, scene, camera, x, y),
+            None => self.mean_radiance(scene, camera, x, y),
+        }
     }
 
     fn summary(&self, _scene: &Scene, _width: u32, _height: u32, elapsed: Duration) -> String {

@@ -3,8 +3,11 @@
 
 use clap::ValueEnum;
 use common::random::PixelRng;
-use common::{CameraRays, Ray};
+use common::{CameraRays, DVec3, Ray, Scene};
+use stage9_antialiasing::{Paths, pixel_point};
+use stage10_area_light::radiance;
 
+use crate::Stage11;
 use crate::lens::{Lens, disc_point};
 
 /// A mistake of chapter 11.
@@ -20,6 +23,29 @@ pub enum Mistake {
 }
 
 impl Mistake {
+    /// The estimate of pixel (x, y) with this mistake made: chapter 11's, its lens rays wrong.
+    pub fn mean_radiance(
+        self,
+        stage: &Stage11,
+        scene: &Scene,
+        camera: &CameraRays,
+        x: u32,
+        y: u32,
+    ) -> DVec3 {
+        let Paths {
+            epsilon, roulette, ..
+        } = stage.paths;
+        let lens = Lens::of(&scene.camera);
+        stage.paths.mean(x, y, |camera_rng, rng| {
+            let (u, v) = pixel_point(&scene.filter, x, y, camera_rng);
+            let ray = match &lens {
+                Some(lens) => self.through_lens(camera, lens, u, v, camera_rng),
+                None => camera.through(u, v),
+            };
+            radiance(scene, ray, rng, epsilon, roulette)
+        })
+    }
+
     /// The ray through the point `(u, v)` of the image from a random point of the lens, with
     /// this mistake made.
     pub fn through_lens(
