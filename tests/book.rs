@@ -70,7 +70,7 @@ fn every_figure_of_the_manifest_is_in_the_book() {
     assert_eq!(
         manifest.figures.len(),
         FIGURES.len(),
-        "the manifest is out of date: cargo run --release -p figures"
+        "the manifest is out of date: cargo run --release -p figures -- --book"
     );
     for entry in &manifest.figures {
         assert!(
@@ -109,7 +109,7 @@ fn the_quick_figures_are_what_the_code_renders_now() {
         let rendered = render(figure, cores()).expect("render");
         assert_eq!(
             rendered.hash, entry.pixels,
-            "{} changed: run `cargo run --release -p figures` and commit the new figure",
+            "{} changed: run `cargo run --release -p figures -- --book` and commit the new figure",
             figure.file
         );
     }

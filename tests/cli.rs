@@ -198,7 +198,8 @@ pub fn check_failures(binary: &str, cases: &[Case]) {
 }
 
 /// Runs the binary with no arguments in an empty folder and checks that it writes
-/// `<name>.png` at 512 x 512, saying so in one line; returns the PNG's bytes.
+/// `renders/<name>.png` at 512 x 512, saying so in one line; returns the PNG's
+/// bytes.
 pub fn check_default_run(binary: &str, name: &str) -> Vec<u8> {
     let folder = tempfile::tempdir().expect("temporary folder");
     let output = run_in(binary, folder.path(), &[]);
@@ -211,14 +212,18 @@ pub fn check_default_run(binary: &str, name: &str) -> Vec<u8> {
     assert_eq!(stdout.lines().count(), 1, "{stdout}");
     assert!(
         stdout.starts_with(&format!(
-            "wrote {name}.png: 512 x 512 pixels, rendered in "
+            "wrote renders/{name}.png: 512 x 512 pixels, rendered in "
         )),
         "{stdout}"
     );
-    let file = folder.path().join(format!("{name}.png"));
+    let file = folder.path().join("renders").join(format!("{name}.png"));
     let bytes = std::fs::read(&file).expect("the figure was written");
     assert_eq!(&bytes[1..4], b"PNG");
-    assert_eq!(listing(folder.path()), vec![format!("{name}.png")]);
+    assert_eq!(listing(folder.path()), vec!["renders".to_string()]);
+    assert_eq!(
+        listing(&folder.path().join("renders")),
+        vec![format!("{name}.png")]
+    );
     bytes
 }
 

@@ -37,7 +37,7 @@ fn every_committed_diagram_is_what_the_code_draws() {
     assert!(
         stale.is_empty(),
         "{stale:?} differ from what the code draws: make them again with \
-         `cargo run -p figures -- --diagrams-only`"
+         `cargo run -p figures -- --book --diagrams-only`"
     );
 }
 

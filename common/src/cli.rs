@@ -33,8 +33,8 @@ pub struct CommonArgs {
     pub height: u32,
 
     /// Where to write the image: .png or .bmp (8-bit, for a display) or .exr
-    /// (linear radiance, 32-bit floats) [default: <stage name>.png in the current
-    /// folder]
+    /// (linear radiance, 32-bit floats) [default: renders/<stage>.png, with the
+    /// options that change the picture in its name]
     #[arg(long, short, value_name = "PATH")]
     pub output: Option<PathBuf>,
 
@@ -50,6 +50,18 @@ pub struct CommonArgs {
     /// Worker threads [default: one per core]. The image is the same for any number
     #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
+}
+
+/// The help of `--output` for stage `name`: where it writes by default, with an
+/// example. A stage's options set it with
+/// `#[command(mut_arg("output", |a| a.help(cli::output_help(NAME))))]`.
+pub fn output_help(name: &str) -> String {
+    format!(
+        "Where to write the image: .png or .bmp (8-bit, for a display) or .exr \
+         (linear radiance, 32-bit floats) [default: renders/{name}.png, with the \
+         options that change the picture in its name: renders/{name}-width64.png \
+         for --width 64]"
+    )
 }
 
 /// A stage's whole command line: the options every stage shares, and the stage they
@@ -107,18 +119,39 @@ where
 /// it.
 fn one_line(error: &clap::Error) -> String {
     let text = error.render().to_string();
-    let first = text
-        .lines()
+    let mut lines = text.lines();
+    let first = lines
         .next()
         .unwrap_or("error: invalid arguments")
         .trim_end();
+    // What clap puts under the first line, before the usage: the arguments that
+    // are missing, and its tips ("a similar argument exists: '--samples'").
+    let mut more = Vec::new();
+    let mut tips = Vec::new();
+    for line in lines.take_while(|line| !line.starts_with("Usage:")) {
+        let line = line.trim();
+        if let Some(tip) = line.strip_prefix("tip: ") {
+            tips.push(tip.to_string());
+        } else if !line.is_empty() && !line.starts_with("For more information") {
+            more.push(line.to_string());
+        }
+    }
+    let mut one = first.to_string();
+    if !more.is_empty() {
+        one = format!(
+            "{} {}",
+            one.trim_end_matches(':').to_string() + ":",
+            more.join(", ")
+        );
+    }
+    if !tips.is_empty() {
+        one = format!("{one} (tip: {})", tips.join("; "));
+    }
     match error.kind() {
         ErrorKind::UnknownArgument
         | ErrorKind::InvalidSubcommand
-        | ErrorKind::MissingRequiredArgument => {
-            format!("{first} (see --help)")
-        }
-        _ => first.to_string(),
+        | ErrorKind::MissingRequiredArgument => format!("{one} (see --help)"),
+        _ => one,
     }
 }
 
@@ -192,6 +225,26 @@ mod tests {
             assert!(line.starts_with("error: "), "{args:?}: {line}");
             assert!(line.contains(option), "{args:?}: {line}");
         }
+    }
+
+    #[test]
+    fn a_tip_and_the_missing_arguments_stay_on_the_one_line() {
+        let line = one_line(&parse(&["--epsilo", "1"]).unwrap_err());
+        assert!(!line.contains('\n'), "{line}");
+        assert!(
+            line.contains("tip: a similar argument exists: '--epsilon'"),
+            "{line}"
+        );
+        #[derive(Parser, Debug)]
+        #[command(name = "needs")]
+        struct Needs {
+            #[arg(long)]
+            book: String,
+        }
+        let error = parse_from::<Needs, _, _>(["needs"]).unwrap_err();
+        let line = one_line(&error);
+        assert!(!line.contains('\n'), "{line}");
+        assert!(line.contains("--book <BOOK>"), "{line}");
     }
 
     #[test]

@@ -5,11 +5,12 @@
 //! could not do what was asked; 128 plus the signal's number when a signal stopped
 //! the run, and 141 when standard output was closed by its reader. See [`failure`].
 
+pub mod default_output;
 pub mod failure;
 pub mod stop;
 pub mod streams;
 
-use std::path::PathBuf;
+use std::path::Path;
 use std::process::ExitCode;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
@@ -39,7 +40,8 @@ pub fn main<C: StageCommand>() -> ExitCode {
 /// when the system fails (a file cannot be read or written, memory runs out), 128 +
 /// the signal's number when stopped by one.
 pub fn run<S: Stage>(args: &CommonArgs, stage: &S) -> ExitCode {
-    match execute(args, stage) {
+    let default = default_output::default_output(S::NAME, std::env::args_os());
+    match execute(args, stage, &default) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
             if let Some(message) = failure.message() {
@@ -50,7 +52,11 @@ pub fn run<S: Stage>(args: &CommonArgs, stage: &S) -> ExitCode {
     }
 }
 
-fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
+fn execute<S: Stage>(
+    args: &CommonArgs,
+    stage: &S,
+    default: &Path,
+) -> Result<(), Failure> {
     let scene = match &args.scene {
         Some(path) => scene_file::load(path).map_err(|e| match e {
             LoadError::Unreadable(why) => Failure::Environment(why),
@@ -71,10 +77,19 @@ fn execute<S: Stage>(args: &CommonArgs, stage: &S) -> Result<(), Failure> {
     })?;
     check_materials(stage, &scene)?;
     check_size(args.width, args.height)?;
-    let path = args
-        .output
-        .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("{}.png", S::NAME)));
+    let path = match &args.output {
+        Some(path) => path.clone(),
+        None => {
+            let folder = default.parent().unwrap_or(Path::new("."));
+            std::fs::create_dir_all(folder).map_err(|e| {
+                Failure::Environment(format!(
+                    "cannot make the folder {}: {e}",
+                    folder.display()
+                ))
+            })?;
+            default.to_path_buf()
+        }
+    };
     let format = target::check(&path).map_err(|e| match e {
         target::TargetError::Wrong(why) => Failure::Usage(why),
         target::TargetError::Refused(why) => Failure::Environment(why),

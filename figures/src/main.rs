@@ -1,5 +1,5 @@
-//! `cargo run --release -p figures`: renders every figure of the book at 512 x 512
-//! into `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`),
+//! `cargo run --release -p figures -- --book`: renders every figure of the book at
+//! 512 x 512 into `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`),
 //! the table of render times of chapter 8 (`times.md`), its convergence plot
 //! (`convergence.svg`), and the diagrams (`diagrams/*.svg`).
 
@@ -13,13 +13,19 @@ use figures::manifest::{Entry, Manifest};
 use figures::{FIGURES, cores, render};
 
 /// Renders the figures of the book, their manifest, and the convergence plot of
-/// chapter 8.
+/// chapter 8: about three minutes. `--book` writes them into the book
+/// (book/src/figures/), `--out DIR` into another folder.
 #[derive(Parser)]
 #[command(name = "figures", version)]
+#[command(group(clap::ArgGroup::new("where").required(true).args(["book", "out"])))]
 struct Options {
-    /// Folder to write into
-    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../book/src/figures"))]
-    out: PathBuf,
+    /// Write into the book's folder of figures, book/src/figures/
+    #[arg(long)]
+    book: bool,
+
+    /// Write into this folder instead
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
 
     /// Render only the figures with these file names (the others keep their
     /// manifest entries)
@@ -48,7 +54,8 @@ fn main() -> ExitCode {
 }
 
 fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
-    let out = &options.out;
+    let book = Path::new(env!("CARGO_MANIFEST_DIR")).join("../book/src/figures");
+    let out = options.out.as_ref().unwrap_or(&book);
     if !out.is_dir() {
         return Err(format!("{} is not a folder", out.display()).into());
     }

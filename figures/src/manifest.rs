@@ -1,5 +1,5 @@
 //! The manifest of the figures: what each is, the command that makes it, the hash
-//! of its pixels and its render time. Written by `cargo run --release -p figures`,
+//! of its pixels and its render time. Written by `cargo run --release -p figures -- --book`,
 //! read by the tests.
 
 use serde::{Deserialize, Serialize};

@@ -1,4 +1,4 @@
-//! `cargo run --release -p figures --bin speed`: the time of one pass over the
+//! `cargo run --release -p figures --bin speed -- --book`: the time of one pass over the
 //! image of each stage's own figure at 512 x 512, the chapter's plain code beside
 //! the fast engine where a stage has one, measured in one run, alternating the two.
 //! Writes the table to `book/src/figures/speed.md` (Appendix A) and prints it.
@@ -27,9 +27,9 @@ struct Options {
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=1000))]
     samples: u32,
 
-    /// Where to write the table
-    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../book/src/figures/speed.md"))]
-    out: PathBuf,
+    /// Also write the table into the book, book/src/figures/speed.md (Appendix A)
+    #[arg(long)]
+    book: bool,
 }
 
 fn main() -> ExitCode {
@@ -37,10 +37,17 @@ fn main() -> ExitCode {
     match run(&options) {
         Ok(table) => {
             print!("{table}");
-            match std::fs::write(&options.out, &table) {
+            if !options.book {
+                return ExitCode::SUCCESS;
+            }
+            let out = PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../book/src/figures/speed.md"
+            ));
+            match std::fs::write(&out, &table) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
-                    eprintln!("error: cannot write {}: {e}", options.out.display());
+                    eprintln!("error: cannot write {}: {e}", out.display());
                     ExitCode::FAILURE
                 }
             }

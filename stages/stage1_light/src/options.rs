@@ -3,15 +3,16 @@
 
 use crate::{Mistake, Stage1};
 use clap::Parser;
-use common::cli::CommonArgs;
 use common::cli::StageCommand;
+use common::cli::{self, CommonArgs};
 
 /// Chapter 1, light: the centre sphere lit by a point light (Figure 1).
 ///
-/// Run with no options to render Figure 1 to stage1_light.png; --flat draws the
-/// white disc before lighting.
+/// Run with no options to render Figure 1 to renders/stage1_light.png; --flat draws
+/// the white disc before lighting.
 #[derive(Parser)]
 #[command(name = "stage1_light", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage1_light"))))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

@@ -3,15 +3,16 @@
 
 use crate::{Mistake, Stage2};
 use clap::Parser;
-use common::cli::CommonArgs;
 use common::cli::StageCommand;
+use common::cli::{self, CommonArgs};
 
 /// Chapter 2, several spheres: the centre sphere in a room of huge spheres (Figure
 /// 2).
 ///
-/// Run with no options to render Figure 2 to stage2_spheres.png.
+/// Run with no options to render Figure 2 to renders/stage2_spheres.png.
 #[derive(Parser)]
 #[command(name = "stage2_spheres", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage2_spheres"))))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

@@ -3,14 +3,15 @@
 
 use crate::{Mistake, Stage3};
 use clap::Parser;
-use common::cli::CommonArgs;
 use common::cli::StageCommand;
+use common::cli::{self, CommonArgs};
 
 /// Chapter 3, colours: every sphere with its albedo (Figure 3).
 ///
-/// Run with no options to render Figure 3 to stage3_colors.png.
+/// Run with no options to render Figure 3 to renders/stage3_colors.png.
 #[derive(Parser)]
 #[command(name = "stage3_colors", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage3_colors"))))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

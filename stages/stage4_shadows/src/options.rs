@@ -9,10 +9,14 @@ use common::cli::{self, CommonArgs};
 /// Chapter 4, cast shadows: a shadow ray towards the light from each point (Figure
 /// 5).
 ///
-/// Run with no options to render Figure 5 to stage4_shadows.png; --epsilon 0
-/// renders the speckled Figure 4.
+/// Run with no options to render Figure 5 to renders/stage4_shadows.png; --epsilon
+/// 0 renders the speckled Figure 4.
 #[derive(Parser)]
 #[command(name = "stage4_shadows", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage4_shadows"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far above the surface, along its normal, the shadow ray starts; 0 starts it on the surface and gives the speckle of Figure 4")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

@@ -3,15 +3,19 @@
 
 use crate::{Mistake, Stage5};
 use clap::Parser;
-use common::cli::CommonArgs;
 use common::cli::StageCommand;
+use common::cli::{self, CommonArgs};
 use stage4_shadows::Offset;
 
 /// Chapter 5, a mirror: the room reflected in a mirror sphere (Figure 6).
 ///
-/// Run with no options to render Figure 6 to stage5_mirror.png.
+/// Run with no options to render Figure 6 to renders/stage5_mirror.png.
 #[derive(Parser)]
 #[command(name = "stage5_mirror", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage5_mirror"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far above the surface, along its normal, the rays that leave it start (shadow rays and reflected rays)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

@@ -3,16 +3,20 @@
 
 use crate::{Mistake, Stage6};
 use clap::Parser;
-use common::cli::CommonArgs;
 use common::cli::StageCommand;
+use common::cli::{self, CommonArgs};
 use stage4_shadows::Offset;
 
 /// Chapter 6, a glass sphere: the room upside down through refracting glass (Figure
 /// 7).
 ///
-/// Run with no options to render Figure 7 to stage6_refraction.png.
+/// Run with no options to render Figure 7 to renders/stage6_refraction.png.
 #[derive(Parser)]
 #[command(name = "stage6_refraction", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage6_refraction"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow and reflected rays above it, refracted rays below it)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

@@ -10,9 +10,13 @@ use stage4_shadows::Offset;
 /// Chapter 7, gamma correction: chapter 6's scene encoded for the display (Figure
 /// 8).
 ///
-/// Run with no options to render Figure 8 to stage7_gamma.png.
+/// Run with no options to render Figure 8 to renders/stage7_gamma.png.
 #[derive(Parser)]
 #[command(name = "stage7_gamma", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage7_gamma"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow and reflected rays above it, refracted rays below it)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

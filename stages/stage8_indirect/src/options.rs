@@ -3,16 +3,20 @@
 
 use crate::{Mistake, SAMPLES, Stage8};
 use clap::Parser;
-use common::cli::CommonArgs;
 use common::cli::StageCommand;
+use common::cli::{self, CommonArgs};
 use stage4_shadows::Offset;
 
 /// Chapter 8, indirect light: Monte Carlo paths through the room (Figures 9 to 12).
 ///
 /// Run with no options to render Figure 11 (100 samples per pixel) to
-/// stage8_indirect.png; --samples 1, 10 and 1000 give Figures 9, 10 and 12.
+/// renders/stage8_indirect.png; --samples 1, 10 and 1000 give Figures 9, 10 and 12.
 #[derive(Parser)]
 #[command(name = "stage8_indirect", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage8_indirect"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow rays, bounces, reflected and refracted rays); at 0, rounding decides which points shadow themselves, and the fast engine and --plain then differ")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]

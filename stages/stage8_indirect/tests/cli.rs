@@ -27,7 +27,10 @@ fn a_small_run_says_what_it_wrote_and_how_fast() {
     let line = String::from_utf8_lossy(&output.stdout);
     assert_eq!(line.lines().count(), 1, "{line}");
     assert!(
-        line.starts_with("wrote stage8_indirect.png: 32 x 24 pixels, rendered in "),
+        line.starts_with(
+            "wrote renders/stage8_indirect-width32-height24-samples3.png: 32 x 24 \
+             pixels, rendered in "
+        ),
         "{line}"
     );
     assert!(
@@ -36,8 +39,24 @@ fn a_small_run_says_what_it_wrote_and_how_fast() {
     );
     assert!(line.trim_end().ends_with(" Mrays/s"), "{line}");
     assert_eq!(
-        listing(folder.path()),
-        vec!["stage8_indirect.png".to_string()]
+        listing(&folder.path().join("renders")),
+        vec!["stage8_indirect-width32-height24-samples3.png".to_string()]
+    );
+}
+
+#[test]
+fn the_default_outputs_of_two_figures_do_not_overwrite_each_other() {
+    let folder = tempfile::tempdir().expect("folder");
+    for samples in ["1", "2"] {
+        let run = args(&["--width", "8", "--height", "8", "--samples", samples]);
+        assert!(run_in(BINARY, folder.path(), &run).status.success());
+    }
+    assert_eq!(
+        listing(&folder.path().join("renders")),
+        vec![
+            "stage8_indirect-width8-height8-samples1.png".to_string(),
+            "stage8_indirect-width8-height8-samples2.png".to_string(),
+        ]
     );
 }
 
