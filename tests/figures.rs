@@ -36,8 +36,17 @@ fn committed(path: &Path) -> Option<Vec<u8>> {
 fn every_figure_matches_its_snapshot() {
     let ci = std::env::var_os("CI")
         .is_some_and(|v| !v.is_empty() && v != "0" && v != "false");
+    let only = std::env::var("FIGURES").unwrap_or_default();
+    let wanted = |figure: &&figures::Figure| {
+        only.is_empty()
+            || only.split(',').any(|word| {
+                figure.stage.contains(word) || figure.file.contains(word)
+            })
+    };
     let mut failed = Vec::new();
-    for figure in FIGURES {
+    let mut checked = 0;
+    for figure in FIGURES.iter().filter(wanted) {
+        checked += 1;
         let size = SIZE.to_string();
         let mut arguments: Vec<&str> =
             figure.arguments.split_whitespace().collect();
@@ -92,5 +101,6 @@ fn every_figure_matches_its_snapshot() {
             }
         }
     }
+    assert!(checked > 0, "no figure's stage or file contains {only:?}");
     assert!(failed.is_empty(), "snapshots:\n{}", failed.join("\n"));
 }
