@@ -1,10 +1,19 @@
-//! Running a stage's real binary: with bad arguments, it must fail with one clear line and
-//! write nothing; with good ones, it must write the image it says it wrote.
+//! Running a stage's real binary: with bad arguments, it must fail with one clear
+//! line and write nothing; with good ones, it must write the image it says it
+//! wrote.
 
 use std::path::Path;
 use std::process::{Command, Output};
 
 use serde_json::Value;
+
+pub mod environment;
+pub mod limits;
+pub mod paths;
+pub mod signals;
+pub mod streams;
+
+pub use signals::interrupt;
 
 /// One bad invocation and what it must give.
 #[derive(Clone, Debug)]
@@ -65,16 +74,18 @@ pub fn describe(binary: &str) -> String {
 
 /// The stage's scene (its `--describe` JSON) with one change, as JSON text.
 pub fn edited(scene: &str, edit: impl FnOnce(&mut Value)) -> String {
-    let mut json: Value = serde_json::from_str(scene).expect("--describe prints JSON");
+    let mut json: Value =
+        serde_json::from_str(scene).expect("--describe prints JSON");
     edit(&mut json);
     json.to_string()
 }
 
-/// Bad invocations that every stage must refuse. `scene` is the stage's own scene as JSON,
-/// from which the malformed scene files are made.
+/// Bad invocations that every stage must refuse. `scene` is the stage's own scene
+/// as JSON, from which the malformed scene files are made.
 pub fn common_cases(scene: &str) -> Vec<Case> {
     let bad_scene = |says: &str, edit: fn(&mut Value)| {
-        Case::new(&["--scene", "s.json"], 2, says).with_file("s.json", &edited(scene, edit))
+        Case::new(&["--scene", "s.json"], 2, says)
+            .with_file("s.json", &edited(scene, edit))
     };
     let mut cases = vec![
         Case::new(&["--width", "0"], 2, "--width"),
@@ -97,16 +108,18 @@ pub fn common_cases(scene: &str) -> Vec<Case> {
             2,
             "does not exist",
         ),
-        Case::new(&["--output", "taken.png"], 2, "is a folder").with_folder("taken.png"),
+        Case::new(&["--output", "taken.png"], 2, "is a folder")
+            .with_folder("taken.png"),
         Case::new(
             &["--scene", "absent.json"],
             2,
             "cannot read scene file absent.json",
         ),
-        Case::new(&["--scene", "s.json"], 2, "line 1 column").with_file("s.json", "{ \"camera\": "),
+        Case::new(&["--scene", "s.json"], 2, "line 1 column")
+            .with_file("s.json", "{ \"camera\": "),
         Case::new(&["--scene", "s.json"], 2, "line 1 column")
             .with_file("s.json", "{\"bounces\": NaN}"),
-        bad_scene("spheres[0].radius must be a finite number > 0", |j| {
+        bad_scene("spheres[0].radius must be from 0.001 to 1e6", |j| {
             j["spheres"][0]["radius"] = (-10.0).into()
         }),
         bad_scene("unknown variant `metal`", |j| {
@@ -125,8 +138,11 @@ pub fn common_cases(scene: &str) -> Vec<Case> {
             j["camera"]["position"] = serde_json::json!([0.0, 0.0])
         }),
     ];
+    cases.extend(limits::cases(scene));
+    cases.extend(paths::cases());
     if Path::new("/sys").is_dir() {
-        // sysfs refuses new files, even to root: a folder that exists but cannot be written.
+        // sysfs refuses new files, even to root: a folder that exists but cannot be
+        // written.
         cases.push(Case::new(
             &["--output", "/sys/figure.png"],
             1,
@@ -142,8 +158,9 @@ pub fn unshadable(scene: &str, material: Value) -> Case {
     Case::new(&["--scene", "s.json"], 2, "cannot shade").with_file("s.json", &text)
 }
 
-/// Runs every case in a fresh folder and checks the exit code, that stderr is one line holding
-/// the expected words and no panic, and that the folder holds nothing new afterwards.
+/// Runs every case in a fresh folder and checks the exit code, that stderr is one
+/// line holding the expected words and no panic, and that the folder holds nothing
+/// new afterwards.
 pub fn check_failures(binary: &str, cases: &[Case]) {
     assert!(cases.len() >= 10, "too few cases to mean much");
     for case in cases {
@@ -181,7 +198,8 @@ pub fn check_failures(binary: &str, cases: &[Case]) {
 }
 
 /// Runs the binary with no arguments in an empty folder and checks that it writes
-/// `<name>.png` at 512 x 512, saying so in one line; returns the PNG's bytes.
+/// `renders/<name>.png` at 512 x 512, saying so in one line; returns the PNG's
+/// bytes.
 pub fn check_default_run(binary: &str, name: &str) -> Vec<u8> {
     let folder = tempfile::tempdir().expect("temporary folder");
     let output = run_in(binary, folder.path(), &[]);
@@ -193,13 +211,19 @@ pub fn check_default_run(binary: &str, name: &str) -> Vec<u8> {
     );
     assert_eq!(stdout.lines().count(), 1, "{stdout}");
     assert!(
-        stdout.starts_with(&format!("wrote {name}.png: 512 x 512 pixels, rendered in ")),
+        stdout.starts_with(&format!(
+            "wrote renders/{name}.png: 512 x 512 pixels, rendered in "
+        )),
         "{stdout}"
     );
-    let file = folder.path().join(format!("{name}.png"));
+    let file = folder.path().join("renders").join(format!("{name}.png"));
     let bytes = std::fs::read(&file).expect("the figure was written");
     assert_eq!(&bytes[1..4], b"PNG");
-    assert_eq!(listing(folder.path()), vec![format!("{name}.png")]);
+    assert_eq!(listing(folder.path()), vec!["renders".to_string()]);
+    assert_eq!(
+        listing(&folder.path().join("renders")),
+        vec![format!("{name}.png")]
+    );
     bytes
 }
 
@@ -219,8 +243,9 @@ pub fn listing(folder: &Path) -> Vec<String> {
     names
 }
 
-/// Runs the binary twice on a small image: once with its own scene, once with that scene as
-/// `--describe` printed it, read back with `--scene`. The two images must be the same file.
+/// Runs the binary twice on a small image: once with its own scene, once with that
+/// scene as `--describe` printed it, read back with `--scene`. The two images must
+/// be the same file.
 pub fn check_describe_round_trip(binary: &str, extra: &[&str]) {
     let folder = tempfile::tempdir().expect("temporary folder");
     let scene = describe(binary);
@@ -257,55 +282,52 @@ pub fn check_describe_round_trip(binary: &str, extra: &[&str]) {
     );
 }
 
-/// Starts a long render over an existing `out.png`, sends it `signal` after half a second, and
-/// checks that it stops within two seconds, that `out.png` is untouched and that nothing else
-/// was left in the folder. Returns the exit code and stderr (`None` if killed by the signal).
-pub fn interrupt(binary: &str, long_render: &[&str], signal: &str) -> (Option<i32>, String) {
-    use std::time::{Duration, Instant};
-    let folder = tempfile::tempdir().expect("temporary folder");
-    let previous = b"the previous figure".to_vec();
-    std::fs::write(folder.path().join("out.png"), &previous).expect("previous file");
-    let mut child = Command::new(binary)
-        .args(long_render)
-        .args(["-o", "out.png"])
-        .current_dir(folder.path())
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("start the render");
-    std::thread::sleep(Duration::from_millis(500));
-    assert!(
-        child.try_wait().expect("poll").is_none(),
-        "the render finished too soon to interrupt"
-    );
-    let sent = Instant::now();
-    let kill = Command::new("kill")
-        .args([signal, &child.id().to_string()])
-        .status()
-        .expect("kill");
-    assert!(kill.success());
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("poll") {
-            break status;
+/// Sphere names that hold brackets, commas, quotes and escapes come back from
+/// `--describe` exactly as they were given.
+pub fn check_names_round_trip(binary: &str) {
+    let names = [
+        "pos[1,2]",
+        "[3, 4]",
+        "a \"[5,6]\" b",
+        "back\\slash[7]",
+        "[\n8]",
+    ];
+    let scene = edited(&describe(binary), |j| {
+        for name in names {
+            let mut sphere = j["spheres"][0].clone();
+            sphere["name"] = Value::from(name);
+            if let Some(list) = j["spheres"].as_array_mut() {
+                list.push(sphere);
+            }
         }
+    });
+    let folder = tempfile::tempdir().expect("temporary folder");
+    std::fs::write(folder.path().join("s.json"), &scene).expect("scene file");
+    let args = ["--scene", "s.json", "--describe"].map(String::from);
+    let output = run_in(binary, folder.path(), &args);
+    assert!(output.status.success(), "{output:?}");
+    let described: Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let read: Vec<&str> = described["spheres"]
+        .as_array()
+        .expect("spheres")
+        .iter()
+        .filter_map(|s| s["name"].as_str())
+        .collect();
+    for name in names {
         assert!(
-            sent.elapsed() < Duration::from_secs(2),
-            "still running 2 s after {signal}"
+            read.contains(&name),
+            "{name:?} came back as one of {read:?}"
         );
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    let mut stderr = String::new();
-    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
-        .expect("read stderr");
-    assert_eq!(
-        std::fs::read(folder.path().join("out.png")).expect("out.png"),
-        previous,
-        "out.png changed"
-    );
-    assert_eq!(
-        listing(folder.path()),
-        vec!["out.png".to_string()],
-        "files left behind"
-    );
-    (status.code(), stderr)
+    }
+}
+
+/// Everything of the system around a run that every stage must meet alike: streams
+/// that cannot be written, memory and file-size limits, permissions, names that
+/// `--describe` must keep.
+pub fn check_environment(binary: &str) {
+    streams::check_streams(binary);
+    environment::check_memory_limits(binary);
+    environment::check_file_too_large(binary);
+    environment::check_permissions_kept(binary);
+    check_names_round_trip(binary);
 }

@@ -1,13 +1,14 @@
-//! A stage refuses a scene it cannot render: a material it does not shade or a feature (a pixel
-//! filter, a spherical lamp, a lens) that arrives in a later chapter, with one line naming the
-//! field and the chapter where it arrives. The figures go through the same check as the
-//! binaries.
+//! A stage refuses a scene it cannot render: a material it does not shade or a
+//! feature (a pixel filter, a spherical lamp, a lens) that arrives in a later
+//! chapter, with one line naming the field and the chapter where it arrives. The
+//! figures go through the same check as the binaries.
 
 use common::scene_file::describe;
 use common::{Filter, Scene};
 use figures::stages::{self, STAGES};
 
-/// A scene for each feature, with the field its refusal names and the stage it arrives in.
+/// A scene for each feature, with the field its refusal names and the stage it
+/// arrives in.
 fn featured() -> Vec<(Scene, &'static str, &'static str)> {
     // Chapter 4's scene, whose spheres are all diffuse, which every stage shades.
     let plain = stages::find("stage4_shadows")
@@ -49,14 +50,19 @@ fn every_stage_refuses_the_features_of_later_chapters_and_renders_its_own() {
                 let why = outcome.expect_err("refused").0;
                 assert!(
                     why.contains(field)
-                        && why.contains(&format!("which {} cannot render", stage.name))
+                        && why.contains(&format!(
+                            "which {} cannot render",
+                            stage.name
+                        ))
                         && why.ends_with(&format!("arrive in {arrives})")),
                     "{}: {why}",
                     stage.name
                 );
                 assert!(!why.contains('\n'));
             } else {
-                outcome.unwrap_or_else(|e| panic!("{} refuses {field}: {e}", stage.name));
+                outcome.unwrap_or_else(|e| {
+                    panic!("{} refuses {field}: {e}", stage.name)
+                });
             }
         }
     }

@@ -1,7 +1,8 @@
-//! The ladder of Part II: each of chapters 9 to 12 adds one feature, and with that feature
-//! switched off it renders the chapter before it, bit for bit. That holds because each feature
-//! draws its random numbers only when it is on, and the camera's draws come from a stream of
-//! their own (`PixelRng::camera`), so the bounces draw the numbers chapter 8 drew.
+//! The ladder of Part II: each of chapters 9 to 12 adds one feature, and with that
+//! feature switched off it renders the chapter before it, bit for bit. That holds
+//! because each feature draws its random numbers only when it is on, and the
+//! camera's draws come from a stream of their own (`PixelRng::camera`), so the
+//! bounces draw the numbers chapter 8 drew.
 
 use common::scene_file::describe;
 use common::{Image, Scene};
@@ -119,7 +120,8 @@ fn chapter_12_without_glass_is_chapter_11() {
 
 #[test]
 fn chapter_12_with_every_feature_off_is_chapter_8() {
-    // Chapter 8's scene without its glass: a point light, the pixel's centre, a pinhole.
+    // Chapter 8's scene without its glass: a point light, the pixel's centre, a
+    // pinhole.
     let folder = tempfile::tempdir().expect("folder");
     let file = scene_file(
         &folder,

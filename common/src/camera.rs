@@ -1,8 +1,8 @@
 //! The pinhole camera of the course, and the ray through each pixel.
 //!
-//! From chapter 11 on, the camera may have a lens instead of a pinhole: an aperture of some
-//! radius, focused at some distance. The lens's rays are chapter 11's code; the camera here
-//! holds its two numbers and the frame they are measured in.
+//! From chapter 11 on, the camera may have a lens instead of a pinhole: an aperture
+//! of some radius, focused at some distance. The lens's rays are chapter 11's code;
+//! the camera here holds its two numbers and the frame they are measured in.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -17,16 +17,18 @@ pub struct Camera {
     pub position: DVec3,
     /// The point seen at the centre of the image.
     pub look_at: DVec3,
-    /// Which way is up in the image (need not be exactly perpendicular to the view direction).
+    /// Which way is up in the image (need not be exactly perpendicular to the view
+    /// direction).
     pub up: DVec3,
     /// Horizontal field of view, in degrees, between 0 and 180.
     pub fov_degrees: f64,
-    /// The radius of the lens's aperture, in scene units: 0 (the default, left out of scene
-    /// files) for a pinhole, where everything is sharp. Chapter 11 and later render a lens.
+    /// The radius of the lens's aperture, in scene units: 0 (the default, left out
+    /// of scene files) for a pinhole, where everything is sharp. Chapter 11 and
+    /// later render a lens.
     #[serde(default, skip_serializing_if = "crate::light::is_zero")]
     pub aperture_radius: f64,
-    /// How far in front of the lens, along the view direction, the plane in focus lies. Left
-    /// out, it is the distance to `look_at`.
+    /// How far in front of the lens, along the view direction, the plane in focus
+    /// lies. Left out, it is the distance to `look_at`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub focus_distance: Option<f64>,
 }
@@ -44,8 +46,8 @@ impl Camera {
         }
     }
 
-    /// The distance from the lens to the plane in focus: `focus_distance`, or the distance to
-    /// `look_at` when it is not given.
+    /// The distance from the lens to the plane in focus: `focus_distance`, or the
+    /// distance to `look_at` when it is not given.
     pub fn focus(&self) -> f64 {
         self.focus_distance
             .unwrap_or_else(|| (self.look_at - self.position).length())
@@ -64,7 +66,8 @@ impl Camera {
             forward,
             half_width: f64::from(width) / 2.0,
             half_height: f64::from(height) / 2.0,
-            // libm, not the platform's tan, so that every machine computes the same rays.
+            // libm, not the platform's tan, so that every machine computes the same
+            // rays.
             depth: f64::from(width) / (2.0 * libm::tan(half_fov)),
         }
     }
@@ -84,15 +87,18 @@ pub struct CameraRays {
 
 impl CameraRays {
     // ANCHOR: through_pixel
-    /// The ray through the centre of the pixel in column `x` and row `y`, row 0 at the top.
+    /// The ray through the centre of the pixel in column `x` and row `y`, row 0 at
+    /// the top.
     ///
-    /// In the camera's frame its direction is `(x + 0.5 - W/2, H/2 - y - 0.5, -W / (2 tan(fov/2)))`:
-    /// the image plane stands at the distance where `W` pixels span the field of view.
+    /// In the camera's frame its direction is
+    /// `(x + 0.5 - W/2, H/2 - y - 0.5, -W / (2 tan(fov/2)))`: the image plane
+    /// stands at the distance where `W` pixels span the field of view.
     pub fn through_pixel(&self, x: u32, y: u32) -> Ray {
         self.through(f64::from(x) + 0.5, f64::from(y) + 0.5)
     }
 
-    /// The ray through the point `(u, v)` of the image, in pixels from its top-left corner.
+    /// The ray through the point `(u, v)` of the image, in pixels from its top-left
+    /// corner.
     pub fn through(&self, u: f64, v: f64) -> Ray {
         let direction = (u - self.half_width) * self.right
             + (self.half_height - v) * self.up
@@ -101,9 +107,9 @@ impl CameraRays {
     }
     // ANCHOR_END: through_pixel
 
-    /// The point `(u, v)` of the image plane, as the vector from the eye to it: the direction
-    /// of [`through`](Self::through) before it is normalised. Its component along
-    /// [`forward`](Self::forward) is [`depth`](Self::depth).
+    /// The point `(u, v)` of the image plane, as the vector from the eye to it: the
+    /// direction of [`through`](Self::through) before it is normalised. Its
+    /// component along [`forward`](Self::forward) is [`depth`](Self::depth).
     pub fn towards(&self, u: f64, v: f64) -> DVec3 {
         (u - self.half_width) * self.right
             + (self.half_height - v) * self.up
@@ -130,7 +136,8 @@ impl CameraRays {
         self.forward
     }
 
-    /// The distance from the eye to the image plane, in pixels: `W / (2 tan(fov / 2))`.
+    /// The distance from the eye to the image plane, in pixels: `W / (2 tan(fov /
+    /// 2))`.
     pub fn depth(&self) -> f64 {
         self.depth
     }
@@ -174,7 +181,8 @@ mod tests {
         let rays = Camera::course().rays(4, 4);
         let top_left = rays.through_pixel(0, 0);
         assert!(top_left.direction.x < 0.0 && top_left.direction.y > 0.0);
-        let expected = DVec3::new(-1.5, 1.5, -2.0 / libm::tan(30f64.to_radians())).normalize();
+        let expected =
+            DVec3::new(-1.5, 1.5, -2.0 / libm::tan(30f64.to_radians())).normalize();
         assert!((top_left.direction - expected).length() < 1e-12);
     }
 

@@ -1,8 +1,10 @@
 //! The command line every stage shares.
 //!
-//! A stage's binary declares its own options beside these (`#[command(flatten)]`) and parses with
-//! [`parse`], which turns every usage error into one line on stderr and exit code 2.
+//! A stage's binary declares its own options beside these (`#[command(flatten)]`)
+//! and parses with [`parse`], which turns every usage error into one line on stderr
+//! and exit code 2.
 
+use std::io::Write;
 use std::path::PathBuf;
 
 use clap::error::ErrorKind;
@@ -13,7 +15,8 @@ use crate::stage::Stage;
 /// The largest width or height accepted.
 pub const MAX_DIMENSION: u32 = 65_536;
 
-/// The largest image accepted, in pixels (8192 x 8192): its buffers take about 1 GB.
+/// The largest image accepted, in pixels (8192 x 8192): about 0.8 GB for the image,
+/// 1.0 GB with an 8-bit file's display values (see [`crate::output::memory`]).
 pub const MAX_PIXELS: u64 = 8192 * 8192;
 
 /// Options of every stage.
@@ -29,13 +32,14 @@ pub struct CommonArgs {
           value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_DIMENSION)))]
     pub height: u32,
 
-    /// Where to write the image: .png or .bmp (8-bit, for a display) or .exr (linear radiance,
-    /// 32-bit floats) [default: <stage name>.png in the current folder]
+    /// Where to write the image: .png or .bmp (8-bit, for a display) or .exr
+    /// (linear radiance, 32-bit floats) [default: renders/<stage>.png, with the
+    /// options that change the picture in its name]
     #[arg(long, short, value_name = "PATH")]
     pub output: Option<PathBuf>,
 
-    /// Render the scene described in this JSON file instead of the chapter's own (write one with
-    /// --describe)
+    /// Render the scene described in this JSON file instead of the chapter's own
+    /// (write one with --describe)
     #[arg(long, value_name = "FILE.json")]
     pub scene: Option<PathBuf>,
 
@@ -48,9 +52,21 @@ pub struct CommonArgs {
     pub threads: Option<u16>,
 }
 
-/// A stage's whole command line: the options every stage shares, and the stage they set up.
-/// The binary of a stage is `common::run::main::<Options>()`; the figures of the book are made
-/// by parsing their arguments with the same `Options`.
+/// The help of `--output` for stage `name`: where it writes by default, with an
+/// example. A stage's options set it with
+/// `#[command(mut_arg("output", |a| a.help(cli::output_help(NAME))))]`.
+pub fn output_help(name: &str) -> String {
+    format!(
+        "Where to write the image: .png or .bmp (8-bit, for a display) or .exr \
+         (linear radiance, 32-bit floats) [default: renders/{name}.png, with the \
+         options that change the picture in its name: renders/{name}-width64.png \
+         for --width 64]"
+    )
+}
+
+/// A stage's whole command line: the options every stage shares, and the stage they
+/// set up. The binary of a stage is `common::run::main::<Options>()`; the figures
+/// of the book are made by parsing their arguments with the same `Options`.
 pub trait StageCommand: Parser {
     /// The stage this command line runs.
     type Stage: Stage;
@@ -62,16 +78,31 @@ pub trait StageCommand: Parser {
     fn stage(&self) -> Self::Stage;
 }
 
-/// Parses the command line into `P`. `--help` and `--version` print and exit 0; any other
+/// Parses the command line into `P`. `--help` and `--version` print and exit 0 (1
+/// if standard output cannot be written, 141 if its reader has gone); any other
 /// error prints one line and exits with code 2.
 pub fn parse<P: Parser>() -> P {
-    parse_from(std::env::args_os()).unwrap_or_else(|error| {
-        if error.use_stderr() {
-            eprintln!("{}", one_line(&error));
-            std::process::exit(2);
+    parse_from(std::env::args_os())
+        .unwrap_or_else(|error| std::process::exit(report(&error)))
+}
+
+/// Prints what a parse that gave no options has to say, and returns the exit code.
+fn report(error: &clap::Error) -> i32 {
+    if error.use_stderr() {
+        let mut err = std::io::stderr().lock();
+        let _ = writeln!(err, "{}", one_line(error)).and_then(|()| err.flush());
+        return 2;
+    }
+    match error.print().and_then(|()| std::io::stdout().flush()) {
+        Ok(()) => 0,
+        Err(e) => {
+            let failure = crate::run::streams::stdout_failure(&e, "--help");
+            if let Some(message) = failure.message() {
+                crate::run::streams::error_line(&message);
+            }
+            i32::from(failure.code())
         }
-        error.exit()
-    })
+    }
 }
 
 /// Parses `args` (the first is the program's name) into `P`.
@@ -84,37 +115,87 @@ where
     P::try_parse_from(args)
 }
 
-/// The first line of a clap error, which names the option and what is wrong with it.
+/// The first line of a clap error, which names the option and what is wrong with
+/// it.
 fn one_line(error: &clap::Error) -> String {
     let text = error.render().to_string();
-    let first = text
-        .lines()
+    let mut lines = text.lines();
+    let first = lines
         .next()
         .unwrap_or("error: invalid arguments")
         .trim_end();
+    // What clap puts under the first line, before the usage: the arguments that
+    // are missing, and its tips ("a similar argument exists: '--samples'").
+    let mut more = Vec::new();
+    let mut tips = Vec::new();
+    for line in lines.take_while(|line| !line.starts_with("Usage:")) {
+        let line = line.trim();
+        if let Some(tip) = line.strip_prefix("tip: ") {
+            tips.push(tip.to_string());
+        } else if !line.is_empty() && !line.starts_with("For more information") {
+            more.push(line.to_string());
+        }
+    }
+    let mut one = first.to_string();
+    if !more.is_empty() {
+        one = format!(
+            "{} {}",
+            one.trim_end_matches(':').to_string() + ":",
+            more.join(", ")
+        );
+    }
+    if !tips.is_empty() {
+        one = format!("{one} (tip: {})", tips.join("; "));
+    }
     match error.kind() {
-        ErrorKind::MissingRequiredArgument => {
-            // clap lists the missing arguments on the lines after the first, indented.
-            let missing: Vec<&str> = text
-                .lines()
-                .skip(1)
-                .take_while(|line| line.starts_with("  "))
-                .map(str::trim)
-                .collect();
-            format!("{first} {} (see --help)", missing.join(", "))
-        }
-        ErrorKind::UnknownArgument | ErrorKind::InvalidSubcommand => {
-            format!("{first} (see --help)")
-        }
-        _ => first.to_string(),
+        ErrorKind::UnknownArgument
+        | ErrorKind::InvalidSubcommand
+        | ErrorKind::MissingRequiredArgument => format!("{one} (see --help)"),
+        _ => one,
     }
 }
 
-/// A value parser for a finite number of at least 0: `#[arg(value_parser = non_negative)]`.
-pub fn non_negative(text: &str) -> Result<f64, String> {
+/// The largest offset of a ray leaving a surface (`--epsilon`): the largest
+/// coordinate a scene may have. Beyond it, the offset point alone could overflow
+/// the arithmetic of a shadow ray.
+pub const MAX_OFFSET: f64 = crate::scene_file::limits::MAX_COORDINATE;
+
+/// A value parser for an offset, a finite number from 0 to [`MAX_OFFSET`]:
+/// `#[arg(value_parser = cli::offset)]`.
+pub fn offset(text: &str) -> Result<f64, String> {
+    number_in(text, 0.0, MAX_OFFSET)
+}
+
+/// A value parser for a light's power, from 0 to the largest a scene file may give:
+/// `#[arg(value_parser = cli::power)]`.
+pub fn power(text: &str) -> Result<f64, String> {
+    number_in(text, 0.0, crate::scene_file::limits::MAX_POWER)
+}
+
+/// A value parser for a length of the scene, a finite number from 0 to the largest
+/// coordinate a scene may have (a lamp's radius, a lens's aperture):
+/// `#[arg(value_parser = cli::length)]`.
+pub fn length(text: &str) -> Result<f64, String> {
+    number_in(text, 0.0, crate::scene_file::limits::MAX_COORDINATE)
+}
+
+/// A value parser for a distance that must not be 0, from the shortest a camera
+/// allows to the largest coordinate (a focus distance):
+/// `#[arg(value_parser = cli::distance)]`.
+pub fn distance(text: &str) -> Result<f64, String> {
+    number_in(
+        text,
+        crate::scene_file::limits::MIN_CAMERA_LENGTH,
+        crate::scene_file::limits::MAX_COORDINATE,
+    )
+}
+
+fn number_in(text: &str, low: f64, high: f64) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
-        Ok(value) if value.is_finite() && value >= 0.0 => Ok(value),
-        _ => Err("must be a finite number >= 0".to_string()),
+        Ok(value) if value.is_finite() && (low..=high).contains(&value) => {
+            Ok(value)
+        }
+        _ => Err(format!("must be a finite number from {low} to {high:e}")),
     }
 }
 
@@ -127,7 +208,7 @@ mod tests {
     struct Cli {
         #[command(flatten)]
         common: CommonArgs,
-        #[arg(long, default_value_t = 1e-4, allow_negative_numbers = true, value_parser = non_negative)]
+        #[arg(long, default_value_t = 1e-4, allow_negative_numbers = true, value_parser = offset)]
         epsilon: f64,
     }
 
@@ -162,6 +243,26 @@ mod tests {
             assert!(line.starts_with("error: "), "{args:?}: {line}");
             assert!(line.contains(option), "{args:?}: {line}");
         }
+    }
+
+    #[test]
+    fn a_tip_and_the_missing_arguments_stay_on_the_one_line() {
+        let line = one_line(&parse(&["--epsilo", "1"]).unwrap_err());
+        assert!(!line.contains('\n'), "{line}");
+        assert!(
+            line.contains("tip: a similar argument exists: '--epsilon'"),
+            "{line}"
+        );
+        #[derive(Parser, Debug)]
+        #[command(name = "needs")]
+        struct Needs {
+            #[arg(long)]
+            book: String,
+        }
+        let error = parse_from::<Needs, _, _>(["needs"]).unwrap_err();
+        let line = one_line(&error);
+        assert!(!line.contains('\n'), "{line}");
+        assert!(line.contains("--book <BOOK>"), "{line}");
     }
 
     #[test]

@@ -1,6 +1,6 @@
-//! What a scene may ask of a stage besides its materials: a pixel filter, a lamp with a size,
-//! a lens. A stage that cannot render one of them refuses the scene, as it refuses a material
-//! it cannot shade, rather than drawing it wrong.
+//! What a scene may ask of a stage besides its materials: a pixel filter, a lamp
+//! with a size, a lens. A stage that cannot render one of them refuses the scene,
+//! as it refuses a material it cannot shade, rather than drawing it wrong.
 
 use crate::scene::Scene;
 
@@ -17,7 +17,8 @@ pub enum Feature {
 }
 
 impl Feature {
-    /// What the feature is called, in the plural, for messages ("pixel filters arrive in ...").
+    /// What the feature is called, in the plural, for messages ("pixel filters
+    /// arrive in ...").
     pub fn name(&self) -> &'static str {
         match self {
             Feature::PixelFilter => "pixel filters",
@@ -37,8 +38,8 @@ impl Feature {
 }
 
 impl Scene {
-    /// The features the scene uses, each with the field that asks for it as a scene file
-    /// would show it (`light.radius is 5`).
+    /// The features the scene uses, each with the field that asks for it as a scene
+    /// file would show it (`light.radius is 5`).
     pub fn features(&self) -> Vec<(Feature, String)> {
         let mut used = Vec::new();
         if !self.filter.is_centre() {

@@ -1,19 +1,20 @@
 //! How a pixel is made of the light around it: the pixel filter, as scene data.
 //!
-//! Until chapter 9 every path of a pixel goes through its centre. A filter says how the points
-//! a pixel's paths go through are spread around that centre; chapter 9 draws them.
+//! Until chapter 9 every path of a pixel goes through its centre. A filter says how
+//! the points a pixel's paths go through are spread around that centre; chapter 9
+//! draws them.
 
 use serde::{Deserialize, Serialize};
 
 // ANCHOR: filter
-/// The pixel filter: the density of the points, around a pixel's centre, that its paths go
-/// through. Chapter 9 draws them; earlier chapters know only the centre.
+/// The pixel filter: the density of the points, around a pixel's centre, that its
+/// paths go through. Chapter 9 draws them; earlier chapters know only the centre.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
 pub enum Filter {
-    /// Every path through the centre of its pixel: chapters 1 to 8, and the default (left out
-    /// of scene files).
+    /// Every path through the centre of its pixel: chapters 1 to 8, and the default
+    /// (left out of scene files).
     #[default]
     Centre,
     /// Points spread evenly over a square centred on the pixel.
@@ -39,7 +40,8 @@ impl Filter {
         }
     }
 
-    /// Whether this is the centre of the pixel, chapters 1 to 8's: left out of scene files.
+    /// Whether this is the centre of the pixel, chapters 1 to 8's: left out of
+    /// scene files.
     pub fn is_centre(&self) -> bool {
         *self == Filter::Centre
     }

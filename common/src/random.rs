@@ -1,14 +1,15 @@
 //! Random numbers that do not depend on threads or the clock.
 //!
-//! Every sample of every pixel has its own stream, derived from the seed, the pixel's position
-//! and the sample's number, so a pixel's samples are the same whichever thread renders it, in
-//! whatever order, and however many are followed side by side.
+//! Every sample of every pixel has its own stream, derived from the seed, the
+//! pixel's position and the sample's number, so a pixel's samples are the same
+//! whichever thread renders it, in whatever order, and however many are followed
+//! side by side.
 
 use rand_core::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-/// The random stream of one sample of one pixel: xoshiro256++, a small, fast, portable
-/// generator.
+/// The random stream of one sample of one pixel: xoshiro256++, a small, fast,
+/// portable generator.
 #[derive(Clone, Debug)]
 pub struct PixelRng(Xoshiro256PlusPlus);
 
@@ -24,10 +25,11 @@ impl PixelRng {
     }
 
     // ANCHOR: camera_stream
-    /// The stream of the camera's choices for sample `sample` of pixel (x, y): where in the
-    /// pixel the path starts (chapter 9) and where on the lens (chapter 11). It is another
-    /// stream than the path's own ([`new`](Self::new)), so that a chapter which starts drawing
-    /// camera samples leaves the numbers of every bounce as the chapter before drew them.
+    /// The stream of the camera's choices for sample `sample` of pixel (x, y):
+    /// where in the pixel the path starts (chapter 9) and where on the lens
+    /// (chapter 11). It is another stream than the path's own ([`new`](Self::new)),
+    /// so that a chapter which starts drawing camera samples leaves the numbers of
+    /// every bounce as the chapter before drew them.
     pub fn camera(seed: u64, x: u32, y: u32, sample: u32) -> Self {
         let pixel = (u64::from(y) << 32) | u64::from(x);
         let path = mix(mix(mix(seed) ^ pixel) ^ u64::from(sample));
@@ -42,11 +44,12 @@ impl PixelRng {
     }
 }
 
-/// Told apart from the path's stream by one more mixing with this constant (the first 64 bits
-/// of the fractional part of pi).
+/// Told apart from the path's stream by one more mixing with this constant (the
+/// first 64 bits of the fractional part of pi).
 const CAMERA: u64 = 0x243f_6a88_85a3_08d3;
 
-/// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2, 3) far apart.
+/// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2,
+/// 3) far apart.
 fn mix(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -69,7 +72,8 @@ mod tests {
 
     #[test]
     fn other_pixels_and_seeds_give_other_streams() {
-        let first = |seed, x, y, sample| PixelRng::new(seed, x, y, sample).uniform();
+        let first =
+            |seed, x, y, sample| PixelRng::new(seed, x, y, sample).uniform();
         let base = first(7, 3, 4, 0);
         assert_ne!(base, first(8, 3, 4, 0));
         assert_ne!(base, first(7, 4, 3, 0));
@@ -98,7 +102,8 @@ mod tests {
             assert!((0.0..1.0).contains(&u));
             sum += u;
         }
-        // The mean of n uniforms has standard deviation 1 / sqrt(12 n); allow 5 of them.
+        // The mean of n uniforms has standard deviation 1 / sqrt(12 n); allow 5 of
+        // them.
         let tolerance = 5.0 / (12.0 * n as f64).sqrt();
         assert!((sum / n as f64 - 0.5).abs() < tolerance);
     }

@@ -1,7 +1,7 @@
-//! `cargo run --release -p figures`: renders every figure of the book at 512 x 512 into
-//! `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`), the table of render
-//! times of chapter 8 (`times.md`), its convergence plot (`convergence.svg`), and the diagrams
-//! (`diagrams/*.svg`).
+//! `cargo run --release -p figures -- --book`: renders every figure of the book at
+//! 512 x 512 into `book/src/figures/`, with the manifest (`manifest.json`, `manifest.md`),
+//! the table of render times of chapter 8 (`times.md`), its convergence plot
+//! (`convergence.svg`), and the diagrams (`diagrams/*.svg`).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -12,15 +12,23 @@ use figures::convergence;
 use figures::manifest::{Entry, Manifest};
 use figures::{FIGURES, cores, render};
 
-/// Renders the figures of the book, their manifest, and the convergence plot of chapter 8.
+/// Renders the figures of the book, their manifest, and the convergence plot of
+/// chapter 8: about three minutes. `--book` writes them into the book
+/// (book/src/figures/), `--out DIR` into another folder.
 #[derive(Parser)]
 #[command(name = "figures", version)]
+#[command(group(clap::ArgGroup::new("where").required(true).args(["book", "out"])))]
 struct Options {
-    /// Folder to write into
-    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../book/src/figures"))]
-    out: PathBuf,
+    /// Write into the book's folder of figures, book/src/figures/
+    #[arg(long)]
+    book: bool,
 
-    /// Render only the figures with these file names (the others keep their manifest entries)
+    /// Write into this folder instead
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    /// Render only the figures with these file names (the others keep their
+    /// manifest entries)
     #[arg(long, value_name = "FILE")]
     only: Vec<String>,
 
@@ -28,7 +36,8 @@ struct Options {
     #[arg(long)]
     no_convergence: bool,
 
-    /// Write only the diagrams (`diagrams/*.svg`, well under a second), not the figures
+    /// Write only the diagrams (`diagrams/*.svg`, well under a second), not the
+    /// figures
     #[arg(long)]
     diagrams_only: bool,
 }
@@ -45,7 +54,8 @@ fn main() -> ExitCode {
 }
 
 fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
-    let out = &options.out;
+    let book = Path::new(env!("CARGO_MANIFEST_DIR")).join("../book/src/figures");
+    let out = options.out.as_ref().unwrap_or(&book);
     if !out.is_dir() {
         return Err(format!("{} is not a folder", out.display()).into());
     }
@@ -67,7 +77,8 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
     let threads = cores();
     let mut entries = Vec::new();
     for figure in FIGURES {
-        let wanted = options.only.is_empty() || options.only.iter().any(|f| f == figure.file);
+        let wanted = options.only.is_empty()
+            || options.only.iter().any(|f| f == figure.file);
         if !wanted {
             if let Some(entry) = previous
                 .as_ref()

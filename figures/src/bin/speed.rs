@@ -1,11 +1,13 @@
-//! `cargo run --release -p figures --bin speed`: the time of one pass over the image of each
-//! stage's own figure at 512 x 512, the chapter's plain code beside the fast engine where a stage
-//! has one, measured in one run, alternating the two. Writes the table to
-//! `book/src/figures/speed.md` (Appendix A) and prints it.
+//! `cargo run --release -p figures --bin speed -- --book`: the time of one pass
+//! over the image of each stage's own figure at 512 x 512, the chapter's plain code
+//! beside the fast engine where a stage has one, measured in one run, alternating
+//! the two. Writes the table to `book/src/figures/speed.md` (Appendix A) and prints
+//! it.
 //!
-//! A pass is one path per pixel: the time of a render divided by its samples per pixel. Each
-//! measurement is the median of `--repeat` rounds; the machine is shared, so each round renders
-//! every stage and engine in turn, rather than one stage's renders one after the other.
+//! A pass is one path per pixel: the time of a render divided by its samples per
+//! pixel. Each measurement is the median of `--repeat` rounds; the machine is
+//! shared, so each round renders every stage and engine in turn, rather than one
+//! stage's renders one after the other.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -21,13 +23,14 @@ struct Options {
     #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=100))]
     repeat: u32,
 
-    /// Samples per pixel for the stages that take them (a pass is a render over them)
+    /// Samples per pixel for the stages that take them (a pass is a render over
+    /// them)
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=1000))]
     samples: u32,
 
-    /// Where to write the table
-    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../book/src/figures/speed.md"))]
-    out: PathBuf,
+    /// Also write the table into the book, book/src/figures/speed.md (Appendix A)
+    #[arg(long)]
+    book: bool,
 }
 
 fn main() -> ExitCode {
@@ -35,10 +38,17 @@ fn main() -> ExitCode {
     match run(&options) {
         Ok(table) => {
             print!("{table}");
-            match std::fs::write(&options.out, &table) {
+            if !options.book {
+                return ExitCode::SUCCESS;
+            }
+            let out = PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../book/src/figures/speed.md"
+            ));
+            match std::fs::write(&out, &table) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
-                    eprintln!("error: cannot write {}: {e}", options.out.display());
+                    eprintln!("error: cannot write {}: {e}", out.display());
                     ExitCode::FAILURE
                 }
             }
@@ -50,7 +60,8 @@ fn main() -> ExitCode {
     }
 }
 
-/// What is measured: a stage, its arguments, and the engines (extra arguments) compared.
+/// What is measured: a stage, its arguments, and the engines (extra arguments)
+/// compared.
 struct Measured<'a> {
     stage: &'a StageEntry,
     arguments: Vec<&'a str>,
@@ -59,10 +70,14 @@ struct Measured<'a> {
     times: Vec<Vec<f64>>,
 }
 
-/// Renders every measured stage with each of its engines, one after the other, `repeat` rounds:
-/// a change of the shared machine's load during the run falls on every stage alike, not on the
-/// stages measured while it lasted. Keeps the median of each.
-fn measure_in_turn(all: &mut [Measured<'_>], repeat: u32) -> Result<(), figures::FigureError> {
+/// Renders every measured stage with each of its engines, one after the other,
+/// `repeat` rounds: a change of the shared machine's load during the run falls on
+/// every stage alike, not on the stages measured while it lasted. Keeps the median
+/// of each.
+fn measure_in_turn(
+    all: &mut [Measured<'_>],
+    repeat: u32,
+) -> Result<(), figures::FigureError> {
     let threads = figures::cores();
     for _ in 0..repeat {
         for measured in all.iter_mut() {
@@ -74,7 +89,8 @@ fn measure_in_turn(all: &mut [Measured<'_>], repeat: u32) -> Result<(), figures:
                     .copied()
                     .collect();
                 let rendered = measured.stage.render(&arguments, threads)?;
-                measured.times[engine].push(rendered.seconds / f64::from(measured.per_pass));
+                measured.times[engine]
+                    .push(rendered.seconds / f64::from(measured.per_pass));
             }
         }
     }

@@ -1,7 +1,8 @@
-//! Chapter 12: the Fresnel reflectance of the course's glass (index 1.3) against the angle of
-//! arrival, from `stage12_fresnel::fresnel`: its two polarisations and their mean, and
-//! Schlick's approximation (`stage12_fresnel::schlick`) beside it; from air into glass, and from
-//! glass into air, where it reaches 1 at the critical angle.
+//! Chapter 12: the Fresnel reflectance of the course's glass (index 1.3) against
+//! the angle of arrival, from `stage12_fresnel::fresnel`: its two polarisations and
+//! their mean, and Schlick's approximation (`stage12_fresnel::schlick`) beside it;
+//! from air into glass, and from glass into air, where it reaches 1 at the critical
+//! angle.
 
 use common::glam::DVec2;
 use stage6_refraction::IOR;
@@ -92,8 +93,11 @@ pub fn draw() -> String {
         );
         // Brewster's angle, where p vanishes: tan = n2 / n1.
         let brewster = libm::atan(1.0 / eta).to_degrees();
-        svg.id(&format!("brewster-{k}"))
-            .dot(plot_point(k, brewster, 0.0), 5.0, INK);
+        svg.id(&format!("brewster-{k}")).dot(
+            plot_point(k, brewster, 0.0),
+            5.0,
+            INK,
+        );
         svg.line(
             plot_point(k, brewster, 0.0),
             plot_point(k, brewster, 0.3),

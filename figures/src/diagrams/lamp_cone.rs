@@ -1,16 +1,19 @@
-//! Chapter 10: the cone of directions in which a spherical lamp is seen from a point, and
-//! directions drawn evenly over it by `stage10_area_light::Cone::sample`, from one seeded
-//! stream; a ball between the point and part of the lamp stops some of the shadow rays (tested
-//! with `Sphere::intersect`, as `direct_from_lamp` tests them with the scene): the point is in
-//! the penumbra. Drawn in the plane of the point, its normal and the lamp's centre; each
-//! direction is shown by its shadow as it would be seen in that plane.
+//! Chapter 10: the cone of directions in which a spherical lamp is seen from a
+//! point, and directions drawn evenly over it by
+//! `stage10_area_light::Cone::sample`, from one seeded stream; a ball between the
+//! point and part of the lamp stops some of the shadow rays (tested with
+//! `Sphere::intersect`, as `direct_from_lamp` tests them with the scene): the point
+//! is in the penumbra. Drawn in the plane of the point, its normal and the lamp's
+//! centre; each direction is shown by its shadow as it would be seen in that plane.
 
 use common::glam::{DVec2, DVec3};
 use common::random::PixelRng;
 use common::{Material, PointLight, Ray, Sphere};
 use stage10_area_light::{Cone, Lamp};
 
-use super::style::{GREY, INK, LABEL, NORMAL, NOTE, ORANGE, OUTLINE, RED, SPHERE_FILL, WIDTH};
+use super::style::{
+    GREY, INK, LABEL, NORMAL, NOTE, ORANGE, OUTLINE, RED, SPHERE_FILL, WIDTH,
+};
 use super::svg::{Anchor, Font, Pen, Svg, View};
 
 /// The caption.

@@ -1,8 +1,8 @@
-//! Chapter 9: where the paths of one pixel go through it. Sixty-four points of the pixel in the
-//! middle of a 3 x 3 block, drawn by `stage9_antialiasing::box_offset` and `gaussian_offset`
-//! from one seeded camera stream (`PixelRng::camera`): through the centre (chapter 8), evenly
-//! over the pixel (box), and normally around its centre (Gaussian, sigma 0.5 pixel), with the
-//! circles of one and two sigma.
+//! Chapter 9: where the paths of one pixel go through it. Sixty-four points of the
+//! pixel in the middle of a 3 x 3 block, drawn by `stage9_antialiasing::box_offset`
+//! and `gaussian_offset` from one seeded camera stream (`PixelRng::camera`):
+//! through the centre (chapter 8), evenly over the pixel (box), and normally around
+//! its centre (Gaussian, sigma 0.5 pixel), with the circles of one and two sigma.
 
 use common::glam::DVec2;
 use common::random::PixelRng;
@@ -30,8 +30,8 @@ pub const CENTRES: [DVec2; 3] = [
 /// Offsets from a pixel's centre, in pixels.
 pub type Offsets = Vec<(f64, f64)>;
 
-/// The offsets of the points, in pixels, for the box and the Gaussian: successive draws of the
-/// camera stream of seed 0, pixel (0, 0), sample 0.
+/// The offsets of the points, in pixels, for the box and the Gaussian: successive
+/// draws of the camera stream of seed 0, pixel (0, 0), sample 0.
 pub fn offsets() -> (Offsets, Offsets) {
     let mut rng = PixelRng::camera(0, 0, 0, 0);
     let boxed = (0..COUNT)
@@ -43,8 +43,8 @@ pub fn offsets() -> (Offsets, Offsets) {
     (boxed, normal)
 }
 
-/// The picture's point of an offset (dx, dy), in pixels, from the centre `c` (rows go down, as
-/// in the image).
+/// The picture's point of an offset (dx, dy), in pixels, from the centre `c` (rows
+/// go down, as in the image).
 pub fn at(c: DVec2, (dx, dy): (f64, f64)) -> DVec2 {
     c + PIXEL * DVec2::new(dx, dy)
 }

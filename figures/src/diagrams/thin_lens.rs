@@ -1,8 +1,9 @@
-//! Chapter 11: the thin lens seen from the side. Rays from five points of the lens, aimed as
-//! `stage11_depth_of_field::through_lens` aims them, at the point where the pinhole's ray meets
-//! the plane in focus: they meet there, and before and beyond it they spread over a disc of
-//! radius `A |1 - z / f|`, the circle of confusion (`Lens::circle_of_confusion` gives it in
-//! pixels, for a point at depth z).
+//! Chapter 11: the thin lens seen from the side. Rays from five points of the lens,
+//! aimed as `stage11_depth_of_field::through_lens` aims them, at the point where
+//! the pinhole's ray meets the plane in focus: they meet there, and before and
+//! beyond it they spread over a disc of radius `A |1 - z / f|`, the circle of
+//! confusion (`Lens::circle_of_confusion` gives it in pixels, for a point at depth
+//! z).
 
 use common::glam::DVec2;
 use stage11_depth_of_field::Lens;
@@ -28,8 +29,8 @@ pub const DEPTHS: [f64; 2] = [2.5, 10.5];
 /// The lens points the rays leave from, as fractions of the aperture radius.
 pub const FROM: [f64; 5] = [-1.0, -0.5, 0.0, 0.5, 1.0];
 
-/// The height at depth `z` of the ray from the lens point at height `a` through the focus
-/// point: the line from (0, a) through (f, IN_FOCUS).
+/// The height at depth `z` of the ray from the lens point at height `a` through the
+/// focus point: the line from (0, a) through (f, IN_FOCUS).
 pub fn height(a: f64, z: f64) -> f64 {
     a + (IN_FOCUS - a) * z / LENS.focus_distance
 }

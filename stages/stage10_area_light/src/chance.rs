@@ -1,6 +1,7 @@
-//! The lamp found by chance: paths without shadow rays, lit only when a bounce happens to meet
-//! the lamp. The same image on average as [`radiance`](crate::radiance), far noisier: the
-//! chapter's check that next-event estimation counts the lamp's light once, no more, no less.
+//! The lamp found by chance: paths without shadow rays, lit only when a bounce
+//! happens to meet the lamp. The same image on average as
+//! [`radiance`](crate::radiance), far noisier: the chapter's check that next-event
+//! estimation counts the lamp's light once, no more, no less.
 
 use common::random::PixelRng;
 use common::{DVec3, Material, Ray, Scene};
@@ -11,11 +12,11 @@ use stage8_indirect::{cosine_direction, survives};
 use crate::lamp::Lamp;
 
 // ANCHOR: by_chance
-/// The light one random path brings back along `ray` when the lamp's light is gathered only by
-/// meeting the lamp. The direct light at a diffuse hit is what its next ray finds, so the last
-/// diffuse hit still sends one ray, to look for the lamp: the path gathers light that has
-/// bounced as many times as [`radiance`](crate::radiance)'s. A point light, which no ray meets,
-/// gives black.
+/// The light one random path brings back along `ray` when the lamp's light is
+/// gathered only by meeting the lamp. The direct light at a diffuse hit is what its
+/// next ray finds, so the last diffuse hit still sends one ray, to look for the
+/// lamp: the path gathers light that has bounced as many times as
+/// [`radiance`](crate::radiance)'s. A point light, which no ray meets, gives black.
 pub fn radiance_by_chance(
     scene: &Scene,
     ray: Ray,
@@ -41,12 +42,19 @@ pub fn radiance_by_chance(
         ray = match *hit.material {
             Material::Diffuse { albedo } => {
                 weight *= albedo;
-                if bounces_left > 0 && roulette && !survives(&mut weight, albedo, rng) {
+                if bounces_left > 0
+                    && roulette
+                    && !survives(&mut weight, albedo, rng)
+                {
                     return DVec3::ZERO;
                 }
-                let next = Ray::new(point + epsilon * normal, cosine_direction(normal, rng));
+                let next = Ray::new(
+                    point + epsilon * normal,
+                    cosine_direction(normal, rng),
+                );
                 if bounces_left == 0 {
-                    // The last diffuse hit: its direct light is whatever its next ray finds.
+                    // The last diffuse hit: its direct light is whatever its next
+                    // ray finds.
                     let found = scene.hit(&next);
                     let lit = lamp.met_first(&next, found.map(|hit| hit.t));
                     return if lit {
@@ -58,7 +66,9 @@ pub fn radiance_by_chance(
                 next
             }
             _ if bounces_left == 0 => return DVec3::ZERO,
-            Material::Mirror => Ray::new(point + epsilon * normal, reflect(ray.direction, normal)),
+            Material::Mirror => {
+                Ray::new(point + epsilon * normal, reflect(ray.direction, normal))
+            }
             Material::Glass { ior } => through_glass(&ray, &hit, ior, epsilon),
             _ => return DVec3::ZERO,
         };

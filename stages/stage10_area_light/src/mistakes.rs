@@ -1,5 +1,6 @@
-//! Chapter 10's classic mistakes, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's path loop ([`radiance`](crate::radiance)) with one thing wrong.
+//! Chapter 10's classic mistakes, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's path loop ([`radiance`](crate::radiance)) with
+//! one thing wrong.
 
 use std::f64::consts::PI;
 
@@ -18,13 +19,13 @@ use crate::lamp::Lamp;
 /// A mistake of chapter 10.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// A diffuse bounce that meets the lamp adds its radiance, although the shadow ray at that
-    /// bounce already counted it: the lamp's direct light counted twice, and speckled with the
-    /// bounces that happen to meet it
+    /// A diffuse bounce that meets the lamp adds its radiance, although the shadow
+    /// ray at that bounce already counted it: the lamp's direct light counted
+    /// twice, and speckled with the bounces that happen to meet it
     CountedTwice,
-    /// The cone's size computed as 1 - cos(theta_max), as written: for a small lamp far away
-    /// cos(theta_max) rounds to 1 and the lamp's light to nothing (see it with --lamp-radius
-    /// 1e-7)
+    /// The cone's size computed as 1 - cos(theta_max), as written: for a small lamp
+    /// far away cos(theta_max) rounds to 1 and the lamp's light to nothing (see it
+    /// with --lamp-radius 1e-7)
     OneMinusCos,
 }
 
@@ -62,12 +63,15 @@ impl Mistake {
                 Material::Diffuse { albedo } => {
                     let direct = match &lamp {
                         None => Some(direct_light(scene, &hit, albedo, epsilon)),
-                        Some(lamp) => self.direct(scene, &hit, albedo, lamp, epsilon, rng),
+                        Some(lamp) => {
+                            self.direct(scene, &hit, albedo, lamp, epsilon, rng)
+                        }
                     };
                     if let Some(direct) = direct {
                         radiance += weight * direct;
                     }
-                    // The mistake of counting twice: the next ray adds the lamp again.
+                    // The mistake of counting twice: the next ray adds the lamp
+                    // again.
                     lamp_counts = self == Mistake::CountedTwice || direct.is_none();
                     if bounces_left == 0 {
                         return radiance;
@@ -76,12 +80,18 @@ impl Mistake {
                     if roulette && !survives(&mut weight, albedo, rng) {
                         return radiance;
                     }
-                    Ray::new(point + epsilon * normal, cosine_direction(normal, rng))
+                    Ray::new(
+                        point + epsilon * normal,
+                        cosine_direction(normal, rng),
+                    )
                 }
                 _ if bounces_left == 0 => return radiance,
                 Material::Mirror => {
                     lamp_counts = true;
-                    Ray::new(point + epsilon * normal, reflect(ray.direction, normal))
+                    Ray::new(
+                        point + epsilon * normal,
+                        reflect(ray.direction, normal),
+                    )
                 }
                 Material::Glass { ior } => {
                     lamp_counts = true;
@@ -103,7 +113,9 @@ impl Mistake {
         rng: &mut PixelRng,
     ) -> Option<DVec3> {
         match self {
-            Mistake::CountedTwice => direct_from_lamp(scene, hit, albedo, lamp, epsilon, rng),
+            Mistake::CountedTwice => {
+                direct_from_lamp(scene, hit, albedo, lamp, epsilon, rng)
+            }
             Mistake::OneMinusCos => {
                 let cone = Cone::towards(lamp, hit.point)?;
                 let r = lamp.ball.radius;
@@ -114,8 +126,11 @@ impl Mistake {
                 };
                 let (direction, distance) = naive.sample(rng);
                 let cos = direction.dot(hit.normal);
-                let shadow_ray = Ray::new(hit.point + epsilon * hit.normal, direction);
-                if cos <= 0.0 || scene.hit(&shadow_ray).is_some_and(|b| b.t < distance) {
+                let shadow_ray =
+                    Ray::new(hit.point + epsilon * hit.normal, direction);
+                if cos <= 0.0
+                    || scene.hit(&shadow_ray).is_some_and(|b| b.t < distance)
+                {
                     return Some(DVec3::ZERO);
                 }
                 Some(albedo * (lamp.radiance * cos * naive.solid_angle() / PI))

@@ -1,5 +1,5 @@
-//! The command line of `stage10_area_light`: the options every stage shares, chapters 8 and 9's,
-//! and this chapter's own.
+//! The command line of `stage10_area_light`: the options every stage shares,
+//! chapters 8 and 9's, and this chapter's own.
 
 use clap::{Args, Parser};
 use common::cli::{self, CommonArgs, StageCommand};
@@ -10,11 +10,16 @@ use crate::{Mistake, Stage10};
 
 /// Chapter 10, a spherical lamp: soft shadows by next-event estimation.
 ///
-/// Run with no options to render the chapter's figure (a lamp of radius 5, 100 paths per
-/// pixel) to stage10_area_light.png; --lamp-radius 0 gives chapter 9's figure, bit for bit.
-/// This chapter runs its own code (no fast engine).
+/// Run with no options to render the chapter's figure (a lamp of radius 5, 100
+/// paths per pixel) to renders/stage10_area_light.png; --lamp-radius 0 gives
+/// chapter 9's figure, bit for bit. This chapter runs its own code (no fast
+/// engine).
 #[derive(Parser)]
 #[command(name = "stage10_area_light", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage10_area_light"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow rays, bounces, reflected and refracted rays)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
@@ -36,8 +41,8 @@ pub struct Options {
     #[command(flatten)]
     pub lamp: LampOption,
 
-    /// Gather the lamp's light only when a bounce happens to meet it, without shadow rays: the
-    /// same image on average, far noisier
+    /// Gather the lamp's light only when a bounce happens to meet it, without
+    /// shadow rays: the same image on average, far noisier
     #[arg(long)]
     pub by_chance: bool,
 
@@ -64,12 +69,13 @@ impl StageCommand for Options {
     }
 }
 
-/// The size of the chapter's lamp, chosen on the command line: an option of chapters 10 to 12.
+/// The size of the chapter's lamp, chosen on the command line: an option of
+/// chapters 10 to 12.
 #[derive(Args, Clone, Copy, Debug)]
 pub struct LampOption {
-    /// The radius of the chapter's lamp; 0 makes it chapter 9's point light [default: 5]. A
-    /// --scene file gives its own
+    /// The radius of the chapter's lamp; 0 makes it chapter 9's point light
+    /// [default: 5]. A --scene file gives its own
     #[arg(long, value_name = "R", allow_negative_numbers = true,
-          value_parser = cli::non_negative, conflicts_with = "scene")]
+          value_parser = cli::length, conflicts_with = "scene")]
     pub lamp_radius: Option<f64>,
 }

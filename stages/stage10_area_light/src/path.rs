@@ -2,21 +2,20 @@
 
 use common::random::PixelRng;
 use common::{DVec3, Material, Ray, Scene};
-use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;
 use stage8_indirect::{cosine_direction, survives};
 
-use crate::direct::direct_from_lamp;
+use crate::direct::direct_at;
 use crate::lamp::Lamp;
 
 // ANCHOR: radiance
-/// The light one random path brings back along `ray`, as in chapter 8, with the scene's light
-/// a lamp when it has a radius. At each diffuse hit the lamp's direct light is estimated with a
-/// shadow ray (next-event estimation). A ray that meets the lamp adds its radiance when it
-/// comes from the camera, a mirror or glass; after a diffuse bounce it adds nothing, since the
-/// direct light at that bounce already counted the lamp. With a point light this is chapter
-/// 8's loop exactly.
+/// The light one random path brings back along `ray`, as in chapter 8, with the
+/// scene's light a lamp when it has a radius. At each diffuse hit the lamp's direct
+/// light is estimated with a shadow ray (next-event estimation). A ray that meets
+/// the lamp adds its radiance when it comes from the camera, a mirror or glass;
+/// after a diffuse bounce it adds nothing, since the direct light at that bounce
+/// already counted the lamp. With a point light this is chapter 8's loop exactly.
 pub fn radiance(
     scene: &Scene,
     ray: Ray,
@@ -25,11 +24,11 @@ pub fn radiance(
     roulette: bool,
 ) -> DVec3 {
     let lamp = Lamp::of(&scene.light);
-    let mut radiance = DVec3::ZERO;
-    let mut weight = DVec3::ONE;
+    let mut radiance = DVec3::ZERO; // the light gathered so far
+    let mut weight = DVec3::ONE; // what the light found next is worth
     let mut ray = ray;
     let mut bounces_left = scene.bounces;
-    let mut lamp_counts = true; // whether the lamp's light is still to be added if it is met
+    let mut lamp_counts = true; // whether meeting the lamp adds its light
     loop {
         let hit = scene.hit(&ray);
         if let Some(lamp) = &lamp
@@ -46,16 +45,14 @@ pub fn radiance(
         let (point, normal) = (hit.point, hit.normal);
         ray = match *hit.material {
             Material::Diffuse { albedo } => {
-                match &lamp {
-                    None => radiance += weight * direct_light(scene, &hit, albedo, epsilon),
-                    Some(lamp) => match direct_from_lamp(scene, &hit, albedo, lamp, epsilon, rng) {
-                        Some(direct) => {
-                            radiance += weight * direct;
-                            lamp_counts = false; // counted: the next ray must not add it again
-                        }
-                        None => lamp_counts = true, // inside the lamp: the next ray counts it
-                    },
+                let direct =
+                    direct_at(scene, &hit, albedo, lamp.as_ref(), epsilon, rng);
+                if let Some(direct) = direct {
+                    radiance += weight * direct;
                 }
+                // Counted by the shadow ray, the lamp must not be added again by
+                // the next ray; inside the lamp there was no shadow ray.
+                lamp_counts = direct.is_none();
                 if bounces_left == 0 {
                     return radiance;
                 }
@@ -65,16 +62,19 @@ pub fn radiance(
                 }
                 Ray::new(point + epsilon * normal, cosine_direction(normal, rng))
             }
+            // No bounce left for a mirror or glass.
             _ if bounces_left == 0 => return radiance,
+            // A mirror or glass may show the lamp: no shadow ray looked that way.
             Material::Mirror => {
-                lamp_counts = true; // a mirror shows the lamp: no shadow ray looked there
+                lamp_counts = true;
                 Ray::new(point + epsilon * normal, reflect(ray.direction, normal))
             }
             Material::Glass { ior } => {
                 lamp_counts = true;
                 through_glass(&ray, &hit, ior, epsilon)
             }
-            _ => return radiance, // not shaded here: `Stage::shades` refuses such scenes first
+            // Not shaded here: `Stage::shades` refuses such scenes first.
+            _ => return radiance,
         };
         bounces_left -= 1;
     }

@@ -2,8 +2,8 @@
 
 use common::{PointLight, Scene};
 
-/// The lamp's radius: a ball of radius 8 where chapter 9 had a point, large enough for soft
-/// shadows, small enough to stay clear of the walls and the spheres.
+/// The lamp's radius: a ball of radius 8 where chapter 9 had a point, large enough
+/// for soft shadows, small enough to stay clear of the walls and the spheres.
 pub const LAMP_RADIUS: f64 = 8.0;
 
 // ANCHOR: scene

@@ -1,7 +1,8 @@
 //! The `stage10_area_light` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_describe_round_trip, check_failures, common_cases, describe, edited, run_in,
+    Case, check_describe_round_trip, check_failures, common_cases, describe,
+    edited, run_in,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage10_area_light");
@@ -79,7 +80,8 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
             "light.radius must be a finite number >= 0",
         )
         .with_file("s.json", &negative),
-        Case::new(&["--scene", "s.json"], 2, "the lamp's radiance").with_file("s.json", &too_small),
+        Case::new(&["--scene", "s.json"], 2, "the lamp's radiance")
+            .with_file("s.json", &too_small),
     ]);
     check_failures(BINARY, &cases);
 }

@@ -1,17 +1,20 @@
-//! Chapter 10's lamp against answers known in closed form, and its two estimators against each
-//! other.
+//! Chapter 10's lamp against answers known in closed form, and its two estimators
+//! against each other.
 //!
-//! A lamp of radius r and power P at the centre of a closed diffuse sphere of radius R and
-//! albedo a. The lamp's surface has the radiance `L = P / (4 pi^2 r^2)`. From a point of the
-//! wall, the lamp fills a cone of half-angle `theta_max`, `sin(theta_max) = r / R`, around the
-//! normal, so the wall receives the irradiance `pi L sin^2(theta_max) = P / (4 pi R^2)`, as from
-//! a point light. The light the wall sends back is spread evenly (by symmetry), and of the
-//! light leaving a point of the wall, the fraction `sin^2(theta_max) = r^2 / R^2` (its cosine-
-//! weighted share of directions) falls on the lamp, which is black and keeps it; the rest
-//! reaches the wall. So each bounce multiplies by `a (1 - r^2 / R^2)`, and a point of the wall
-//! seen from inside, with D bounces, has the radiance
+//! A lamp of radius r and power P at the centre of a closed diffuse sphere of
+//! radius R and albedo a. The lamp's surface has the radiance `L = P / (4 pi^2
+//! r^2)`. From a point of the wall, the lamp fills a cone of half-angle
+//! `theta_max`, `sin(theta_max) = r / R`, around the normal, so the wall receives
+//! the irradiance `pi L sin^2(theta_max) = P / (4 pi R^2)`, as from a point light.
+//! The light the wall sends back is spread evenly (by symmetry), and of the light
+//! leaving a point of the wall, the fraction `sin^2(theta_max) = r^2 / R^2` (its
+//! cosine- weighted share of directions) falls on the lamp, which is black and
+//! keeps it; the rest reaches the wall. So each bounce multiplies by `a (1 - r^2 /
+//! R^2)`, and a point of the wall seen from inside, with D bounces, has the
+//! radiance
 //!
-//! `L_wall = (a / pi) P / (4 pi R^2) (1 + q + q^2 + ... + q^D)`, with `q = a (1 - r^2 / R^2)`.
+//! `L_wall = (a / pi) P / (4 pi R^2) (1 + q + q^2 + ... + q^D)`, with `q = a (1 -
+//! r^2 / R^2)`.
 //!
 //! A camera ray that meets the lamp sees `L` itself.
 
@@ -83,8 +86,8 @@ fn sees_the_lamp(scene: &Scene, x: u32, y: u32) -> bool {
         .met_first(&ray, scene.hit(&ray).map(|hit| hit.t))
 }
 
-/// The mean of `value(x, y)` over the pixels of columns `xs` and rows `ys` that `keep`, and its
-/// standard error.
+/// The mean of `value(x, y)` over the pixels of columns `xs` and rows `ys` that
+/// `keep`, and its standard error.
 fn mean_over(
     xs: Range<u32>,
     ys: Range<u32>,
@@ -98,18 +101,25 @@ fn mean_over(
         .collect();
     let n = values.len() as f64;
     let mean = values.iter().sum::<f64>() / n;
-    let variance = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / (n - 1.0);
+    let variance =
+        values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / (n - 1.0);
     (mean, (variance / n).sqrt(), values.len())
 }
 
-fn check_closed_form(lamp_radius: f64, bounces: u32, by_chance: bool, samples: u32) {
+fn check_closed_form(
+    lamp_radius: f64,
+    bounces: u32,
+    by_chance: bool,
+    samples: u32,
+) {
     let scene = closed_sphere(DVec3::ZERO, lamp_radius, bounces);
     let image = render_scene(&stage(samples, by_chance), &scene, SIZE, SIZE, 2);
     let (lamp, wall) = (
         lamp_radiance(lamp_radius),
         wall_radiance(lamp_radius, bounces),
     );
-    let how = format!("r = {lamp_radius}, {bounces} bounces, by chance {by_chance}");
+    let how =
+        format!("r = {lamp_radius}, {bounces} bounces, by chance {by_chance}");
     // Pixels whose rays all meet the lamp see its radiance exactly.
     let mut lamp_pixels = 0;
     for y in 0..SIZE {
@@ -153,11 +163,14 @@ fn check_closed_form(lamp_radius: f64, bounces: u32, by_chance: bool, samples: u
 
 #[test]
 fn the_closed_form_has_the_terms_it_should() {
-    // No lamp to block the light: the point light's series 1 + a + ... + a^D of chapter 8.
+    // No lamp to block the light: the point light's series 1 + a + ... + a^D of
+    // chapter 8.
     let direct = ALBEDO / PI * POWER / (4.0 * PI * RADIUS * RADIUS);
     assert!((wall_radiance(0.0, 5) / direct - 1.96875).abs() < 1e-12);
     // r = 5: each bounce keeps a (1 - 1/4) = 3/8; two bounces give 1 + 3/8 + 9/64.
-    assert!((wall_radiance(5.0, 2) / direct - (1.0 + 0.375 + 0.140625)).abs() < 1e-12);
+    assert!(
+        (wall_radiance(5.0, 2) / direct - (1.0 + 0.375 + 0.140625)).abs() < 1e-12
+    );
 }
 
 #[test]
@@ -175,8 +188,8 @@ fn a_lamp_at_the_centre_gives_the_closed_form_found_by_chance() {
 
 #[test]
 fn shadow_rays_and_chance_agree_with_the_lamp_off_centre() {
-    // No closed form here: the two estimators must agree with each other, over the image and
-    // over each quarter, within five standard errors of their difference.
+    // No closed form here: the two estimators must agree with each other, over the
+    // image and over each quarter, within five standard errors of their difference.
     let scene = closed_sphere(DVec3::new(3.0, 2.0, -4.0), 2.5, 5);
     let sampled = render_scene(&stage(64, false), &scene, SIZE, SIZE, 2);
     let by_chance = render_scene(&stage(512, true), &scene, SIZE, SIZE, 2);
@@ -204,10 +217,11 @@ fn shadow_rays_and_chance_agree_with_the_lamp_off_centre() {
 
 #[test]
 fn counting_the_lamp_twice_fails_the_closed_form_by_what_it_adds() {
-    // The mistake: a diffuse bounce that meets the lamp adds its radiance too. From a point of
-    // the wall with a bounce left, the bounce meets the lamp with the probability r^2 / R^2 and
-    // then adds a L, on average a L r^2 / R^2 = (a / pi) P / (4 pi R^2): the direct light
-    // again. With one bounce, the wall is (2 + q) / (1 + q) times as bright as it should be.
+    // The mistake: a diffuse bounce that meets the lamp adds its radiance too. From
+    // a point of the wall with a bounce left, the bounce meets the lamp with the
+    // probability r^2 / R^2 and then adds a L, on average a L r^2 / R^2 = (a / pi)
+    // P / (4 pi R^2): the direct light again. With one bounce, the wall is (2 + q)
+    // / (1 + q) times as bright as it should be.
     let (radius, bounces) = (4.0, 1);
     let scene = closed_sphere(DVec3::ZERO, radius, bounces);
     let mut wrong = stage(256, false);
@@ -251,8 +265,9 @@ fn empty_scene(lamp: PointLight) -> Scene {
 
 #[test]
 fn a_lamp_in_full_view_lights_a_point_as_a_point_light_would() {
-    // The irradiance from a ball of even radiance, entirely above the horizon, is that of a
-    // point light of the same power at its centre: P cos(alpha) / (4 pi d^2).
+    // The irradiance from a ball of even radiance, entirely above the horizon, is
+    // that of a point light of the same power at its centre: P cos(alpha) / (4 pi
+    // d^2).
     let white = Material::Diffuse { albedo: DVec3::ONE };
     for (radius, alpha) in [(3.0f64, 0.0f64), (3.0, 40.0), (1.0, 70.0)] {
         let lamp = PointLight {
@@ -276,7 +291,8 @@ fn a_lamp_in_full_view_lights_a_point_as_a_point_light_would() {
             })
             .collect();
         let mean = values.iter().sum::<f64>() / f64::from(n);
-        let spread = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / f64::from(n);
+        let spread = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>()
+            / f64::from(n);
         let standard_error = (spread / f64::from(n)).sqrt();
         assert!(
             (mean - expected).abs() < 5.0 * standard_error + 1e-12 * expected,
@@ -287,10 +303,10 @@ fn a_lamp_in_full_view_lights_a_point_as_a_point_light_would() {
 
 #[test]
 fn a_tiny_lamp_far_away_is_the_point_light_to_rounding() {
-    // r / d = 1e-9: the cone's size is computed without cancellation, so each sample is the
-    // point light's value, P cos / (4 pi^2 d^2) times the albedo, to rounding. (The lamp is
-    // straight above the point, so that the direction's spread of 1e-9 changes the cosine only
-    // by 1e-18.)
+    // r / d = 1e-9: the cone's size is computed without cancellation, so each
+    // sample is the point light's value, P cos / (4 pi^2 d^2) times the albedo, to
+    // rounding. (The lamp is straight above the point, so that the direction's
+    // spread of 1e-9 changes the cosine only by 1e-18.)
     let white = Material::Diffuse { albedo: DVec3::ONE };
     let lamp = PointLight {
         position: DVec3::new(0.0, 50.0, 0.0),
@@ -304,13 +320,15 @@ fn a_tiny_lamp_far_away_is_the_point_light_to_rounding() {
         ..lamp
     };
     let point_scene = empty_scene(point);
-    let expected = stage4_shadows::direct_light(&point_scene, &hit, DVec3::ONE, 1e-4).x;
+    let expected =
+        stage4_shadows::direct_light(&point_scene, &hit, DVec3::ONE, 1e-4).x;
     let ball = Lamp::of(&lamp).expect("a lamp");
     let mut rng = PixelRng::new(9, 9, 9, 9);
     for _ in 0..1000 {
-        let value = direct_from_lamp(&scene, &hit, DVec3::ONE, &ball, 1e-4, &mut rng)
-            .expect("outside")
-            .x;
+        let value =
+            direct_from_lamp(&scene, &hit, DVec3::ONE, &ball, 1e-4, &mut rng)
+                .expect("outside")
+                .x;
         assert!(
             (value / expected - 1.0).abs() < 1e-12,
             "{value} vs {expected}"

@@ -1,12 +1,14 @@
 //! # Chapter 11: depth of field
 //!
-//! A pinhole lets through one ray per point of the image, so everything is sharp, near and far.
-//! A camera has a lens: light from one point of the scene enters over the whole aperture and is
-//! bent to meet again at one point of the image, if the point lies at the distance the lens is
-//! focused at; from nearer or farther, it spreads over a small disc, the circle of confusion.
-//! Here the eye becomes a thin lens: each path starts from a random point of the aperture and is
-//! aimed at the point of the plane in focus that the pinhole's ray would reach. With an aperture
-//! of radius 0 the stage draws no point of the lens and renders chapter 10's pixels, bit for bit.
+//! A pinhole lets through one ray per point of the image, so everything is sharp,
+//! near and far. A camera has a lens: light from one point of the scene enters over
+//! the whole aperture and is bent to meet again at one point of the image, if the
+//! point lies at the distance the lens is focused at; from nearer or farther, it
+//! spreads over a small disc, the circle of confusion. Here the eye becomes a thin
+//! lens: each path starts from a random point of the aperture and is aimed at the
+//! point of the plane in focus that the pinhole's ray would reach. With an aperture
+//! of radius 0 the stage draws no point of the lens and renders chapter 10's
+//! pixels, bit for bit.
 
 mod lens;
 mod mistakes;
@@ -15,13 +17,15 @@ mod scene;
 
 pub use lens::{Lens, disc_point, through_lens};
 pub use mistakes::Mistake;
-pub use options::{LensOptions, Options, positive};
+pub use options::{LensOptions, Options};
 pub use scene::{APERTURE_RADIUS, FOCUS_DISTANCE, scene};
 
 use std::time::Duration;
 
 use common::random::PixelRng;
-use common::{CameraRays, DVec3, Feature, Filter, Material, PointLight, Ray, Scene, Stage};
+use common::{
+    CameraRays, DVec3, Feature, Filter, Material, PointLight, Ray, Scene, Stage,
+};
 use stage9_antialiasing::{Paths, Stage9, pixel_point};
 use stage10_area_light::radiance;
 
@@ -57,13 +61,21 @@ impl Default for Stage11 {
 
 impl Stage11 {
     // ANCHOR: mean_radiance
-    /// The estimate of pixel (x, y): chapter 9's mean of paths through points of the pixel,
-    /// each starting from a point of the lens and followed by chapter 10's loop.
-    pub fn mean_radiance(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+    /// The estimate of pixel (x, y): chapter 9's mean of paths through points of
+    /// the pixel, each starting from a point of the lens and followed by chapter
+    /// 10's loop.
+    pub fn mean_radiance(
+        &self,
+        scene: &Scene,
+        camera: &CameraRays,
+        x: u32,
+        y: u32,
+    ) -> DVec3 {
         self.mean_of(scene, camera, x, y, radiance)
     }
 
-    /// The mean of paths through points of the pixel and of the lens, each followed by `path`.
+    /// The mean of paths through points of the pixel and of the lens, each followed
+    /// by `path`.
     pub fn mean_of(
         &self,
         scene: &Scene,
@@ -100,7 +112,9 @@ impl Stage for Stage11 {
                 ..scene.light
             },
             camera: common::Camera {
-                aperture_radius: self.aperture_radius.unwrap_or(scene.camera.aperture_radius),
+                aperture_radius: self
+                    .aperture_radius
+                    .unwrap_or(scene.camera.aperture_radius),
                 focus_distance: self.focus_distance.or(scene.camera.focus_distance),
                 ..scene.camera
             },
@@ -129,7 +143,13 @@ impl Stage for Stage11 {
         }
     }
 
-    fn summary(&self, _scene: &Scene, _width: u32, _height: u32, elapsed: Duration) -> String {
+    fn summary(
+        &self,
+        _scene: &Scene,
+        _width: u32,
+        _height: u32,
+        elapsed: Duration,
+    ) -> String {
         self.paths.summary(elapsed)
     }
 }

@@ -1,5 +1,6 @@
-//! Chapter 11's classic mistakes, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's lens ray ([`through_lens`](crate::through_lens)) with one thing wrong.
+//! Chapter 11's classic mistakes, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's lens ray
+//! ([`through_lens`](crate::through_lens)) with one thing wrong.
 
 use clap::ValueEnum;
 use common::random::PixelRng;
@@ -13,17 +14,19 @@ use crate::lens::{Lens, disc_point};
 /// A mistake of chapter 11.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// The ray starts from a point of the lens but keeps the pinhole's direction, as if the lens
-    /// were focused at infinity: nothing is in focus, and what is near is the most blurred
+    /// The ray starts from a point of the lens but keeps the pinhole's direction,
+    /// as if the lens were focused at infinity: nothing is in focus, and what is
+    /// near is the most blurred
     PinholeDirection,
-    /// The point of the lens drawn on the unit disc and not scaled by the aperture: a lens of
-    /// radius 1 whatever the scene asks (see it with --aperture 0.25, which should be nearly
-    /// sharp)
+    /// The point of the lens drawn on the unit disc and not scaled by the aperture:
+    /// a lens of radius 1 whatever the scene asks (see it with --aperture 0.25,
+    /// which should be nearly sharp)
     UnscaledLens,
 }
 
 impl Mistake {
-    /// The estimate of pixel (x, y) with this mistake made: chapter 11's, its lens rays wrong.
+    /// The estimate of pixel (x, y) with this mistake made: chapter 11's, its lens
+    /// rays wrong.
     pub fn mean_radiance(
         self,
         stage: &Stage11,
@@ -46,8 +49,8 @@ impl Mistake {
         })
     }
 
-    /// The ray through the point `(u, v)` of the image from a random point of the lens, with
-    /// this mistake made.
+    /// The ray through the point `(u, v)` of the image from a random point of the
+    /// lens, with this mistake made.
     pub fn through_lens(
         self,
         camera: &CameraRays,
@@ -57,16 +60,21 @@ impl Mistake {
         rng: &mut PixelRng,
     ) -> Ray {
         let towards = camera.towards(u, v);
-        let in_focus = camera.origin() + towards * (lens.focus_distance / camera.depth());
+        let in_focus =
+            camera.origin() + towards * (lens.focus_distance / camera.depth());
         let (a, b) = disc_point(rng);
         let radius = match self {
-            Mistake::UnscaledLens => 1.0, // the mistake: the unit disc as it was drawn
+            // The mistake: the unit disc as it was drawn.
+            Mistake::UnscaledLens => 1.0,
             Mistake::PinholeDirection => lens.aperture_radius,
         };
-        let on_lens = camera.origin() + radius * (a * camera.right() + b * camera.up());
+        let on_lens =
+            camera.origin() + radius * (a * camera.right() + b * camera.up());
         match self {
             Mistake::PinholeDirection => Ray::new(on_lens, towards.normalize()),
-            Mistake::UnscaledLens => Ray::new(on_lens, (in_focus - on_lens).normalize()),
+            Mistake::UnscaledLens => {
+                Ray::new(on_lens, (in_focus - on_lens).normalize())
+            }
         }
     }
 }

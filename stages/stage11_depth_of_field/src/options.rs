@@ -1,5 +1,5 @@
-//! The command line of `stage11_depth_of_field`: the options every stage shares, chapters 8 to
-//! 10's, and this chapter's own.
+//! The command line of `stage11_depth_of_field`: the options every stage shares,
+//! chapters 8 to 10's, and this chapter's own.
 
 use clap::{Args, Parser};
 use common::cli::{self, CommonArgs, StageCommand};
@@ -9,13 +9,18 @@ use stage10_area_light::LampOption;
 
 use crate::{Mistake, Stage11};
 
-/// Chapter 11, depth of field: a thin lens, focused on the front of the centre sphere.
+/// Chapter 11, depth of field: a thin lens, focused on the front of the centre
+/// sphere.
 ///
-/// Run with no options to render the chapter's figure (aperture radius 1.5, focus distance 45)
-/// to stage11_depth_of_field.png; --aperture 0 gives chapter 10's figure, bit for bit. This
-/// chapter runs its own code (no fast engine).
+/// Run with no options to render the chapter's figure (aperture radius 1.5, focus
+/// distance 45) to renders/stage11_depth_of_field.png; --aperture 0 gives chapter
+/// 10's figure, bit for bit. This chapter runs its own code (no fast engine).
 #[derive(Parser)]
 #[command(name = "stage11_depth_of_field", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage11_depth_of_field"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow rays, bounces, reflected and refracted rays)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
@@ -46,14 +51,6 @@ pub struct Options {
     pub mistake: Option<Mistake>,
 }
 
-/// A value parser for a finite number greater than 0.
-pub fn positive(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
-        _ => Err("must be a finite number > 0".to_string()),
-    }
-}
-
 impl StageCommand for Options {
     type Stage = Stage11;
 
@@ -73,18 +70,19 @@ impl StageCommand for Options {
     }
 }
 
-/// The lens of the chapter's scene, chosen on the command line: options of chapters 11 and 12.
+/// The lens of the chapter's scene, chosen on the command line: options of chapters
+/// 11 and 12.
 #[derive(Args, Clone, Copy, Debug)]
 pub struct LensOptions {
-    /// The radius of the chapter's lens aperture; 0 makes it chapter 10's pinhole [default:
-    /// 1.5]. A --scene file gives its own
+    /// The radius of the chapter's lens aperture; 0 makes it chapter 10's pinhole
+    /// [default: 1.5]. A --scene file gives its own
     #[arg(long, value_name = "R", allow_negative_numbers = true,
-          value_parser = cli::non_negative, conflicts_with = "scene")]
+          value_parser = cli::length, conflicts_with = "scene")]
     pub aperture: Option<f64>,
 
-    /// The distance from the lens to the plane in focus, along the view direction [default:
-    /// 45, the front of the centre sphere]
-    #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = positive,
+    /// The distance from the lens to the plane in focus, along the view direction
+    /// [default: 45, the front of the centre sphere]
+    #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = cli::distance,
           conflicts_with = "scene")]
     pub focus: Option<f64>,
 }

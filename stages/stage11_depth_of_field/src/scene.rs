@@ -5,11 +5,13 @@ use common::{Camera, Scene};
 /// The lens's aperture radius, in scene units.
 pub const APERTURE_RADIUS: f64 = 2.0;
 
-/// The distance in focus: 55, the plane of the centre sphere's centre (the camera is at z = 55).
+/// The distance in focus: 55, the plane of the centre sphere's centre (the camera
+/// is at z = 55).
 pub const FOCUS_DISTANCE: f64 = 55.0;
 
 // ANCHOR: scene
-/// Chapter 10's scene, through a lens focused on the plane of the centre sphere's centre.
+/// Chapter 10's scene, through a lens focused on the plane of the centre sphere's
+/// centre.
 pub fn scene() -> Scene {
     let pinhole = stage10_area_light::scene();
     Scene {

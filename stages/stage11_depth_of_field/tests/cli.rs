@@ -1,7 +1,8 @@
 //! The `stage11_depth_of_field` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_describe_round_trip, check_failures, common_cases, describe, edited, run_in,
+    Case, check_describe_round_trip, check_failures, common_cases, describe,
+    edited, run_in,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage11_depth_of_field");
@@ -30,14 +31,18 @@ fn the_scene_says_its_lens_and_the_options_change_it() {
         folder.path(),
         &args(&["--describe", "--focus", "115"]),
     );
-    assert!(String::from_utf8_lossy(&far.stdout).contains("\"focus_distance\": 115.0"));
+    assert!(
+        String::from_utf8_lossy(&far.stdout).contains("\"focus_distance\": 115.0")
+    );
 }
 
 #[test]
 fn bad_invocations_fail_with_one_line_and_write_nothing() {
     let scene = describe(BINARY);
-    let negative = edited(&scene, |j| j["camera"]["aperture_radius"] = (-1.0).into());
-    let no_focus = edited(&scene, |j| j["camera"]["focus_distance"] = (-3.0).into());
+    let negative =
+        edited(&scene, |j| j["camera"]["aperture_radius"] = (-1.0).into());
+    let no_focus =
+        edited(&scene, |j| j["camera"]["focus_distance"] = (-3.0).into());
     let mut cases = common_cases(&scene);
     cases.extend([
         Case::new(&["--aperture", "-1"], 2, "--aperture"),

@@ -1,13 +1,14 @@
 //! # Chapter 12: Fresnel
 //!
-//! Since chapter 6, glass has refracted every ray that could be refracted. Real glass also
-//! reflects: a little head-on (1.7 % for an index of 1.3), more and more at grazing angles, all of
-//! it past the critical angle. The Fresnel equations give the fraction; a path at glass follows
-//! the reflected ray with that probability and the refracted one otherwise, so that on average
-//! it carries both, with the right weights. Total internal reflection is the case where the
-//! fraction is 1. Without glass in the scene the stage draws no new random number and renders
-//! chapter 11's pixels, bit for bit. Schlick's approximation of the Fresnel equations is in
-//! [`schlick`], for the book's comparison.
+//! Since chapter 6, glass has refracted every ray that could be refracted. Real
+//! glass also reflects: a little head-on (1.7 % for an index of 1.3), more and more
+//! at grazing angles, all of it past the critical angle. The Fresnel equations give
+//! the fraction; a path at glass follows the reflected ray with that probability
+//! and the refracted one otherwise, so that on average it carries both, with the
+//! right weights. Total internal reflection is the case where the fraction is 1.
+//! Without glass in the scene the stage draws no new random number and renders
+//! chapter 11's pixels, bit for bit. Schlick's approximation of the Fresnel
+//! equations is in [`schlick`], for the book's comparison.
 
 mod fresnel;
 mod glass;
@@ -41,9 +42,15 @@ pub struct Stage12 {
 
 impl Stage12 {
     // ANCHOR: mean_radiance
-    /// The estimate of pixel (x, y): chapter 11's paths through points of the pixel and of the
-    /// lens, each followed by this chapter's loop.
-    pub fn mean_radiance(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+    /// The estimate of pixel (x, y): chapter 11's paths through points of the pixel
+    /// and of the lens, each followed by this chapter's loop.
+    pub fn mean_radiance(
+        &self,
+        scene: &Scene,
+        camera: &CameraRays,
+        x: u32,
+        y: u32,
+    ) -> DVec3 {
         self.chapter11.mean_of(scene, camera, x, y, radiance)
     }
     // ANCHOR_END: mean_radiance
@@ -76,16 +83,23 @@ impl Stage for Stage12 {
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         match self.mistake {
-            Some(mistake) => self
-                .chapter11
-                .mean_of(scene, camera, x, y, |s, r, rng, e, ro| {
-                    mistake.radiance(s, r, rng, e, ro)
-                }),
+            Some(mistake) => {
+                self.chapter11
+                    .mean_of(scene, camera, x, y, |s, r, rng, e, ro| {
+                        mistake.radiance(s, r, rng, e, ro)
+                    })
+            }
             None => self.mean_radiance(scene, camera, x, y),
         }
     }
 
-    fn summary(&self, _scene: &Scene, _width: u32, _height: u32, elapsed: Duration) -> String {
+    fn summary(
+        &self,
+        _scene: &Scene,
+        _width: u32,
+        _height: u32,
+        elapsed: Duration,
+    ) -> String {
         self.chapter11.paths.summary(elapsed)
     }
 }

@@ -1,5 +1,6 @@
-//! Chapter 12's classic mistakes, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's path loop ([`radiance`](crate::radiance)) with its glass done wrong.
+//! Chapter 12's classic mistakes, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's path loop ([`radiance`](crate::radiance)) with
+//! its glass done wrong.
 
 use clap::ValueEnum;
 use common::random::PixelRng;
@@ -16,12 +17,13 @@ use crate::glass::unit;
 /// A mistake of chapter 12.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// The Fresnel reflectance computed with the two indices swapped: from outside, light past
-    /// 50 degrees is "totally reflected", and the glass ball wears a mirror ring
+    /// The Fresnel reflectance computed with the two indices swapped: from outside,
+    /// light past 50 degrees is "totally reflected", and the glass ball wears a
+    /// mirror ring
     SwappedIndices,
-    /// Both the reflected and the refracted ray followed, each with the path's whole weight,
-    /// instead of one of them with its probability: glass sends back more light than it
-    /// receives (see it glow with --furnace)
+    /// Both the reflected and the refracted ray followed, each with the path's
+    /// whole weight, instead of one of them with its probability: glass sends back
+    /// more light than it receives (see it glow with --furnace)
     BothUnweighted,
 }
 
@@ -52,7 +54,8 @@ impl Mistake {
         self.traced(scene, lamp.as_ref(), ray, start, rng, (epsilon, roulette))
     }
 
-    /// Chapter 12's loop from `ray` on; with both rays followed at glass, it calls itself.
+    /// Chapter 12's loop from `ray` on; with both rays followed at glass, it calls
+    /// itself.
     fn traced(
         self,
         scene: &Scene,
@@ -81,10 +84,13 @@ impl Mistake {
                 Material::Diffuse { albedo } => {
                     match lamp {
                         None => {
-                            radiance += state.weight * direct_light(scene, &hit, albedo, epsilon)
+                            radiance += state.weight
+                                * direct_light(scene, &hit, albedo, epsilon)
                         }
                         Some(lamp) => {
-                            match direct_from_lamp(scene, &hit, albedo, lamp, epsilon, rng) {
+                            match direct_from_lamp(
+                                scene, &hit, albedo, lamp, epsilon, rng,
+                            ) {
                                 Some(direct) => {
                                     radiance += state.weight * direct;
                                     state.lamp_counts = false;
@@ -100,17 +106,25 @@ impl Mistake {
                     if roulette && !survives(&mut state.weight, albedo, rng) {
                         return radiance;
                     }
-                    Ray::new(point + epsilon * normal, cosine_direction(normal, rng))
+                    Ray::new(
+                        point + epsilon * normal,
+                        cosine_direction(normal, rng),
+                    )
                 }
                 _ if state.bounces_left == 0 => return radiance,
                 Material::Mirror => {
                     state.lamp_counts = true;
-                    Ray::new(point + epsilon * normal, reflect(ray.direction, normal))
+                    Ray::new(
+                        point + epsilon * normal,
+                        reflect(ray.direction, normal),
+                    )
                 }
                 Material::Glass { ior } => {
                     state.lamp_counts = true;
                     match self {
-                        Mistake::SwappedIndices => swapped_glass(&ray, &hit, ior, epsilon, rng),
+                        Mistake::SwappedIndices => {
+                            swapped_glass(&ray, &hit, ior, epsilon, rng)
+                        }
                         Mistake::BothUnweighted => {
                             let next = State {
                                 bounces_left: state.bounces_left - 1,
@@ -122,11 +136,19 @@ impl Mistake {
                                 unit(reflect(ray.direction, normal)),
                             );
                             let settings = (epsilon, roulette);
-                            radiance += self.traced(scene, lamp, reflected, next, rng, settings);
-                            if let Some(direction) = refract(ray.direction, normal, eta) {
-                                let refracted = Ray::new(point - epsilon * normal, unit(direction));
-                                radiance +=
-                                    self.traced(scene, lamp, refracted, next, rng, settings);
+                            radiance += self.traced(
+                                scene, lamp, reflected, next, rng, settings,
+                            );
+                            if let Some(direction) =
+                                refract(ray.direction, normal, eta)
+                            {
+                                let refracted = Ray::new(
+                                    point - epsilon * normal,
+                                    unit(direction),
+                                );
+                                radiance += self.traced(
+                                    scene, lamp, refracted, next, rng, settings,
+                                );
                             }
                             return radiance;
                         }
@@ -140,11 +162,18 @@ impl Mistake {
 }
 
 /// Chapter 12's glass, with the indices swapped in the Fresnel reflectance.
-fn swapped_glass(ray: &Ray, hit: &Hit, ior: f64, epsilon: f64, rng: &mut PixelRng) -> Ray {
+fn swapped_glass(
+    ray: &Ray,
+    hit: &Hit,
+    ior: f64,
+    epsilon: f64,
+    rng: &mut PixelRng,
+) -> Ray {
     let eta = if hit.outside { 1.0 / ior } else { ior };
     let (point, normal) = (hit.point, hit.normal);
     let cos_i = -ray.direction.dot(normal);
-    let reflectance = fresnel(cos_i, 1.0 / eta).unpolarised(); // the mistake: n2 / n1
+    // The mistake: n2 / n1.
+    let reflectance = fresnel(cos_i, 1.0 / eta).unpolarised();
     let reflected = || {
         Ray::new(
             point + epsilon * normal,

@@ -1,5 +1,5 @@
-//! The scenes of chapter 12: chapter 11's, whose glass now reflects; and a furnace, where glass
-//! must vanish.
+//! The scenes of chapter 12: chapter 11's, whose glass now reflects; and a furnace,
+//! where glass must vanish.
 
 use std::f64::consts::PI;
 
@@ -20,10 +20,11 @@ pub fn scene() -> Scene {
 // ANCHOR_END: scene
 
 // ANCHOR: furnace
-/// A glass ball inside a furnace: a lamp so large that the camera and the ball are inside it,
-/// and see its surface glowing with the same radiance in every direction. Glass absorbs
-/// nothing, so every path through it ends on the furnace's wall, and the ball must vanish. It
-/// may bounce inside the ball many times at grazing angles, hence the 64 bounces.
+/// A glass ball inside a furnace: a lamp so large that the camera and the ball are
+/// inside it, and see its surface glowing with the same radiance in every
+/// direction. Glass absorbs nothing, so every path through it ends on the furnace's
+/// wall, and the ball must vanish. It may bounce inside the ball many times at
+/// grazing angles, hence the 64 bounces.
 pub fn furnace() -> Scene {
     let r = FURNACE_RADIUS;
     let lamp = PointLight {
@@ -31,7 +32,8 @@ pub fn furnace() -> Scene {
         power: FURNACE_RADIANCE * 4.0 * PI * PI * r * r, // L = P / (4 pi^2 r^2)
         radius: r,
     };
-    let ball = Sphere::new("glass", DVec3::ZERO, 10.0, Material::Glass { ior: IOR });
+    let ball =
+        Sphere::new("glass", DVec3::ZERO, 10.0, Material::Glass { ior: IOR });
     Scene {
         bounces: 64,
         ..Scene::new(Camera::course(), lamp, vec![ball])

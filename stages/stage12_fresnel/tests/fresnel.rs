@@ -1,7 +1,8 @@
-//! The Fresnel equations against what is known of them: the reflectance at normal incidence,
-//! Brewster's angle, total reflection past the critical angle, the same reflectance from either
-//! side of a surface; glass that follows the reflected ray as often as the equations say; and
-//! Schlick's approximation, and how far off it is for the course's glass.
+//! The Fresnel equations against what is known of them: the reflectance at normal
+//! incidence, Brewster's angle, total reflection past the critical angle, the same
+//! reflectance from either side of a surface; glass that follows the reflected ray
+//! as often as the equations say; and Schlick's approximation, and how far off it
+//! is for the course's glass.
 
 use common::random::PixelRng;
 use common::{DVec3, Hit, Material, Ray, Surface};
@@ -23,7 +24,9 @@ fn head_on_the_reflectance_is_the_square_of_n_minus_1_over_n_plus_1() {
         let expected = ((n - 1.0) / (n + 1.0)) * ((n - 1.0) / (n + 1.0));
         for eta in [1.0 / n, n] {
             let r = fresnel(1.0, eta);
-            assert!((r.s - expected).abs() < 1e-15 && (r.p - expected).abs() < 1e-15);
+            assert!(
+                (r.s - expected).abs() < 1e-15 && (r.p - expected).abs() < 1e-15
+            );
             assert!((r.unpolarised() - expected).abs() < 1e-15, "n = {n}");
         }
     }
@@ -35,7 +38,8 @@ fn head_on_the_reflectance_is_the_square_of_n_minus_1_over_n_plus_1() {
 fn at_brewsters_angle_no_light_polarised_along_the_plane_is_reflected() {
     // tan(theta_B) = n2 / n1, from either side.
     for n in INDICES {
-        for (eta, brewster) in [(1.0 / n, libm::atan(n)), (n, libm::atan(1.0 / n))] {
+        for (eta, brewster) in [(1.0 / n, libm::atan(n)), (n, libm::atan(1.0 / n))]
+        {
             let r = fresnel(libm::cos(brewster), eta);
             assert!(r.p < 1e-28, "n = {n}, eta = {eta}: p = {}", r.p);
             assert!(
@@ -79,7 +83,8 @@ fn past_the_critical_angle_everything_is_reflected() {
 
 #[test]
 fn a_surface_reflects_as_much_from_either_side() {
-    // Light crossing at theta_i one way and at theta_t the other way is reflected alike.
+    // Light crossing at theta_i one way and at theta_t the other way is reflected
+    // alike.
     for n in INDICES {
         for step in 0..90 {
             let cos_i = cos_of(f64::from(step));
@@ -131,7 +136,9 @@ fn glass_follows_the_reflected_ray_as_often_as_fresnel_says() {
         let expected = fresnel(cos, eta).unpolarised();
         let mut rng = PixelRng::new(3, 1, 4, 1);
         let reflected = (0..n)
-            .filter(|_| fresnel_glass(&ray, &hit, 1.3, 1e-4, &mut rng).direction.y > 0.0)
+            .filter(|_| {
+                fresnel_glass(&ray, &hit, 1.3, 1e-4, &mut rng).direction.y > 0.0
+            })
             .count();
         let fraction = reflected as f64 / f64::from(n);
         let standard_error = (expected * (1.0 - expected) / f64::from(n)).sqrt();
@@ -142,8 +149,8 @@ fn glass_follows_the_reflected_ray_as_often_as_fresnel_says() {
     }
 }
 
-/// The largest error of Schlick's approximation for index `n`, over angles of arrival from 0 to
-/// 90 degrees in steps of 0.001 degree, and where it is.
+/// The largest error of Schlick's approximation for index `n`, over angles of
+/// arrival from 0 to 90 degrees in steps of 0.001 degree, and where it is.
 fn largest_schlick_error(eta: f64, cosine: impl Fn(f64) -> f64) -> (f64, f64) {
     let mut worst = (0.0f64, 0.0);
     for k in 0..=90_000 {
@@ -162,22 +169,27 @@ fn schlicks_approximation_is_off_by_up_to_0_068_for_the_course_glass() {
     let n = 1.3;
     // Exact at both ends.
     for eta in [1.0 / n, n] {
-        assert!((schlick(1.0, eta) - fresnel(1.0, eta).unpolarised()).abs() < 1e-15);
+        assert!(
+            (schlick(1.0, eta) - fresnel(1.0, eta).unpolarised()).abs() < 1e-15
+        );
     }
     assert_eq!(schlick(0.0, 1.0 / n), 1.0);
-    // From air: 0.068 too much, near 83.5 degrees, where the exact reflectance is 0.490.
+    // From air: 0.068 too much, near 83.5 degrees, where the exact reflectance is
+    // 0.490.
     let (error, at) = largest_schlick_error(1.0 / n, |cos| schlick(cos, 1.0 / n));
     assert!(
         (error - 0.0683).abs() < 5e-5 && (at - 83.55).abs() < 0.01,
         "{error} at {at}"
     );
-    // From inside the glass, with the cosine on the air's side: the same error, at 49.85.
+    // From inside the glass, with the cosine on the air's side: the same error, at
+    // 49.85.
     let (error, at) = largest_schlick_error(n, |cos| schlick(cos, n));
     assert!(
         (error - 0.0683).abs() < 5e-5 && (at - 49.85).abs() < 0.01,
         "{error} at {at}"
     );
-    // With the glass's own cosine, it misses total reflection: 0.023 where it should be 1.
+    // With the glass's own cosine, it misses total reflection: 0.023 where it
+    // should be 1.
     let r0 = ((n - 1.0) / (n + 1.0)) * ((n - 1.0) / (n + 1.0));
     let naive = |cos: f64| r0 + (1.0 - r0) * libm::pow(1.0 - cos, 5.0);
     let (error, at) = largest_schlick_error(n, naive);

@@ -1,4 +1,5 @@
-//! The command line of `stage7_gamma`: the options every stage shares, and this chapter's own.
+//! The command line of `stage7_gamma`: the options every stage shares, and this
+//! chapter's own.
 
 use crate::{Mistake, POWER, Stage7};
 use clap::Parser;
@@ -6,11 +7,16 @@ use common::cli::CommonArgs;
 use common::cli::{self, StageCommand};
 use stage4_shadows::Offset;
 
-/// Chapter 7, gamma correction: chapter 6's scene encoded for the display (Figure 8).
+/// Chapter 7, gamma correction: chapter 6's scene encoded for the display (Figure
+/// 8).
 ///
-/// Run with no options to render Figure 8 to stage7_gamma.png.
+/// Run with no options to render Figure 8 to renders/stage7_gamma.png.
 #[derive(Parser)]
 #[command(name = "stage7_gamma", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage7_gamma"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow and reflected rays above it, refracted rays below it)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
@@ -21,7 +27,7 @@ pub struct Options {
     pub offset: Offset,
 
     /// The light's power; 5e4, chapter 6's, shows what gamma does alone
-    #[arg(long, value_name = "WATTS", default_value_t = POWER, allow_negative_numbers = true, value_parser = cli::non_negative)]
+    #[arg(long, value_name = "WATTS", default_value_t = POWER, allow_negative_numbers = true, value_parser = cli::power)]
     pub power: f64,
 
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")

@@ -1,7 +1,8 @@
 //! The `stage7_gamma` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_default_run, check_describe_round_trip, check_failures, common_cases, describe,
+    Case, check_default_run, check_describe_round_trip, check_failures,
+    common_cases, describe,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage7_gamma");
@@ -18,10 +19,16 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
 
     cases.push(Case::new(&["--epsilon", "-0.1"], 2, "--epsilon"));
     cases.push(Case::new(&["--epsilon", "NaN"], 2, "--epsilon"));
+    cases.push(Case::new(&["--power", "1e13"], 2, "from 0 to 1e12"));
     check_failures(BINARY, &cases);
 }
 
 #[test]
 fn the_described_scene_renders_the_same_image() {
     check_describe_round_trip(BINARY, &[]);
+}
+
+#[test]
+fn full_streams_closed_pipes_and_system_limits_are_met_without_a_panic() {
+    course_tests::cli::check_environment(BINARY);
 }

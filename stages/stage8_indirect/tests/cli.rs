@@ -1,7 +1,8 @@
 //! The `stage8_indirect` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_describe_round_trip, check_failures, common_cases, describe, listing, run_in,
+    Case, check_describe_round_trip, check_failures, common_cases, describe,
+    listing, run_in,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage8_indirect");
@@ -26,7 +27,10 @@ fn a_small_run_says_what_it_wrote_and_how_fast() {
     let line = String::from_utf8_lossy(&output.stdout);
     assert_eq!(line.lines().count(), 1, "{line}");
     assert!(
-        line.starts_with("wrote stage8_indirect.png: 32 x 24 pixels, rendered in "),
+        line.starts_with(
+            "wrote renders/stage8_indirect-width32-height24-samples3.png: 32 x 24 \
+             pixels, rendered in "
+        ),
         "{line}"
     );
     assert!(
@@ -35,8 +39,24 @@ fn a_small_run_says_what_it_wrote_and_how_fast() {
     );
     assert!(line.trim_end().ends_with(" Mrays/s"), "{line}");
     assert_eq!(
-        listing(folder.path()),
-        vec!["stage8_indirect.png".to_string()]
+        listing(&folder.path().join("renders")),
+        vec!["stage8_indirect-width32-height24-samples3.png".to_string()]
+    );
+}
+
+#[test]
+fn the_default_outputs_of_two_figures_do_not_overwrite_each_other() {
+    let folder = tempfile::tempdir().expect("folder");
+    for samples in ["1", "2"] {
+        let run = args(&["--width", "8", "--height", "8", "--samples", samples]);
+        assert!(run_in(BINARY, folder.path(), &run).status.success());
+    }
+    assert_eq!(
+        listing(&folder.path().join("renders")),
+        vec![
+            "stage8_indirect-width8-height8-samples1.png".to_string(),
+            "stage8_indirect-width8-height8-samples2.png".to_string(),
+        ]
     );
 }
 
@@ -75,7 +95,8 @@ fn exr_output_holds_the_linear_radiance() {
 fn the_default_run_is_figure_11_as_help_says() {
     let folder = tempfile::tempdir().expect("folder");
     let help =
-        String::from_utf8(run_in(BINARY, folder.path(), &args(&["--help"])).stdout).expect("utf-8");
+        String::from_utf8(run_in(BINARY, folder.path(), &args(&["--help"])).stdout)
+            .expect("utf-8");
     assert!(help.contains("Figure 11 (100 samples per pixel)"), "{help}");
     assert!(help.contains("[default: 100]"), "{help}");
 }
@@ -109,17 +130,35 @@ const LONG: &[&str] = &["--samples", "100000", "--width", "256", "--height", "25
 fn ctrl_c_stops_the_render_promptly_and_writes_nothing() {
     let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-INT");
     assert_eq!(code, Some(130), "{stderr}");
-    assert_eq!(stderr.trim_end(), "error: interrupted; no image written");
+    assert_eq!(
+        stderr.trim_end(),
+        "error: interrupted (SIGINT); no image written"
+    );
 }
 
 #[test]
 fn a_terminated_render_stops_the_same_way() {
     let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-TERM");
-    assert_eq!(code, Some(130), "{stderr}");
+    assert_eq!(code, Some(143), "{stderr}");
+    assert_eq!(
+        stderr.trim_end(),
+        "error: terminated (SIGTERM); no image written"
+    );
+}
+
+#[test]
+fn a_hung_up_render_stops_with_129() {
+    let (code, stderr) = course_tests::cli::interrupt(BINARY, LONG, "-HUP");
+    assert_eq!(code, Some(129), "{stderr}");
 }
 
 #[test]
 fn a_killed_render_leaves_the_previous_file_intact() {
     let (code, _) = course_tests::cli::interrupt(BINARY, LONG, "-KILL");
     assert_eq!(code, None, "killed by the signal");
+}
+
+#[test]
+fn full_streams_closed_pipes_and_system_limits_are_met_without_a_panic() {
+    course_tests::cli::check_environment(BINARY);
 }

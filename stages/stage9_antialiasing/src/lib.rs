@@ -1,16 +1,17 @@
 //! # Chapter 9: anti-aliasing
 //!
-//! A pixel is not a point: it is a small square of the image, and its colour should be the
-//! light arriving over all of it. Until now every path of a pixel went through its centre, so
-//! an edge crossing a pixel left it wholly one side or the other: staircases along every
-//! silhouette. Here each path goes through its own point of the pixel, drawn at random from a
-//! filter (a box, or a Gaussian by the Box-Muller transform). The points are drawn in
-//! proportion to the filter, so every path counts the same in the mean, and the edges come out
-//! smooth. With `--filter centre` the stage draws no point and renders chapter 8's pixels, bit
+//! A pixel is not a point: it is a small square of the image, and its colour should
+//! be the light arriving over all of it. Until now every path of a pixel went
+//! through its centre, so an edge crossing a pixel left it wholly one side or the
+//! other: staircases along every silhouette. Here each path goes through its own
+//! point of the pixel, drawn at random from a filter (a box, or a Gaussian by the
+//! Box-Muller transform). The points are drawn in proportion to the filter, so
+//! every path counts the same in the mean, and the edges come out smooth. With
+//! `--filter centre` the stage draws no point and renders chapter 8's pixels, bit
 //! for bit: the camera's choices have a random stream of their own.
 //!
-//! This chapter, like the ones after it, runs its own plain code: chapter 8's fast engine
-//! (Appendix A) stays with chapter 8.
+//! This chapter, like the ones after it, runs its own plain code: chapter 8's fast
+//! engine (Appendix A) stays with chapter 8.
 
 mod filter;
 mod magnify;
@@ -66,9 +67,15 @@ impl Default for Stage9 {
 
 impl Stage9 {
     // ANCHOR: mean_radiance
-    /// The estimate of pixel (x, y): the mean of paths through points of the pixel drawn from
-    /// the scene's filter, each followed as in chapter 8.
-    pub fn mean_radiance(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+    /// The estimate of pixel (x, y): the mean of paths through points of the pixel
+    /// drawn from the scene's filter, each followed as in chapter 8.
+    pub fn mean_radiance(
+        &self,
+        scene: &Scene,
+        camera: &CameraRays,
+        x: u32,
+        y: u32,
+    ) -> DVec3 {
         let Paths {
             epsilon, roulette, ..
         } = self.paths;
@@ -113,7 +120,13 @@ impl Stage for Stage9 {
         }
     }
 
-    fn summary(&self, _scene: &Scene, _width: u32, _height: u32, elapsed: Duration) -> String {
+    fn summary(
+        &self,
+        _scene: &Scene,
+        _width: u32,
+        _height: u32,
+        elapsed: Duration,
+    ) -> String {
         self.paths.summary(elapsed)
     }
 }

@@ -1,9 +1,11 @@
-//! A magnifying glass for the book's figures: part of the image, each pixel drawn as a block.
+//! A magnifying glass for the book's figures: part of the image, each pixel drawn
+//! as a block.
 //!
-//! Aliasing is a matter of single pixels, too small to see in a 512 x 512 figure. With
-//! `--magnify K`, the stage draws the part of the image one K-th as wide and high, starting at
-//! `--magnify-at`, with each of its pixels repeated K x K times: the very pixels of the full
-//! image (the same paths, the same random numbers), only larger.
+//! Aliasing is a matter of single pixels, too small to see in a 512 x 512 figure.
+//! With `--magnify K`, the stage draws the part of the image one K-th as wide and
+//! high, starting at `--magnify-at`, with each of its pixels repeated K x K times:
+//! the very pixels of the full image (the same paths, the same random numbers),
+//! only larger.
 
 use common::CameraRays;
 
@@ -12,7 +14,8 @@ use common::CameraRays;
 pub struct Magnifier {
     /// How many times larger: each pixel becomes a block of `factor` x `factor`.
     pub factor: u32,
-    /// The top-left corner of the part drawn, as fractions of the image's width and height.
+    /// The top-left corner of the part drawn, as fractions of the image's width and
+    /// height.
     pub at: (f64, f64),
 }
 

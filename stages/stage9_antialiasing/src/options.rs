@@ -1,9 +1,10 @@
-//! The command line of `stage9_antialiasing`: the options every stage shares, chapter 8's, and
-//! this chapter's own. Chapters 10 to 12 reuse [`PathOptions`] and [`FilterOption`].
+//! The command line of `stage9_antialiasing`: the options every stage shares,
+//! chapter 8's, and this chapter's own. Chapters 10 to 12 reuse [`PathOptions`] and
+//! [`FilterOption`].
 
 use clap::{Args, Parser, ValueEnum};
 use common::Filter;
-use common::cli::{CommonArgs, StageCommand};
+use common::cli::{self, CommonArgs, StageCommand};
 use stage4_shadows::Offset;
 
 use crate::magnify::Magnifier;
@@ -11,13 +12,18 @@ use crate::pixel::Paths;
 use crate::scene::{BOX_WIDTH, SIGMA};
 use crate::{Mistake, SAMPLES, Stage9};
 
-/// Chapter 9, anti-aliasing: each path through its own point of the pixel, drawn from a filter.
+/// Chapter 9, anti-aliasing: each path through its own point of the pixel, drawn
+/// from a filter.
 ///
-/// Run with no options to render the chapter's figure (a Gaussian filter, 100 paths per pixel)
-/// to stage9_antialiasing.png; --filter centre gives chapter 8's Figure 11, bit for bit. This
-/// chapter runs its own code (no fast engine).
+/// Run with no options to render the chapter's figure (a Gaussian filter, 100 paths
+/// per pixel) to renders/stage9_antialiasing.png; --filter centre gives chapter 8's
+/// Figure 11, bit for bit. This chapter runs its own code (no fast engine).
 #[derive(Parser)]
 #[command(name = "stage9_antialiasing", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage9_antialiasing"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow rays, bounces, reflected and refracted rays)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
@@ -35,14 +41,14 @@ pub struct Options {
     #[command(flatten)]
     pub filter: FilterOption,
 
-    /// Draw a part of the image K times larger, each pixel as a K x K block (the same pixels
-    /// as the full image): aliasing is too small to see otherwise
+    /// Draw a part of the image K times larger, each pixel as a K x K block (the
+    /// same pixels as the full image): aliasing is too small to see otherwise
     #[arg(long, value_name = "K", allow_negative_numbers = true,
           value_parser = clap::value_parser!(u32).range(2..=64))]
     pub magnify: Option<u32>,
 
-    /// The top-left corner of the part --magnify draws, as fractions of the image's width and
-    /// height
+    /// The top-left corner of the part --magnify draws, as fractions of the image's
+    /// width and height
     #[arg(long, value_name = "X,Y", default_value = "0.5,0.5", value_parser = fractions,
           requires = "magnify")]
     pub magnify_at: (f64, f64),
@@ -60,7 +66,8 @@ pub struct PathOptions {
           value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     pub samples: u32,
 
-    /// Seed of the random numbers: the same seed gives the same image, on any number of threads
+    /// Seed of the random numbers: the same seed gives the same image, on any
+    /// number of threads
     #[arg(
         long,
         default_value_t = 0,
@@ -69,7 +76,8 @@ pub struct PathOptions {
     )]
     pub seed: u64,
 
-    /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased, noisier
+    /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased,
+    /// noisier
     #[arg(long)]
     pub roulette: bool,
 }
@@ -89,9 +97,10 @@ impl PathOptions {
 /// The filter of the chapter's scene, chosen on the command line.
 #[derive(Args, Clone, Copy, Debug)]
 pub struct FilterOption {
-    /// The pixel filter of the chapter's scene: centre (every path through the pixel's centre,
-    /// as in chapter 8), box (spread evenly over the pixel) or gaussian (sigma 0.5 pixel)
-    /// [default: the scene's, gaussian]. A --scene file gives its own
+    /// The pixel filter of the chapter's scene: centre (every path through the
+    /// pixel's centre, as in chapter 8), box (spread evenly over the pixel) or
+    /// gaussian (sigma 0.5 pixel) [default: the scene's, gaussian]. A --scene file
+    /// gives its own
     #[arg(long, value_name = "FILTER", conflicts_with = "scene")]
     pub filter: Option<FilterKind>,
 }

@@ -1,7 +1,8 @@
 //! The `stage9_antialiasing` binary as a user runs it.
 
 use course_tests::cli::{
-    Case, check_describe_round_trip, check_failures, common_cases, describe, edited, run_in,
+    Case, check_describe_round_trip, check_failures, common_cases, describe,
+    edited, run_in,
 };
 
 const BINARY: &str = env!("CARGO_BIN_EXE_stage9_antialiasing");
@@ -22,7 +23,7 @@ fn a_small_run_says_what_it_wrote_and_how_fast() {
         String::from_utf8_lossy(&output.stderr)
     );
     assert!(
-        line.starts_with("wrote stage9_antialiasing.png: 16 x 12 pixels, rendered in "),
+        line.starts_with("wrote renders/stage9_antialiasing-width16-height12-samples2.png: 16 x 12 pixels, rendered in "),
         "{line}"
     );
     assert!(line.contains("(2 samples per pixel, "), "{line}");
@@ -32,7 +33,9 @@ fn a_small_run_says_what_it_wrote_and_how_fast() {
 fn the_scene_says_its_filter_and_the_option_changes_it() {
     let scene = describe(BINARY);
     assert!(
-        scene.contains("\"filter\": {\n    \"type\": \"gaussian\",\n    \"sigma\": 0.5\n  }"),
+        scene.contains(
+            "\"filter\": {\n    \"type\": \"gaussian\",\n    \"sigma\": 0.5\n  }"
+        ),
         "{scene}"
     );
     let folder = tempfile::tempdir().expect("folder");

@@ -1,5 +1,6 @@
-//! Chapter 9's mistake, measured: weighting each path by the Gaussian on top of drawing its
-//! point from the Gaussian halves the image's light, since the mean weight is 1/2.
+//! Chapter 9's mistake, measured: weighting each path by the Gaussian on top of
+//! drawing its point from the Gaussian halves the image's light, since the mean
+//! weight is 1/2.
 
 use course_tests::render;
 use stage9_antialiasing::{Mistake, Stage9};
