@@ -111,9 +111,8 @@ impl CameraRays {
     /// direction of [`through`](Self::through) before it is normalised. Its
     /// component along [`forward`](Self::forward) is [`depth`](Self::depth).
     pub fn towards(&self, u: f64, v: f64) -> DVec3 {
-        (u - self.half_width) * self.right
-            + (self.half_height - v) * self.up
-            + self.depth * self.forward
+        let (across, above) = (u - self.half_width, self.half_height - v);
+        across * self.right + above * self.up + self.depth * self.forward
     }
 
     /// Where the eye (the pinhole, or the centre of the lens) is.

@@ -77,7 +77,7 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
         Case::new(
             &["--scene", "s.json"],
             2,
-            "light.radius must be a finite number >= 0",
+            "light.radius must be from 0 to 1e6",
         )
         .with_file("s.json", &negative),
         Case::new(&["--scene", "s.json"], 2, "the lamp's radiance")

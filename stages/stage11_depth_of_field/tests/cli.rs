@@ -60,13 +60,13 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
         Case::new(
             &["--scene", "s.json"],
             2,
-            "camera.aperture_radius must be a finite number >= 0",
+            "camera.aperture_radius must be from 0 to 1e6",
         )
         .with_file("s.json", &negative),
         Case::new(
             &["--scene", "s.json"],
             2,
-            "camera.focus_distance must be a finite number > 0",
+            "camera.focus_distance must be from 1e-6 to 1e6",
         )
         .with_file("s.json", &no_focus),
     ]);
