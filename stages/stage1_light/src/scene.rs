@@ -12,7 +12,8 @@ pub fn scene() -> Scene {
     let light = PointLight {
         position: DVec3::new(-10.0, 20.0, 40.0),
         power: POWER,
-        radius: 0.0, // a point: chapter 10 gives the light a size
+        // A point: chapter 10 gives the light a size.
+        radius: 0.0,
     };
     // White: this chapter has no colours yet.
     let white = Material::Diffuse { albedo: DVec3::ONE };
