@@ -106,13 +106,20 @@ fn mean_over(
     (mean, (variance / n).sqrt(), values.len())
 }
 
+/// Renders the closed sphere with the lamp at its centre and checks the closed form:
+/// with the camera facing the lamp (`facing`), part of the image sees it; else the
+/// camera looks at the wall, away from the lamp, and all of it sees the wall.
 fn check_closed_form(
     lamp_radius: f64,
     bounces: u32,
     by_chance: bool,
     samples: u32,
+    facing: bool,
 ) {
-    let scene = closed_sphere(DVec3::ZERO, lamp_radius, bounces);
+    let mut scene = closed_sphere(DVec3::ZERO, lamp_radius, bounces);
+    if !facing {
+        scene.camera.look_at = scene.camera.position + DVec3::X;
+    }
     let image = render_scene(&stage(samples, by_chance), &scene, SIZE, SIZE, 2);
     let (lamp, wall) = (
         lamp_radiance(lamp_radius),
@@ -134,10 +141,14 @@ fn check_closed_form(
             }
         }
     }
-    assert!(
-        lamp_pixels > 10,
-        "{how}: only {lamp_pixels} pixels see the lamp"
-    );
+    if facing {
+        assert!(
+            lamp_pixels > 10,
+            "{how}: only {lamp_pixels} pixels see the lamp"
+        );
+    } else {
+        assert_eq!(lamp_pixels, 0, "{how}: the camera looks away from the lamp");
+    }
     let all = 0..SIZE;
     let (low, high) = (0..SIZE / 2, SIZE / 2..SIZE);
     for (name, xs, ys) in [
@@ -154,6 +165,12 @@ fn check_closed_form(
             |x, y| image.get(x, y).x - wall,
         );
         let tolerance = 5.0 * standard_error + 1e-6 * wall;
+        if std::env::var_os("SHOW_NUMBERS").is_some() && name == "image" {
+            eprintln!(
+                "{how}: closed form {wall:.6}, estimate {:.6} +- {standard_error:.6} ({n} pixels)",
+                wall + mean
+            );
+        }
         assert!(
             mean.abs() < tolerance,
             "{how}, {name} ({n} pixels): off the closed form {wall} by {mean:e} (tolerance {tolerance:e})"
@@ -175,15 +192,16 @@ fn the_closed_form_has_the_terms_it_should() {
 
 #[test]
 fn a_lamp_at_the_centre_gives_the_closed_form_with_shadow_rays() {
-    check_closed_form(2.0, 0, false, 16);
-    check_closed_form(2.0, 1, false, 32);
-    check_closed_form(4.0, 5, false, 64);
+    check_closed_form(2.0, 0, false, 16, true);
+    check_closed_form(2.0, 1, false, 32, true);
+    check_closed_form(4.0, 5, false, 64, true);
+    check_closed_form(4.0, 5, false, 64, false);
 }
 
 #[test]
 fn a_lamp_at_the_centre_gives_the_closed_form_found_by_chance() {
-    check_closed_form(2.0, 0, true, 256);
-    check_closed_form(4.0, 5, true, 256);
+    check_closed_form(2.0, 0, true, 256, true);
+    check_closed_form(4.0, 5, true, 256, false);
 }
 
 #[test]
