@@ -20,11 +20,7 @@ fn room() -> Scene {
     let sphere = |x: f64, y: f64, z: f64, r: f64| {
         Sphere::new("", DVec3::new(x, y, z), r, diffuse)
     };
-    let light = PointLight {
-        position: DVec3::new(-10.0, 20.0, 40.0),
-        power: 1e4,
-        radius: 0.0,
-    };
+    let light = PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e4);
     Scene::new(
         Camera::course(),
         light,

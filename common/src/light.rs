@@ -29,6 +29,15 @@ pub struct PointLight {
 }
 
 impl PointLight {
+    /// A point light of the given power at `position` (its radius 0).
+    pub fn new(position: DVec3, power: f64) -> Self {
+        PointLight {
+            position,
+            power,
+            radius: 0.0,
+        }
+    }
+
     /// Whether the light has a size: a spherical lamp rather than a point.
     pub fn is_lamp(&self) -> bool {
         self.radius > 0.0

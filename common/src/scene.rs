@@ -94,11 +94,7 @@ mod tests {
     use glam::DVec3;
 
     fn scene(spheres: Vec<Sphere>) -> Scene {
-        let light = PointLight {
-            position: DVec3::ZERO,
-            power: 1.0,
-            radius: 0.0,
-        };
+        let light = PointLight::new(DVec3::ZERO, 1.0);
         Scene::new(Camera::course(), light, spheres)
     }
 

@@ -44,11 +44,7 @@ fn roots(sphere: &Sphere, ray: &Ray) -> Option<(f64, f64)> {
 fn scene(spheres: Vec<Sphere>) -> Scene {
     Scene {
         camera: Camera::course(),
-        light: PointLight {
-            position: DVec3::ZERO,
-            power: 1.0,
-            radius: 0.0,
-        },
+        light: PointLight::new(DVec3::ZERO, 1.0),
         spheres: spheres.into(),
         bounces: 0,
         gamma: 1.0,

@@ -291,11 +291,7 @@ mod tests {
     fn scene() -> Scene {
         Scene {
             camera: Camera::course(),
-            light: PointLight {
-                position: DVec3::new(-10.0, 20.0, 40.0),
-                power: 1e5,
-                radius: 0.0,
-            },
+            light: PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e5),
             spheres: vec![Sphere::new(
                 "ball",
                 DVec3::ZERO,

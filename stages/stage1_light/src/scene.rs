@@ -9,12 +9,7 @@ pub const POWER: f64 = 5.0e4;
 // ANCHOR: scene
 /// The centre sphere alone on black, lit from the upper left, in front.
 pub fn scene() -> Scene {
-    let light = PointLight {
-        position: DVec3::new(-10.0, 20.0, 40.0),
-        power: POWER,
-        // A point: chapter 10 gives the light a size.
-        radius: 0.0,
-    };
+    let light = PointLight::new(DVec3::new(-10.0, 20.0, 40.0), POWER);
     // White: this chapter has no colours yet.
     let white = Material::Diffuse { albedo: DVec3::ONE };
     let sphere = Sphere::new("centre", DVec3::ZERO, 10.0, white);

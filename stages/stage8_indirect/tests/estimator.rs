@@ -36,11 +36,7 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
             fov_degrees: 60.0,
             ..Camera::course()
         },
-        light: PointLight {
-            position: light,
-            power: POWER,
-            radius: 0.0,
-        },
+        light: PointLight::new(light, POWER),
         spheres: vec![Sphere::new(
             "inside",
             DVec3::ZERO,
