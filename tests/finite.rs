@@ -1,7 +1,8 @@
-//! No NaN and no infinity in any output of Part II: every figure rendered with one path per
-//! pixel for several seeds (where a single unlucky path would show), and scenes at the edges of
-//! what the chapters handle: a lamp that touches the floor, points and a camera inside the lamp,
-//! a lamp far smaller than a rounding error of its distance.
+//! No NaN and no infinity in any output of Part II: every figure rendered with one
+//! path per pixel for several seeds (where a single unlucky path would show), and
+//! scenes at the edges of what the chapters handle: a lamp that touches the floor,
+//! points and a camera inside the lamp, a lamp far smaller than a rounding error of
+//! its distance.
 
 use common::scene_file::describe;
 use common::{DVec3, Image, Material, Scene, Sphere};
@@ -93,16 +94,19 @@ fn chapter12() -> Scene {
 #[test]
 fn lamps_at_the_edges_give_finite_pixels() {
     let mut touching = chapter12();
-    touching.light.position = DVec3::new(0.0, -5.0, 20.0); // radius 8: through the floor
+    // Radius 8: through the floor.
+    touching.light.position = DVec3::new(0.0, -5.0, 20.0);
     let mut around_the_camera = chapter12();
-    around_the_camera.light.position = DVec3::new(0.0, 0.0, 50.0); // the camera is inside
+    // The camera is inside.
+    around_the_camera.light.position = DVec3::new(0.0, 0.0, 50.0);
     let mut swallowing = chapter12();
     swallowing.light.position = DVec3::ZERO;
     swallowing.light.radius = 15.0; // the centre sphere is inside the lamp
     let mut tiny = chapter12();
     tiny.light.radius = 1e-12;
     let mut inside_glass = chapter12();
-    inside_glass.light.position = DVec3::new(21.0, 0.0, -8.0); // within the glass sphere
+    // Within the glass sphere.
+    inside_glass.light.position = DVec3::new(21.0, 0.0, -8.0);
     inside_glass.light.radius = 2.0;
     for (name, scene) in [
         ("touching", touching),
@@ -124,9 +128,10 @@ fn lamps_at_the_edges_give_finite_pixels() {
 
 #[test]
 fn a_diffuse_sphere_inside_the_lamp_is_lit_by_the_lamp_around_it() {
-    // Inside the lamp no shadow ray can be aimed at it: the lamp is everywhere. The path counts
-    // it when its next ray meets it, so a white sphere inside a lamp of radiance L, with no
-    // bounce left after that, sends back L (its albedo times the light from every direction).
+    // Inside the lamp no shadow ray can be aimed at it: the lamp is everywhere. The
+    // path counts it when its next ray meets it, so a white sphere inside a lamp of
+    // radiance L, with no bounce left after that, sends back L (its albedo times
+    // the light from every direction).
     let mut scene = chapter12();
     scene.spheres = vec![Sphere::new(
         "white",

@@ -196,6 +196,9 @@ fn a_finer_icosphere_comes_closer_to_the_true_sphere() {
         assert!(d < last, "subdivisions {detail}: {differences:?}");
         last = d;
     }
+    println!(
+        "mean difference from the true sphere, subdivisions 0 to 4: {differences:?}"
+    );
     assert!(
         differences[4] < 0.2 * differences[0],
         "the finest is much closer: {differences:?}"

@@ -1,8 +1,8 @@
 //! The pinhole camera of the course, and the ray through each pixel.
 //!
-//! From chapter 11 on, the camera may have a lens instead of a pinhole: an aperture of some
-//! radius, focused at some distance. The lens's rays are chapter 11's code; the camera here
-//! holds its two numbers and the frame they are measured in.
+//! From chapter 11 on, the camera may have a lens instead of a pinhole: an aperture
+//! of some radius, focused at some distance. The lens's rays are chapter 11's code;
+//! the camera here holds its two numbers and the frame they are measured in.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -22,12 +22,13 @@ pub struct Camera {
     pub up: DVec3,
     /// Horizontal field of view, in degrees, between 0 and 180.
     pub fov_degrees: f64,
-    /// The radius of the lens's aperture, in scene units: 0 (the default, left out of scene
-    /// files) for a pinhole, where everything is sharp. Chapter 11 and later render a lens.
+    /// The radius of the lens's aperture, in scene units: 0 (the default, left out
+    /// of scene files) for a pinhole, where everything is sharp. Chapter 11 and
+    /// later render a lens.
     #[serde(default, skip_serializing_if = "crate::light::is_zero")]
     pub aperture_radius: f64,
-    /// How far in front of the lens, along the view direction, the plane in focus lies. Left
-    /// out, it is the distance to `look_at`.
+    /// How far in front of the lens, along the view direction, the plane in focus
+    /// lies. Left out, it is the distance to `look_at`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub focus_distance: Option<f64>,
 }
@@ -45,8 +46,8 @@ impl Camera {
         }
     }
 
-    /// The distance from the lens to the plane in focus: `focus_distance`, or the distance to
-    /// `look_at` when it is not given.
+    /// The distance from the lens to the plane in focus: `focus_distance`, or the
+    /// distance to `look_at` when it is not given.
     pub fn focus(&self) -> f64 {
         self.focus_distance
             .unwrap_or_else(|| (self.look_at - self.position).length())
@@ -106,13 +107,12 @@ impl CameraRays {
     }
     // ANCHOR_END: through_pixel
 
-    /// The point `(u, v)` of the image plane, as the vector from the eye to it: the direction
-    /// of [`through`](Self::through) before it is normalised. Its component along
-    /// [`forward`](Self::forward) is [`depth`](Self::depth).
+    /// The point `(u, v)` of the image plane, as the vector from the eye to it: the
+    /// direction of [`through`](Self::through) before it is normalised. Its
+    /// component along [`forward`](Self::forward) is [`depth`](Self::depth).
     pub fn towards(&self, u: f64, v: f64) -> DVec3 {
-        (u - self.half_width) * self.right
-            + (self.half_height - v) * self.up
-            + self.depth * self.forward
+        let (across, above) = (u - self.half_width, self.half_height - v);
+        across * self.right + above * self.up + self.depth * self.forward
     }
 
     /// Where the eye (the pinhole, or the centre of the lens) is.
@@ -135,7 +135,8 @@ impl CameraRays {
         self.forward
     }
 
-    /// The distance from the eye to the image plane, in pixels: `W / (2 tan(fov / 2))`.
+    /// The distance from the eye to the image plane, in pixels: `W / (2 tan(fov /
+    /// 2))`.
     pub fn depth(&self) -> f64 {
         self.depth
     }

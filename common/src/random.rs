@@ -24,15 +24,18 @@ impl PixelRng {
         ))))
     }
 
-    /// The stream of the camera's choices for sample `sample` of pixel (x, y): where in the
-    /// pixel the path starts (chapter 9) and where on the lens (chapter 11). It is another
-    /// stream than the path's own ([`new`](Self::new)), so that a chapter which starts drawing
-    /// camera samples leaves the numbers of every bounce as the chapter before drew them.
+    // ANCHOR: camera_stream
+    /// The stream of the camera's choices for sample `sample` of pixel (x, y):
+    /// where in the pixel the path starts (chapter 9) and where on the lens
+    /// (chapter 11). It is another stream than the path's own ([`new`](Self::new)),
+    /// so that a chapter which starts drawing camera samples leaves the numbers of
+    /// every bounce as the chapter before drew them.
     pub fn camera(seed: u64, x: u32, y: u32, sample: u32) -> Self {
         let pixel = (u64::from(y) << 32) | u64::from(x);
         let path = mix(mix(mix(seed) ^ pixel) ^ u64::from(sample));
         PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(path ^ CAMERA)))
     }
+    // ANCHOR_END: camera_stream
 
     /// A number uniformly distributed in [0, 1), with 53 random bits.
     pub fn uniform(&mut self) -> f64 {
@@ -41,11 +44,12 @@ impl PixelRng {
     }
 }
 
-/// Told apart from the path's stream by one more mixing with this constant (the first 64 bits
-/// of the fractional part of pi).
+/// Told apart from the path's stream by one more mixing with this constant (the
+/// first 64 bits of the fractional part of pi).
 const CAMERA: u64 = 0x243f_6a88_85a3_08d3;
 
-/// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2, 3) far apart.
+/// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2,
+/// 3) far apart.
 fn mix(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);

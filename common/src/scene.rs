@@ -35,8 +35,8 @@ pub struct Scene {
     /// means the linear values are written as they are (stages 1 to 6); chapter 7
     /// sets 2.2.
     pub gamma: f64,
-    /// How the paths of a pixel are spread over it (chapter 9): through its centre by default,
-    /// which is left out of scene files.
+    /// How the paths of a pixel are spread over it (chapter 9): through its centre
+    /// by default, which is left out of scene files.
     #[serde(default, skip_serializing_if = "Filter::is_centre")]
     pub filter: Filter,
     /// Meshes of triangles (chapter 13), met by rays after the spheres. None by
@@ -153,11 +153,7 @@ mod tests {
     use glam::DVec3;
 
     fn scene(spheres: Vec<Sphere>) -> Scene {
-        let light = PointLight {
-            position: DVec3::ZERO,
-            power: 1.0,
-            radius: 0.0,
-        };
+        let light = PointLight::new(DVec3::ZERO, 1.0);
         Scene::new(Camera::course(), light, spheres)
     }
 

@@ -154,11 +154,7 @@ mod tests {
     fn scene() -> Scene {
         Scene {
             camera: Camera::course(),
-            light: PointLight {
-                position: DVec3::new(-10.0, 20.0, 40.0),
-                power: 1e5,
-                radius: 0.0,
-            },
+            light: PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e5),
             spheres: vec![
                 Sphere::new(
                     "ball",
@@ -238,35 +234,6 @@ mod tests {
                 |j| j["spheres"][0]["center"] = serde_json::json!([1.0, 2.0]),
                 "spheres[0].center",
             ),
-            (|j| j["light"]["radius"] = (-1.0).into(), "light.radius"),
-            (|j| j["light"]["radius"] = 1e-20.into(), "light.radius"),
-            (
-                |j| j["camera"]["aperture_radius"] = (-0.5).into(),
-                "camera.aperture_radius",
-            ),
-            (
-                |j| j["camera"]["focus_distance"] = 0.0.into(),
-                "camera.focus_distance",
-            ),
-            (
-                |j| j["filter"] = serde_json::json!({"type": "box", "width": 0.0}),
-                "filter.width",
-            ),
-            (
-                |j| {
-                    j["filter"] =
-                        serde_json::json!({"type": "gaussian", "sigma": 1e9})
-                },
-                "filter.sigma",
-            ),
-            (
-                |j| j["filter"] = serde_json::json!({"type": "tent"}),
-                "unknown variant `tent`",
-            ),
-            (
-                |j| j["filter"] = serde_json::json!({"type": "gaussian"}),
-                "missing field `sigma`",
-            ),
         ];
         for (edit, expected) in cases {
             let error = error_of(edit);
@@ -296,6 +263,15 @@ mod tests {
         assert!(text.contains("\"radius\": 2.0"), "{text}");
         assert!(text.contains("\"type\": \"gaussian\""), "{text}");
         assert_eq!(parse(&text).unwrap(), later);
+        let unknown = text.replace("\"gaussian\"", "\"tent\"");
+        assert!(
+            parse(&unknown)
+                .unwrap_err()
+                .0
+                .contains("unknown variant `tent`")
+        );
+        let missing = text.replace("\"sigma\": 0.5", "\"width\": 1.0");
+        assert!(parse(&missing).is_err());
     }
 
     #[test]

@@ -27,15 +27,17 @@ pub trait Stage: Sync {
     /// it does not know is refused before rendering, rather than drawn wrong.
     fn shades(&self, material: &Material) -> bool;
 
-    /// Whether this chapter renders the scene feature (a pixel filter, a spherical lamp, a
-    /// lens). A scene that uses one it does not is refused before rendering, like a material
-    /// it cannot shade. None, by default: chapters 1 to 8 render none of them.
+    /// Whether this chapter renders the scene feature (a pixel filter, a spherical
+    /// lamp, a lens). A scene that uses one it does not is refused before
+    /// rendering, like a material it cannot shade. None, by default: chapters 1 to
+    /// 8 render none of them.
     fn renders(&self, _feature: Feature) -> bool {
         false
     }
 
-    /// The scene made ready to render, before the first pixel: chapter 14 builds a
-    /// bounding volume hierarchy over each mesh here. By default, the scene as it is.
+    /// The scene made ready to render, before the first pixel: chapter 14 builds
+    /// a bounding volume hierarchy over each mesh here. By default, the scene as
+    /// it is.
     fn prepare<'a>(&self, scene: &'a Scene) -> Cow<'a, Scene> {
         Cow::Borrowed(scene)
     }

@@ -40,7 +40,8 @@ impl Figure {
         }
     }
 
-    /// How the book names it: "Figure 4" for the report's, its caption for the others.
+    /// How the book names it: "Figure 4" for the report's, its caption for the
+    /// others.
     pub fn label(&self) -> String {
         match self.report {
             Some(number) => format!("Figure {number}"),
@@ -164,6 +165,8 @@ pub const FIGURES: &[Figure] = &[
         "stage11_depth_of_field", "", false),
     extra("ch11-focus-far.png", "The same lens focused on the back wall",
         "stage11_depth_of_field", "--focus 115", false),
+    extra("ch11-small-aperture.png", "A lens of radius 0.25", "stage11_depth_of_field",
+        "--aperture 0.25", false),
     extra("ch12-fresnel.png", "Glass that reflects and refracts by the Fresnel equations",
         "stage12_fresnel", "", false),
     extra("ch12-furnace.png", "A glass ball inside a furnace: it vanishes", "stage12_fresnel",
@@ -176,8 +179,8 @@ pub const FIGURES: &[Figure] = &[
         "stage10_area_light", "--lamp-radius 1e-7 --mistake one-minus-cos", false),
     extra("mistakes/ch11-pinhole-direction.png", "Rays from the lens in the pinhole's direction",
         "stage11_depth_of_field", "--mistake pinhole-direction", false),
-    extra("mistakes/ch11-focus-sphere.png", "The focus distance measured along each ray",
-        "stage11_depth_of_field", "--mistake focus-sphere", false),
+    extra("mistakes/ch11-unscaled-lens.png", "A lens of radius 0.25 drawn as one of radius 1",
+        "stage11_depth_of_field", "--aperture 0.25 --mistake unscaled-lens", false),
     extra("mistakes/ch12-swapped-indices.png", "Fresnel with the indices swapped",
         "stage12_fresnel", "--mistake swapped-indices", false),
     extra("mistakes/ch12-both-unweighted.png",
@@ -190,6 +193,8 @@ pub const FIGURES: &[Figure] = &[
     extra("mistakes/ch13-flat-normals.png", "The teapot shaded with each triangle's own normal",
         "stage13_meshes", "--lamp-radius 0 --aperture 0 --samples 8 --mistake flat-normals",
         false),
+    extra("mistakes/ch13-no-offset.png", "The teapot with no offset: shadow acne on triangles",
+        "stage13_meshes", "--lamp-radius 0 --aperture 0 --samples 8 --epsilon 0", false),
     extra("ch14-bunny.png", "The Stanford bunny in the room, through its BVH",
         "stage14_bvh", "", false),
     extra("ch14-fine-teapot.png", "The teapot cut into 260 000 triangles, through its BVH",

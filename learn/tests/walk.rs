@@ -237,7 +237,9 @@ fn tree(root: &Path) -> Vec<(PathBuf, String)> {
                     folders.push(path);
                 }
             } else if !matches!(name, "learn.json" | "Cargo.lock") {
-                let text = std::fs::read_to_string(&path).expect("text");
+                // Models and pictures are bytes; their lossy text compares as well.
+                let bytes = std::fs::read(&path).expect("file");
+                let text = String::from_utf8_lossy(&bytes).into_owned();
                 let masked = match text.find("-learner-") {
                     Some(at) => format!("{}{}", &text[..at], &text[at + 17..]),
                     None => text,

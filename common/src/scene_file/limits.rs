@@ -14,7 +14,9 @@ use std::fmt;
 use glam::DVec3;
 
 use super::SceneError;
+use crate::camera::Camera;
 use crate::filter::Filter;
+use crate::light::PointLight;
 use crate::material::Material;
 use crate::mesh::{Mesh, Model};
 use crate::scene::Scene;
@@ -57,11 +59,11 @@ pub const MAX_TEAPOT_STEPS: u32 = 128;
 pub const MAX_SUBDIVISIONS: u32 = 7;
 /// The most squares of a checker texture across `u` or `v`.
 pub const MAX_SQUARES: u32 = 10_000;
-/// The widest pixel filter a scene may ask for, in pixels (chapter 9).
+/// The widest pixel filter a scene may ask for (a box's side, a Gaussian's sigma),
+/// in pixels.
 pub const MAX_FILTER_SIZE: f64 = 100.0;
-/// The brightest a spherical lamp may be (chapter 10): its radiance
-/// `power / (4 pi^2 radius^2)` must stay far inside what a 32-bit pixel holds
-/// (3.4e38).
+/// The brightest a spherical lamp may be: its radiance `power / (4 pi^2 r^2)` stays
+/// far inside what a 32-bit pixel holds (3.4e38).
 pub const MAX_LAMP_RADIANCE: f64 = 1e30;
 
 /// Checks the scene's numbers against the limits above, naming the first field out
@@ -71,7 +73,7 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
     let light = &scene.light;
     position("light.position", light.position)?;
     within("light.power", light.power, 0.0, MAX_POWER, "1e12")?;
-    lamp(scene)?;
+    lamp(light)?;
     for (index, sphere) in scene.spheres.iter().enumerate() {
         let field = |name: &str| format!("spheres[{index}].{name}");
         position(&field("center"), sphere.center)?;
@@ -132,39 +134,59 @@ pub fn validate(scene: &Scene) -> Result<(), SceneError> {
     if !(scene.gamma > 0.0 && scene.gamma < 10.0) {
         return fail("gamma", "must be between 0 and 10 (exclusive)", scene.gamma);
     }
-    match scene.filter {
-        Filter::Box { width } => up_to("filter.width", width, MAX_FILTER_SIZE),
-        Filter::Gaussian { sigma } => up_to("filter.sigma", sigma, MAX_FILTER_SIZE),
-        _ => Ok(()),
-    }
+    filter(&scene.filter)
 }
 
-/// A light's radius (chapter 10): 0 for a point, or a lamp not too bright.
-fn lamp(scene: &Scene) -> Result<(), SceneError> {
-    let light = &scene.light;
+/// The lamp's radius (chapter 10): 0 for a point, or small enough to stay in range
+/// and large enough that its radiance fits in a pixel.
+fn lamp(light: &PointLight) -> Result<(), SceneError> {
     within("light.radius", light.radius, 0.0, MAX_RADIUS, "1e6")?;
     if light.is_lamp() {
-        let radiance = light.power / (4.0 * PI * PI * light.radius * light.radius);
+        let r = light.radius;
+        let radiance = light.power / (4.0 * PI * PI * r * r);
         if radiance.is_nan() || radiance > MAX_LAMP_RADIANCE {
             return fail(
                 "light.radius",
                 &format!(
-                    "must be 0 (a point) or large enough that the lamp's radiance, power / (4 pi^2 radius^2), is at most {MAX_LAMP_RADIANCE:e} (it is {radiance:e})"
+                    "must be 0 (a point) or large enough that the lamp's radiance, power / (4 pi^2 radius^2), is at most 1e30 (it is {radiance:.3e})"
                 ),
-                light.radius,
+                r,
             );
         }
     }
     Ok(())
 }
 
-/// `0 < value <= high`.
-fn up_to(field: &str, value: f64, high: f64) -> Result<(), SceneError> {
-    if value > 0.0 && value <= high {
+/// The pixel filter's size (chapter 9).
+fn filter(filter: &Filter) -> Result<(), SceneError> {
+    let (field, size) = match *filter {
+        Filter::Box { width } => ("filter.width", width),
+        Filter::Gaussian { sigma } => ("filter.sigma", sigma),
+        _ => return Ok(()),
+    };
+    if size > 0.0 && size <= MAX_FILTER_SIZE {
         Ok(())
     } else {
-        fail(field, &format!("must be > 0 and at most {high}"), value)
+        fail(field, "must be > 0 and at most 100 pixels", size)
     }
+}
+
+/// The lens (chapter 11): an aperture from 0 (a pinhole), a focus distance in
+/// range.
+fn lens(camera: &Camera) -> Result<(), SceneError> {
+    within(
+        "camera.aperture_radius",
+        camera.aperture_radius,
+        0.0,
+        MAX_COORDINATE,
+        "1e6",
+    )?;
+    if let Some(focus) = camera.focus_distance
+        && !(MIN_CAMERA_LENGTH..=MAX_COORDINATE).contains(&focus)
+    {
+        return fail("camera.focus_distance", "must be from 1e-6 to 1e6", focus);
+    }
+    Ok(())
 }
 
 /// A mesh's model and placement (its triangles, once made, are checked by
@@ -290,19 +312,7 @@ fn camera(scene: &Scene) -> Result<(), SceneError> {
         MAX_FOV_DEGREES,
         "179",
     )?;
-    // The lens of chapter 11.
-    let aperture = camera.aperture_radius;
-    within("camera.aperture_radius", aperture, 0.0, MAX_RADIUS, "1e6")?;
-    if let Some(focus) = camera.focus_distance
-        && !(focus > 0.0 && focus <= MAX_COORDINATE)
-    {
-        return fail(
-            "camera.focus_distance",
-            "must be > 0 and at most 1e6",
-            focus,
-        );
-    }
-    Ok(())
+    lens(camera)
 }
 
 fn fail<T: fmt::Debug>(
@@ -343,18 +353,12 @@ fn within(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::camera::Camera;
-    use crate::light::PointLight;
     use crate::sphere::Sphere;
 
     fn scene() -> Scene {
         Scene {
             camera: Camera::course(),
-            light: PointLight {
-                position: DVec3::new(-10.0, 20.0, 40.0),
-                power: 1e5,
-                radius: 0.0,
-            },
+            light: PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e5),
             spheres: vec![Sphere::new(
                 "ball",
                 DVec3::ZERO,
@@ -402,6 +406,48 @@ mod tests {
         )]
         .into();
         assert_eq!(validate(&small), Ok(()));
+    }
+
+    #[test]
+    fn the_lamp_the_lens_and_the_filter_are_checked_by_field() {
+        type Edit = fn(&mut Scene);
+        let cases: [(Edit, &str); 7] = [
+            (
+                |s| s.light.radius = -1.0,
+                "light.radius must be from 0 to 1e6",
+            ),
+            (
+                |s| s.light.radius = f64::NAN,
+                "light.radius must be from 0 to 1e6",
+            ),
+            (|s| s.light.radius = 1e-20, "the lamp's radiance"),
+            (
+                |s| s.camera.aperture_radius = -0.5,
+                "camera.aperture_radius must be from 0 to 1e6",
+            ),
+            (
+                |s| s.camera.focus_distance = Some(0.0),
+                "camera.focus_distance must be from 1e-6 to 1e6",
+            ),
+            (
+                |s| s.filter = Filter::Box { width: 0.0 },
+                "filter.width must be > 0 and at most 100 pixels",
+            ),
+            (
+                |s| s.filter = Filter::Gaussian { sigma: 1e9 },
+                "filter.sigma must be > 0",
+            ),
+        ];
+        for (edit, says) in cases {
+            let message = error(edit);
+            assert!(message.contains(says), "expected {says:?} in {message:?}");
+        }
+        let mut later = scene();
+        later.light.radius = 8.0;
+        later.camera.aperture_radius = 2.0;
+        later.camera.focus_distance = Some(55.0);
+        later.filter = Filter::Gaussian { sigma: 0.5 };
+        assert_eq!(validate(&later), Ok(()));
     }
 
     #[test]

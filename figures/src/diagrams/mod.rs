@@ -9,10 +9,13 @@ pub mod barycentric;
 pub mod bvh;
 pub mod camera_fov;
 pub mod camera_grid;
+pub mod fresnel_curve;
 pub mod gamma;
 pub mod hemisphere;
+pub mod lamp_cone;
 pub mod normal;
 pub mod path;
+pub mod pixel_filter;
 pub mod ray_sphere;
 pub mod reflection;
 pub mod refraction;
@@ -21,6 +24,7 @@ pub mod shadow_acne;
 pub mod sphere_uv;
 pub mod style;
 pub mod svg;
+pub mod thin_lens;
 
 use std::path::Path;
 
@@ -41,7 +45,7 @@ pub struct Diagram {
 pub const FOLDER: &str = "diagrams";
 
 /// Every diagram, in the book's order.
-pub const DIAGRAMS: [Diagram; 15] = [
+pub const DIAGRAMS: [Diagram; 19] = [
     Diagram {
         file: "sphere-uv.svg",
         chapter: 15,
@@ -59,6 +63,30 @@ pub const DIAGRAMS: [Diagram; 15] = [
         chapter: 13,
         caption: barycentric::CAPTION,
         draw: barycentric::draw,
+    },
+    Diagram {
+        file: "fresnel.svg",
+        chapter: 12,
+        caption: fresnel_curve::CAPTION,
+        draw: fresnel_curve::draw,
+    },
+    Diagram {
+        file: "thin-lens.svg",
+        chapter: 11,
+        caption: thin_lens::CAPTION,
+        draw: thin_lens::draw,
+    },
+    Diagram {
+        file: "lamp-cone.svg",
+        chapter: 10,
+        caption: lamp_cone::CAPTION,
+        draw: lamp_cone::draw,
+    },
+    Diagram {
+        file: "pixel-filter.svg",
+        chapter: 9,
+        caption: pixel_filter::CAPTION,
+        draw: pixel_filter::draw,
     },
     Diagram {
         file: "path.svg",

@@ -1,6 +1,7 @@
-//! The lamp found by chance: paths without shadow rays, lit only when a bounce happens to meet
-//! the lamp. The same image on average as [`radiance`](crate::radiance), far noisier: the
-//! chapter's check that next-event estimation counts the lamp's light once, no more, no less.
+//! The lamp found by chance: paths without shadow rays, lit only when a bounce
+//! happens to meet the lamp. The same image on average as
+//! [`radiance`](crate::radiance), far noisier: the chapter's check that next-event
+//! estimation counts the lamp's light once, no more, no less.
 
 use common::random::PixelRng;
 use common::{DVec3, Material, Ray, Scene};
@@ -11,11 +12,11 @@ use stage8_indirect::{cosine_direction, survives};
 use crate::lamp::Lamp;
 
 // ANCHOR: by_chance
-/// The light one random path brings back along `ray` when the lamp's light is gathered only by
-/// meeting the lamp. The direct light at a diffuse hit is what its next ray finds, so the last
-/// diffuse hit still sends one ray, to look for the lamp: the path gathers light that has
-/// bounced as many times as [`radiance`](crate::radiance)'s. A point light, which no ray meets,
-/// gives black.
+/// The light one random path brings back along `ray` when the lamp's light is
+/// gathered only by meeting the lamp. The direct light at a diffuse hit is what its
+/// next ray finds, so the last diffuse hit still sends one ray, to look for the
+/// lamp: the path gathers light that has bounced as many times as
+/// [`radiance`](crate::radiance)'s. A point light, which no ray meets, gives black.
 pub fn radiance_by_chance(
     scene: &Scene,
     ray: Ray,
@@ -52,7 +53,8 @@ pub fn radiance_by_chance(
                     cosine_direction(normal, rng),
                 );
                 if bounces_left == 0 {
-                    // The last diffuse hit: its direct light is whatever its next ray finds.
+                    // The last diffuse hit: its direct light is whatever its next
+                    // ray finds.
                     let found = scene.hit(&next);
                     let lit = lamp.met_first(&next, found.map(|hit| hit.t));
                     return if lit {

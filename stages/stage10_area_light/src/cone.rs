@@ -1,4 +1,5 @@
-//! The cone of directions in which a lamp is seen from a point, and directions drawn in it.
+//! The cone of directions in which a lamp is seen from a point, and directions
+//! drawn in it.
 
 use std::f64::consts::PI;
 
@@ -10,8 +11,9 @@ use stage8_indirect::tangent_frame;
 use crate::lamp::Lamp;
 
 // ANCHOR: cone
-/// The directions from a point to a ball: a cone around the direction of its centre, of
-/// half-angle `theta_max`, with `sin(theta_max) = r / d` at distance `d` from the centre.
+/// The directions from a point to a ball: a cone around the direction of its
+/// centre, of half-angle `theta_max`, with `sin(theta_max) = r / d` at distance `d`
+/// from the centre.
 #[derive(Clone, Copy, Debug)]
 pub struct Cone {
     /// Unit direction from the point to the lamp's centre.
@@ -25,8 +27,8 @@ pub struct Cone {
 }
 
 impl Cone {
-    /// The cone of directions in which `lamp` is seen from `point`, or `None` from inside the
-    /// lamp, which is then seen in every direction.
+    /// The cone of directions in which `lamp` is seen from `point`, or `None` from
+    /// inside the lamp, which is then seen in every direction.
     pub fn towards(lamp: &Lamp, point: DVec3) -> Option<Cone> {
         let to_centre = lamp.ball.center - point;
         let d2 = to_centre.length_squared();
@@ -36,9 +38,9 @@ impl Cone {
         }
         let sin2_max = r * r / d2;
         let cos_max = (1.0 - sin2_max).sqrt();
-        // 1 - cos = (1 - cos^2) / (1 + cos) = sin^2 / (1 + cos): for a small lamp far away,
-        // cos_max is within rounding of 1, and 1 - cos_max computed as written would lose every
-        // digit, or be 0.
+        // 1 - cos = (1 - cos^2) / (1 + cos) = sin^2 / (1 + cos): for a small lamp
+        // far away, cos_max is within rounding of 1, and 1 - cos_max computed as
+        // written would lose every digit, or be 0.
         let one_minus_cos_max = sin2_max / (1.0 + cos_max);
         let distance = d2.sqrt();
         Some(Cone {
@@ -49,17 +51,22 @@ impl Cone {
         })
     }
 
+    // ANCHOR_END: cone
+
+    // ANCHOR: sample
     /// The cone's solid angle, `2 pi (1 - cos(theta_max))`.
     pub fn solid_angle(&self) -> f64 {
         2.0 * PI * self.one_minus_cos_max
     }
 
-    /// A direction drawn evenly (with density `1 / solid_angle`) over the cone: `cos(theta)`
-    /// uniform between `cos(theta_max)` and 1, the angle around the axis uniform. Returns the
-    /// direction and the distance along it to the lamp's surface.
+    /// A direction drawn evenly (with density `1 / solid_angle`) over the cone:
+    /// `cos(theta)` uniform between `cos(theta_max)` and 1, the angle around the
+    /// axis uniform. Returns the direction and the distance along it to the lamp's
+    /// surface.
     pub fn sample(&self, rng: &mut PixelRng) -> (DVec3, f64) {
         let (u1, u2) = (rng.uniform(), rng.uniform());
-        let one_minus_cos = u1 * self.one_minus_cos_max; // 1 - cos(theta), kept small
+        // 1 - cos(theta), kept small.
+        let one_minus_cos = u1 * self.one_minus_cos_max;
         let cos = 1.0 - one_minus_cos;
         let sin2 = one_minus_cos * (2.0 - one_minus_cos); // (1 - cos)(1 + cos)
         let sin = sin2.sqrt();
@@ -72,8 +79,8 @@ impl Cone {
         let across = (r * r - d * d * sin2).max(0.0).sqrt();
         (direction, d * cos - across)
     }
+    // ANCHOR_END: sample
 }
-// ANCHOR_END: cone
 
 #[cfg(test)]
 mod tests {
@@ -108,8 +115,8 @@ mod tests {
 
     #[test]
     fn the_cone_of_a_small_far_lamp_keeps_its_digits() {
-        // r / d = 1e-9: sin^2 = 1e-18, below the rounding of 1.0, so 1 - sqrt(1 - sin^2) is 0;
-        // sin^2 / (1 + cos) is sin^2 / 2 to the last digit.
+        // r / d = 1e-9: sin^2 = 1e-18, below the rounding of 1.0, so 1 - sqrt(1 -
+        // sin^2) is 0; sin^2 / (1 + cos) is sin^2 / 2 to the last digit.
         let lamp = lamp(1e-9);
         let point = DVec3::new(1.0, 2.0, 4.0);
         let cone = Cone::towards(&lamp, point).unwrap();
@@ -122,8 +129,9 @@ mod tests {
 
     #[test]
     fn directions_spread_evenly_over_the_cone() {
-        // Evenly over the solid angle: 1 - cos(theta) is uniform between 0 and 1 - cos(max),
-        // of mean half of it and variance a twelfth of its square; and no side is favoured.
+        // Evenly over the solid angle: 1 - cos(theta) is uniform between 0 and 1 -
+        // cos(max), of mean half of it and variance a twelfth of its square; and no
+        // side is favoured.
         let lamp = lamp(3.0);
         let cone = Cone::towards(&lamp, DVec3::new(-4.0, 1.0, 9.0)).unwrap();
         let (t1, t2) = tangent_frame(cone.axis);

@@ -5,9 +5,10 @@ use std::f64::consts::PI;
 use common::{DVec3, Material, PointLight, Ray, Sphere};
 
 // ANCHOR: lamp
-/// A spherical lamp: a ball whose surface glows with the same radiance in every direction.
-/// Each unit of its area sends out `pi L` (the radiance integrated over a hemisphere with its
-/// cosine), so a lamp of radius `r` and power `P` has the radiance `L = P / (4 pi^2 r^2)`.
+/// A spherical lamp: a ball whose surface glows with the same radiance in every
+/// direction. Each unit of its area sends out `pi L` (the radiance integrated over
+/// a hemisphere with its cosine), so a lamp of radius `r` and power `P` has the
+/// radiance `L = P / (4 pi^2 r^2)`.
 #[derive(Clone, Debug)]
 pub struct Lamp {
     /// The ball, as rays meet it: black, since the lamp's surface reflects nothing.
@@ -17,8 +18,8 @@ pub struct Lamp {
 }
 
 impl Lamp {
-    /// The scene's light as a lamp, or `None` when it is a point (radius 0), which no ray can
-    /// meet.
+    /// The scene's light as a lamp, or `None` when it is a point (radius 0), which
+    /// no ray can meet.
     pub fn of(light: &PointLight) -> Option<Lamp> {
         if !light.is_lamp() {
             return None;
@@ -38,8 +39,8 @@ impl Lamp {
         })
     }
 
-    /// Whether the ray meets the lamp before the surface it hits at `surface` (or before
-    /// leaving the scene, when it hits none).
+    /// Whether the ray meets the lamp before the surface it hits at `surface` (or
+    /// before leaving the scene, when it hits none).
     pub fn met_first(&self, ray: &Ray, surface: Option<f64>) -> bool {
         match self.ball.intersect(ray) {
             Some(t) => surface.is_none_or(|surface| t < surface),

@@ -1,14 +1,15 @@
 //! # Chapter 10: a spherical lamp
 //!
-//! A point light casts shadows with edges as sharp as a knife's: a point is either in sight of
-//! it or not. A real lamp has a size, and from the edge of a shadow part of it is hidden, part
-//! in sight: the shadow fades over a penumbra. Here the light becomes a glowing ball. Its
-//! direct light at a point is an integral over the cone of directions in which the ball is
-//! seen; one shadow ray per diffuse hit, in a direction drawn evenly over that cone, estimates
-//! it (next-event estimation). Rays can now meet the lamp: the camera and mirrors show it, and
-//! a diffuse bounce that meets it adds nothing, since the shadow ray already counted its light.
-//! With a radius of 0 the light is chapter 9's point, and the stage renders chapter 9's pixels
-//! bit for bit.
+//! A point light casts shadows with edges as sharp as a knife's: a point is either
+//! in sight of it or not. A real lamp has a size, and from the edge of a shadow
+//! part of it is hidden, part in sight: the shadow fades over a penumbra. Here the
+//! light becomes a glowing ball. Its direct light at a point is an integral over
+//! the cone of directions in which the ball is seen; one shadow ray per diffuse
+//! hit, in a direction drawn evenly over that cone, estimates it (next-event
+//! estimation). Rays can now meet the lamp: the camera and mirrors show it, and a
+//! diffuse bounce that meets it adds nothing, since the shadow ray already counted
+//! its light. With a radius of 0 the light is chapter 9's point, and the stage
+//! renders chapter 9's pixels bit for bit.
 
 mod chance;
 mod cone;
@@ -21,7 +22,7 @@ mod scene;
 
 pub use chance::radiance_by_chance;
 pub use cone::Cone;
-pub use direct::direct_from_lamp;
+pub use direct::{direct_at, direct_from_lamp};
 pub use lamp::Lamp;
 pub use mistakes::Mistake;
 pub use options::{LampOption, Options};
@@ -65,8 +66,8 @@ impl Default for Stage10 {
 
 impl Stage10 {
     // ANCHOR: mean_radiance
-    /// The estimate of pixel (x, y): chapter 9's mean of paths through points of the pixel,
-    /// each path followed by this chapter's loop.
+    /// The estimate of pixel (x, y): chapter 9's mean of paths through points of
+    /// the pixel, each path followed by this chapter's loop.
     pub fn mean_radiance(
         &self,
         scene: &Scene,

@@ -1,5 +1,6 @@
-//! Chapter 10's classic mistakes, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's path loop ([`radiance`](crate::radiance)) with one thing wrong.
+//! Chapter 10's classic mistakes, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's path loop ([`radiance`](crate::radiance)) with
+//! one thing wrong.
 
 use std::f64::consts::PI;
 
@@ -18,13 +19,13 @@ use crate::lamp::Lamp;
 /// A mistake of chapter 10.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// A diffuse bounce that meets the lamp adds its radiance, although the shadow ray at that
-    /// bounce already counted it: the lamp's direct light counted twice, and speckled with the
-    /// bounces that happen to meet it
+    /// A diffuse bounce that meets the lamp adds its radiance, although the shadow
+    /// ray at that bounce already counted it: the lamp's direct light counted
+    /// twice, and speckled with the bounces that happen to meet it
     CountedTwice,
-    /// The cone's size computed as 1 - cos(theta_max), as written: for a small lamp far away
-    /// cos(theta_max) rounds to 1 and the lamp's light to nothing (see it with --lamp-radius
-    /// 1e-7)
+    /// The cone's size computed as 1 - cos(theta_max), as written: for a small lamp
+    /// far away cos(theta_max) rounds to 1 and the lamp's light to nothing (see it
+    /// with --lamp-radius 1e-7)
     OneMinusCos,
 }
 
@@ -69,7 +70,8 @@ impl Mistake {
                     if let Some(direct) = direct {
                         radiance += weight * direct;
                     }
-                    // The mistake of counting twice: the next ray adds the lamp again.
+                    // The mistake of counting twice: the next ray adds the lamp
+                    // again.
                     lamp_counts = self == Mistake::CountedTwice || direct.is_none();
                     if bounces_left == 0 {
                         return radiance;

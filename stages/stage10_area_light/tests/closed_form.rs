@@ -1,17 +1,20 @@
-//! Chapter 10's lamp against answers known in closed form, and its two estimators against each
-//! other.
+//! Chapter 10's lamp against answers known in closed form, and its two estimators
+//! against each other.
 //!
-//! A lamp of radius r and power P at the centre of a closed diffuse sphere of radius R and
-//! albedo a. The lamp's surface has the radiance `L = P / (4 pi^2 r^2)`. From a point of the
-//! wall, the lamp fills a cone of half-angle `theta_max`, `sin(theta_max) = r / R`, around the
-//! normal, so the wall receives the irradiance `pi L sin^2(theta_max) = P / (4 pi R^2)`, as from
-//! a point light. The light the wall sends back is spread evenly (by symmetry), and of the
-//! light leaving a point of the wall, the fraction `sin^2(theta_max) = r^2 / R^2` (its cosine-
-//! weighted share of directions) falls on the lamp, which is black and keeps it; the rest
-//! reaches the wall. So each bounce multiplies by `a (1 - r^2 / R^2)`, and a point of the wall
-//! seen from inside, with D bounces, has the radiance
+//! A lamp of radius r and power P at the centre of a closed diffuse sphere of
+//! radius R and albedo a. The lamp's surface has the radiance `L = P / (4 pi^2
+//! r^2)`. From a point of the wall, the lamp fills a cone of half-angle
+//! `theta_max`, `sin(theta_max) = r / R`, around the normal, so the wall receives
+//! the irradiance `pi L sin^2(theta_max) = P / (4 pi R^2)`, as from a point light.
+//! The light the wall sends back is spread evenly (by symmetry), and of the light
+//! leaving a point of the wall, the fraction `sin^2(theta_max) = r^2 / R^2` (its
+//! cosine- weighted share of directions) falls on the lamp, which is black and
+//! keeps it; the rest reaches the wall. So each bounce multiplies by `a (1 - r^2 /
+//! R^2)`, and a point of the wall seen from inside, with D bounces, has the
+//! radiance
 //!
-//! `L_wall = (a / pi) P / (4 pi R^2) (1 + q + q^2 + ... + q^D)`, with `q = a (1 - r^2 / R^2)`.
+//! `L_wall = (a / pi) P / (4 pi R^2) (1 + q + q^2 + ... + q^D)`, with `q = a (1 -
+//! r^2 / R^2)`.
 //!
 //! A camera ray that meets the lamp sees `L` itself.
 
@@ -83,8 +86,8 @@ fn sees_the_lamp(scene: &Scene, x: u32, y: u32) -> bool {
         .met_first(&ray, scene.hit(&ray).map(|hit| hit.t))
 }
 
-/// The mean of `value(x, y)` over the pixels of columns `xs` and rows `ys` that `keep`, and its
-/// standard error.
+/// The mean of `value(x, y)` over the pixels of columns `xs` and rows `ys` that
+/// `keep`, and its standard error.
 fn mean_over(
     xs: Range<u32>,
     ys: Range<u32>,
@@ -103,13 +106,20 @@ fn mean_over(
     (mean, (variance / n).sqrt(), values.len())
 }
 
+/// Renders the closed sphere with the lamp at its centre and checks the closed form:
+/// with the camera facing the lamp (`facing`), part of the image sees it; else the
+/// camera looks at the wall, away from the lamp, and all of it sees the wall.
 fn check_closed_form(
     lamp_radius: f64,
     bounces: u32,
     by_chance: bool,
     samples: u32,
+    facing: bool,
 ) {
-    let scene = closed_sphere(DVec3::ZERO, lamp_radius, bounces);
+    let mut scene = closed_sphere(DVec3::ZERO, lamp_radius, bounces);
+    if !facing {
+        scene.camera.look_at = scene.camera.position + DVec3::X;
+    }
     let image = render_scene(&stage(samples, by_chance), &scene, SIZE, SIZE, 2);
     let (lamp, wall) = (
         lamp_radiance(lamp_radius),
@@ -131,10 +141,14 @@ fn check_closed_form(
             }
         }
     }
-    assert!(
-        lamp_pixels > 10,
-        "{how}: only {lamp_pixels} pixels see the lamp"
-    );
+    if facing {
+        assert!(
+            lamp_pixels > 10,
+            "{how}: only {lamp_pixels} pixels see the lamp"
+        );
+    } else {
+        assert_eq!(lamp_pixels, 0, "{how}: the camera looks away from the lamp");
+    }
     let all = 0..SIZE;
     let (low, high) = (0..SIZE / 2, SIZE / 2..SIZE);
     for (name, xs, ys) in [
@@ -151,6 +165,12 @@ fn check_closed_form(
             |x, y| image.get(x, y).x - wall,
         );
         let tolerance = 5.0 * standard_error + 1e-6 * wall;
+        if std::env::var_os("SHOW_NUMBERS").is_some() && name == "image" {
+            eprintln!(
+                "{how}: closed form {wall:.6}, estimate {:.6} +- {standard_error:.6} ({n} pixels)",
+                wall + mean
+            );
+        }
         assert!(
             mean.abs() < tolerance,
             "{how}, {name} ({n} pixels): off the closed form {wall} by {mean:e} (tolerance {tolerance:e})"
@@ -160,7 +180,8 @@ fn check_closed_form(
 
 #[test]
 fn the_closed_form_has_the_terms_it_should() {
-    // No lamp to block the light: the point light's series 1 + a + ... + a^D of chapter 8.
+    // No lamp to block the light: the point light's series 1 + a + ... + a^D of
+    // chapter 8.
     let direct = ALBEDO / PI * POWER / (4.0 * PI * RADIUS * RADIUS);
     assert!((wall_radiance(0.0, 5) / direct - 1.96875).abs() < 1e-12);
     // r = 5: each bounce keeps a (1 - 1/4) = 3/8; two bounces give 1 + 3/8 + 9/64.
@@ -171,21 +192,22 @@ fn the_closed_form_has_the_terms_it_should() {
 
 #[test]
 fn a_lamp_at_the_centre_gives_the_closed_form_with_shadow_rays() {
-    check_closed_form(2.0, 0, false, 16);
-    check_closed_form(2.0, 1, false, 32);
-    check_closed_form(4.0, 5, false, 64);
+    check_closed_form(2.0, 0, false, 16, true);
+    check_closed_form(2.0, 1, false, 32, true);
+    check_closed_form(4.0, 5, false, 64, true);
+    check_closed_form(4.0, 5, false, 64, false);
 }
 
 #[test]
 fn a_lamp_at_the_centre_gives_the_closed_form_found_by_chance() {
-    check_closed_form(2.0, 0, true, 256);
-    check_closed_form(4.0, 5, true, 256);
+    check_closed_form(2.0, 0, true, 256, true);
+    check_closed_form(4.0, 5, true, 256, false);
 }
 
 #[test]
 fn shadow_rays_and_chance_agree_with_the_lamp_off_centre() {
-    // No closed form here: the two estimators must agree with each other, over the image and
-    // over each quarter, within five standard errors of their difference.
+    // No closed form here: the two estimators must agree with each other, over the
+    // image and over each quarter, within five standard errors of their difference.
     let scene = closed_sphere(DVec3::new(3.0, 2.0, -4.0), 2.5, 5);
     let sampled = render_scene(&stage(64, false), &scene, SIZE, SIZE, 2);
     let by_chance = render_scene(&stage(512, true), &scene, SIZE, SIZE, 2);
@@ -213,10 +235,11 @@ fn shadow_rays_and_chance_agree_with_the_lamp_off_centre() {
 
 #[test]
 fn counting_the_lamp_twice_fails_the_closed_form_by_what_it_adds() {
-    // The mistake: a diffuse bounce that meets the lamp adds its radiance too. From a point of
-    // the wall with a bounce left, the bounce meets the lamp with the probability r^2 / R^2 and
-    // then adds a L, on average a L r^2 / R^2 = (a / pi) P / (4 pi R^2): the direct light
-    // again. With one bounce, the wall is (2 + q) / (1 + q) times as bright as it should be.
+    // The mistake: a diffuse bounce that meets the lamp adds its radiance too. From
+    // a point of the wall with a bounce left, the bounce meets the lamp with the
+    // probability r^2 / R^2 and then adds a L, on average a L r^2 / R^2 = (a / pi)
+    // P / (4 pi R^2): the direct light again. With one bounce, the wall is (2 + q)
+    // / (1 + q) times as bright as it should be.
     let (radius, bounces) = (4.0, 1);
     let scene = closed_sphere(DVec3::ZERO, radius, bounces);
     let mut wrong = stage(256, false);
@@ -261,8 +284,9 @@ fn empty_scene(lamp: PointLight) -> Scene {
 
 #[test]
 fn a_lamp_in_full_view_lights_a_point_as_a_point_light_would() {
-    // The irradiance from a ball of even radiance, entirely above the horizon, is that of a
-    // point light of the same power at its centre: P cos(alpha) / (4 pi d^2).
+    // The irradiance from a ball of even radiance, entirely above the horizon, is
+    // that of a point light of the same power at its centre: P cos(alpha) / (4 pi
+    // d^2).
     let white = Material::Diffuse { albedo: DVec3::ONE };
     for (radius, alpha) in [(3.0f64, 0.0f64), (3.0, 40.0), (1.0, 70.0)] {
         let lamp = PointLight {
@@ -298,10 +322,10 @@ fn a_lamp_in_full_view_lights_a_point_as_a_point_light_would() {
 
 #[test]
 fn a_tiny_lamp_far_away_is_the_point_light_to_rounding() {
-    // r / d = 1e-9: the cone's size is computed without cancellation, so each sample is the
-    // point light's value, P cos / (4 pi^2 d^2) times the albedo, to rounding. (The lamp is
-    // straight above the point, so that the direction's spread of 1e-9 changes the cosine only
-    // by 1e-18.)
+    // r / d = 1e-9: the cone's size is computed without cancellation, so each
+    // sample is the point light's value, P cos / (4 pi^2 d^2) times the albedo, to
+    // rounding. (The lamp is straight above the point, so that the direction's
+    // spread of 1e-9 changes the cosine only by 1e-18.)
     let white = Material::Diffuse { albedo: DVec3::ONE };
     let lamp = PointLight {
         position: DVec3::new(0.0, 50.0, 0.0),

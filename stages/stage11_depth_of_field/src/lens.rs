@@ -4,8 +4,9 @@ use common::random::PixelRng;
 use common::turns::sin_cos_turns;
 use common::{Camera, CameraRays, Ray};
 
-/// A thin lens in place of the pinhole: a disc at the eye, square to the view direction, which
-/// bends every ray through one point of the image towards one point of the plane in focus.
+/// A thin lens in place of the pinhole: a disc at the eye, square to the view
+/// direction, which bends every ray through one point of the image towards one
+/// point of the plane in focus.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lens {
     /// The radius of the aperture, in scene units.
@@ -23,9 +24,10 @@ impl Lens {
         })
     }
 
-    /// The radius, in pixels, of the disc in which a point at distance `z` in front of the lens
-    /// (along the view direction) is drawn, for an image plane `depth` pixels from the eye: the
-    /// circle of confusion, `A depth |z - f| / (z f)`, 0 on the plane in focus.
+    /// The radius, in pixels, of the disc in which a point at distance `z` in front
+    /// of the lens (along the view direction) is drawn, for an image plane `depth`
+    /// pixels from the eye: the circle of confusion, `A depth |z - f| / (z f)`, 0
+    /// on the plane in focus.
     pub fn circle_of_confusion(&self, depth: f64, z: f64) -> f64 {
         let f = self.focus_distance;
         self.aperture_radius * depth * (z - f).abs() / (z * f)
@@ -33,8 +35,9 @@ impl Lens {
 }
 
 // ANCHOR: disc_point
-/// A point drawn evenly over the disc of radius 1: the square root of a uniform number as its
-/// distance from the centre (the area within distance `s` grows as `s^2`), and a uniform angle.
+/// A point drawn evenly over the disc of radius 1: the square root of a uniform
+/// number as its distance from the centre (the area within distance `s` grows as
+/// `s^2`), and a uniform angle.
 pub fn disc_point(rng: &mut PixelRng) -> (f64, f64) {
     let (u1, u2) = (rng.uniform(), rng.uniform());
     let s = u1.sqrt();
@@ -44,10 +47,11 @@ pub fn disc_point(rng: &mut PixelRng) -> (f64, f64) {
 // ANCHOR_END: disc_point
 
 // ANCHOR: through_lens
-/// The ray through the point `(u, v)` of the image (in pixels) from a random point of the lens.
-/// The pinhole's ray through `(u, v)` meets the plane in focus at one point; every ray of the
-/// lens through `(u, v)` is aimed at that point, so what lies on that plane is sharp and what
-/// lies before or behind it is spread over a disc.
+/// The ray through the point `(u, v)` of the image (in pixels) from a random point
+/// of the lens. The pinhole's ray through `(u, v)` meets the plane in focus at one
+/// point; every ray of the lens through `(u, v)` is aimed at that point, so what
+/// lies on that plane is sharp and what lies before or behind it is spread over a
+/// disc.
 pub fn through_lens(
     camera: &CameraRays,
     lens: &Lens,
@@ -55,8 +59,8 @@ pub fn through_lens(
     v: f64,
     rng: &mut PixelRng,
 ) -> Ray {
-    // The pinhole's ray reaches the image plane at `towards`, `depth` pixels ahead; scaled by
-    // focus / depth it reaches the plane in focus.
+    // The pinhole's ray reaches the image plane at `towards`, `depth` pixels ahead;
+    // scaled by focus / depth it reaches the plane in focus.
     let towards = camera.towards(u, v);
     let in_focus =
         camera.origin() + towards * (lens.focus_distance / camera.depth());
@@ -73,7 +77,8 @@ mod tests {
 
     #[test]
     fn disc_points_lie_in_the_disc_and_fill_it_evenly() {
-        // Evenly over the disc: the squared distance from the centre is uniform, of mean 1/2.
+        // Evenly over the disc: the squared distance from the centre is uniform, of
+        // mean 1/2.
         let mut rng = PixelRng::new(4, 5, 6, 7);
         let n = 100_000;
         let mut sum = 0.0;

@@ -1,12 +1,14 @@
 //! # Chapter 11: depth of field
 //!
-//! A pinhole lets through one ray per point of the image, so everything is sharp, near and far.
-//! A camera has a lens: light from one point of the scene enters over the whole aperture and is
-//! bent to meet again at one point of the image, if the point lies at the distance the lens is
-//! focused at; from nearer or farther, it spreads over a small disc, the circle of confusion.
-//! Here the eye becomes a thin lens: each path starts from a random point of the aperture and is
-//! aimed at the point of the plane in focus that the pinhole's ray would reach. With an aperture
-//! of radius 0 the stage draws no point of the lens and renders chapter 10's pixels, bit for bit.
+//! A pinhole lets through one ray per point of the image, so everything is sharp,
+//! near and far. A camera has a lens: light from one point of the scene enters over
+//! the whole aperture and is bent to meet again at one point of the image, if the
+//! point lies at the distance the lens is focused at; from nearer or farther, it
+//! spreads over a small disc, the circle of confusion. Here the eye becomes a thin
+//! lens: each path starts from a random point of the aperture and is aimed at the
+//! point of the plane in focus that the pinhole's ray would reach. With an aperture
+//! of radius 0 the stage draws no point of the lens and renders chapter 10's
+//! pixels, bit for bit.
 
 mod lens;
 mod mistakes;
@@ -15,7 +17,7 @@ mod scene;
 
 pub use lens::{Lens, disc_point, through_lens};
 pub use mistakes::Mistake;
-pub use options::{LensOptions, Options, positive};
+pub use options::{LensOptions, Options};
 pub use scene::{APERTURE_RADIUS, FOCUS_DISTANCE, scene};
 
 use std::time::Duration;
@@ -59,8 +61,9 @@ impl Default for Stage11 {
 
 impl Stage11 {
     // ANCHOR: mean_radiance
-    /// The estimate of pixel (x, y): chapter 9's mean of paths through points of the pixel,
-    /// each starting from a point of the lens and followed by chapter 10's loop.
+    /// The estimate of pixel (x, y): chapter 9's mean of paths through points of
+    /// the pixel, each starting from a point of the lens and followed by chapter
+    /// 10's loop.
     pub fn mean_radiance(
         &self,
         scene: &Scene,
@@ -71,7 +74,8 @@ impl Stage11 {
         self.mean_of(scene, camera, x, y, radiance)
     }
 
-    /// The mean of paths through points of the pixel and of the lens, each followed by `path`.
+    /// The mean of paths through points of the pixel and of the lens, each followed
+    /// by `path`.
     pub fn mean_of(
         &self,
         scene: &Scene,
@@ -87,27 +91,13 @@ impl Stage11 {
         self.paths.mean(x, y, |camera_rng, rng| {
             let (u, v) = pixel_point(&scene.filter, x, y, camera_rng);
             let ray = match &lens {
-                Some(lens) => self.lens_ray(camera, lens, u, v, camera_rng),
+                Some(lens) => through_lens(camera, lens, u, v, camera_rng),
                 None => camera.through(u, v), // a pinhole
             };
             path(scene, ray, rng, epsilon, roulette)
         })
     }
     // ANCHOR_END: mean_radiance
-
-    fn lens_ray(
-        &self,
-        camera: &CameraRays,
-        lens: &Lens,
-        u: f64,
-        v: f64,
-        rng: &mut PixelRng,
-    ) -> Ray {
-        match self.mistake {
-            Some(mistake) => mistake.through_lens(camera, lens, u, v, rng),
-            None => through_lens(camera, lens, u, v, rng),
-        }
-    }
 }
 
 impl Stage for Stage11 {
@@ -147,7 +137,10 @@ impl Stage for Stage11 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        self.mean_radiance(scene, camera, x, y)
+        match self.mistake {
+            Some(mistake) => mistake.mean_radiance(self, scene, camera, x, y),
+            None => self.mean_radiance(scene, camera, x, y),
+        }
     }
 
     fn summary(

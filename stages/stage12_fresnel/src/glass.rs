@@ -1,4 +1,5 @@
-//! Glass that reflects and refracts: one of the two, chosen with the Fresnel probability.
+//! Glass that reflects and refracts: one of the two, chosen with the Fresnel
+//! probability.
 
 use common::random::PixelRng;
 use common::{DVec3, Hit, Ray};
@@ -8,11 +9,12 @@ use stage6_refraction::refract;
 use crate::fresnel::fresnel;
 
 // ANCHOR: fresnel_glass
-/// The ray that goes on from a hit on glass: reflected with the probability `R` that the
-/// Fresnel equations give, refracted otherwise. Following one of the two, each with its
-/// probability, and counting its light with the path's weight unchanged, is an unbiased
-/// estimate of `R` times the reflected light plus `1 - R` times the refracted light. Past the
-/// critical angle `R` is 1: chapter 6's total internal reflection.
+/// The ray that goes on from a hit on glass: reflected with the probability `R`
+/// that the Fresnel equations give, refracted otherwise. Following one of the two,
+/// each with its probability, and counting its light with the path's weight
+/// unchanged, is an unbiased estimate of `R` times the reflected light plus `1 - R`
+/// times the refracted light. Past the critical angle `R` is 1: chapter 6's total
+/// internal reflection.
 pub fn fresnel_glass(
     ray: &Ray,
     hit: &Hit,
@@ -35,13 +37,14 @@ pub fn fresnel_glass(
     }
     match refract(ray.direction, normal, eta) {
         Some(direction) => Ray::new(point - epsilon * normal, unit(direction)),
-        None => reflected(), // R = 1 past the critical angle: only rounding could come here
+        // R = 1 past the critical angle: only rounding could come here.
+        None => reflected(),
     }
 }
-/// The direction made a unit vector again. Inside a ball, a ray may now be reflected dozens of
-/// times; the rounding error of each hit point tilts the normal, which stretches the next
-/// direction, which moves the next hit point: left alone, the error grows about fivefold at
-/// each reflection.
+/// The direction made a unit vector again. Inside a ball, a ray may now be
+/// reflected dozens of times; the rounding error of each hit point tilts the
+/// normal, which stretches the next direction, which moves the next hit point: left
+/// alone, the error grows about fivefold at each reflection.
 pub fn unit(direction: DVec3) -> DVec3 {
     direction.normalize()
 }

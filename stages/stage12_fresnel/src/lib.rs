@@ -1,13 +1,14 @@
 //! # Chapter 12: Fresnel
 //!
-//! Since chapter 6, glass has refracted every ray that could be refracted. Real glass also
-//! reflects: a little head-on (1.7 % for an index of 1.3), more and more at grazing angles, all of
-//! it past the critical angle. The Fresnel equations give the fraction; a path at glass follows
-//! the reflected ray with that probability and the refracted one otherwise, so that on average
-//! it carries both, with the right weights. Total internal reflection is the case where the
-//! fraction is 1. Without glass in the scene the stage draws no new random number and renders
-//! chapter 11's pixels, bit for bit. Schlick's approximation of the Fresnel equations is in
-//! [`schlick`], for the book's comparison.
+//! Since chapter 6, glass has refracted every ray that could be refracted. Real
+//! glass also reflects: a little head-on (1.7 % for an index of 1.3), more and more
+//! at grazing angles, all of it past the critical angle. The Fresnel equations give
+//! the fraction; a path at glass follows the reflected ray with that probability
+//! and the refracted one otherwise, so that on average it carries both, with the
+//! right weights. Total internal reflection is the case where the fraction is 1.
+//! Without glass in the scene the stage draws no new random number and renders
+//! chapter 11's pixels, bit for bit. Schlick's approximation of the Fresnel
+//! equations is in [`schlick`], for the book's comparison.
 
 mod fresnel;
 mod glass;
@@ -41,8 +42,8 @@ pub struct Stage12 {
 
 impl Stage12 {
     // ANCHOR: mean_radiance
-    /// The estimate of pixel (x, y): chapter 11's paths through points of the pixel and of the
-    /// lens, each followed by this chapter's loop.
+    /// The estimate of pixel (x, y): chapter 11's paths through points of the pixel
+    /// and of the lens, each followed by this chapter's loop.
     pub fn mean_radiance(
         &self,
         scene: &Scene,

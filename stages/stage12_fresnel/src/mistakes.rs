@@ -1,5 +1,6 @@
-//! Chapter 12's classic mistakes, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong": the chapter's path loop ([`radiance`](crate::radiance)) with its glass done wrong.
+//! Chapter 12's classic mistakes, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong": the chapter's path loop ([`radiance`](crate::radiance)) with
+//! its glass done wrong.
 
 use clap::ValueEnum;
 use common::random::PixelRng;
@@ -16,12 +17,13 @@ use crate::glass::unit;
 /// A mistake of chapter 12.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// The Fresnel reflectance computed with the two indices swapped: from outside, light past
-    /// 50 degrees is "totally reflected", and the glass ball wears a mirror ring
+    /// The Fresnel reflectance computed with the two indices swapped: from outside,
+    /// light past 50 degrees is "totally reflected", and the glass ball wears a
+    /// mirror ring
     SwappedIndices,
-    /// Both the reflected and the refracted ray followed, each with the path's whole weight,
-    /// instead of one of them with its probability: glass sends back more light than it
-    /// receives (see it glow with --furnace)
+    /// Both the reflected and the refracted ray followed, each with the path's
+    /// whole weight, instead of one of them with its probability: glass sends back
+    /// more light than it receives (see it glow with --furnace)
     BothUnweighted,
 }
 
@@ -52,7 +54,8 @@ impl Mistake {
         self.traced(scene, lamp.as_ref(), ray, start, rng, (epsilon, roulette))
     }
 
-    /// Chapter 12's loop from `ray` on; with both rays followed at glass, it calls itself.
+    /// Chapter 12's loop from `ray` on; with both rays followed at glass, it calls
+    /// itself.
     fn traced(
         self,
         scene: &Scene,
@@ -169,7 +172,8 @@ fn swapped_glass(
     let eta = if hit.outside { 1.0 / ior } else { ior };
     let (point, normal) = (hit.point, hit.normal);
     let cos_i = -ray.direction.dot(normal);
-    let reflectance = fresnel(cos_i, 1.0 / eta).unpolarised(); // the mistake: n2 / n1
+    // The mistake: n2 / n1.
+    let reflectance = fresnel(cos_i, 1.0 / eta).unpolarised();
     let reflected = || {
         Ray::new(
             point + epsilon * normal,

@@ -1,8 +1,8 @@
-//! The command line of `stage12_fresnel`: the options every stage shares, chapters 8 to 11's,
-//! and this chapter's own.
+//! The command line of `stage12_fresnel`: the options every stage shares, chapters
+//! 8 to 11's, and this chapter's own.
 
 use clap::Parser;
-use common::cli::{CommonArgs, StageCommand};
+use common::cli::{self, CommonArgs, StageCommand};
 use stage4_shadows::Offset;
 use stage9_antialiasing::{FilterOption, PathOptions};
 use stage10_area_light::LampOption;
@@ -12,11 +12,15 @@ use crate::{Mistake, Stage12};
 
 /// Chapter 12, Fresnel: glass that reflects as well as refracts.
 ///
-/// Run with no options to render the chapter's figure to stage12_fresnel.png; a scene without
-/// glass gives chapter 11's image, bit for bit. This chapter runs its own code (no fast
-/// engine).
+/// Run with no options to render the chapter's figure to
+/// renders/stage12_fresnel.png; a scene without glass gives chapter 11's image, bit
+/// for bit. This chapter runs its own code (no fast engine).
 #[derive(Parser)]
 #[command(name = "stage12_fresnel", version)]
+#[command(mut_arg("output", |a| a.help(cli::output_help("stage12_fresnel"))))]
+#[command(mut_arg("epsilon", |a| {
+    a.help("How far from the surface, along its normal, the rays that leave it start (shadow rays, bounces, reflected and refracted rays)")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
@@ -42,8 +46,8 @@ pub struct Options {
     #[command(flatten)]
     pub lens: LensOptions,
 
-    /// Render a glass ball inside a furnace, a sphere glowing evenly all around it, instead of
-    /// the chapter's scene: glass that loses or makes no light vanishes
+    /// Render a glass ball inside a furnace, a sphere glowing evenly all around it,
+    /// instead of the chapter's scene: glass that loses or makes no light vanishes
     #[arg(long, conflicts_with_all = ["scene", "lamp_radius", "aperture", "focus"])]
     pub furnace: bool,
 

@@ -1,7 +1,8 @@
-//! The Fresnel equations against what is known of them: the reflectance at normal incidence,
-//! Brewster's angle, total reflection past the critical angle, the same reflectance from either
-//! side of a surface; glass that follows the reflected ray as often as the equations say; and
-//! Schlick's approximation, and how far off it is for the course's glass.
+//! The Fresnel equations against what is known of them: the reflectance at normal
+//! incidence, Brewster's angle, total reflection past the critical angle, the same
+//! reflectance from either side of a surface; glass that follows the reflected ray
+//! as often as the equations say; and Schlick's approximation, and how far off it
+//! is for the course's glass.
 
 use common::random::PixelRng;
 use common::{DVec3, Hit, Material, Ray, Surface};
@@ -82,7 +83,8 @@ fn past_the_critical_angle_everything_is_reflected() {
 
 #[test]
 fn a_surface_reflects_as_much_from_either_side() {
-    // Light crossing at theta_i one way and at theta_t the other way is reflected alike.
+    // Light crossing at theta_i one way and at theta_t the other way is reflected
+    // alike.
     for n in INDICES {
         for step in 0..90 {
             let cos_i = cos_of(f64::from(step));
@@ -148,8 +150,8 @@ fn glass_follows_the_reflected_ray_as_often_as_fresnel_says() {
     }
 }
 
-/// The largest error of Schlick's approximation for index `n`, over angles of arrival from 0 to
-/// 90 degrees in steps of 0.001 degree, and where it is.
+/// The largest error of Schlick's approximation for index `n`, over angles of
+/// arrival from 0 to 90 degrees in steps of 0.001 degree, and where it is.
 fn largest_schlick_error(eta: f64, cosine: impl Fn(f64) -> f64) -> (f64, f64) {
     let mut worst = (0.0f64, 0.0);
     for k in 0..=90_000 {
@@ -173,19 +175,22 @@ fn schlicks_approximation_is_off_by_up_to_0_068_for_the_course_glass() {
         );
     }
     assert_eq!(schlick(0.0, 1.0 / n), 1.0);
-    // From air: 0.068 too much, near 83.5 degrees, where the exact reflectance is 0.490.
+    // From air: 0.068 too much, near 83.5 degrees, where the exact reflectance is
+    // 0.490.
     let (error, at) = largest_schlick_error(1.0 / n, |cos| schlick(cos, 1.0 / n));
     assert!(
         (error - 0.0683).abs() < 5e-5 && (at - 83.55).abs() < 0.01,
         "{error} at {at}"
     );
-    // From inside the glass, with the cosine on the air's side: the same error, at 49.85.
+    // From inside the glass, with the cosine on the air's side: the same error, at
+    // 49.85.
     let (error, at) = largest_schlick_error(n, |cos| schlick(cos, n));
     assert!(
         (error - 0.0683).abs() < 5e-5 && (at - 49.85).abs() < 0.01,
         "{error} at {at}"
     );
-    // With the glass's own cosine, it misses total reflection: 0.023 where it should be 1.
+    // With the glass's own cosine, it misses total reflection: 0.023 where it
+    // should be 1.
     let r0 = ((n - 1.0) / (n + 1.0)) * ((n - 1.0) / (n + 1.0));
     let naive = |cos: f64| r0 + (1.0 - r0) * libm::pow(1.0 - cos, 5.0);
     let (error, at) = largest_schlick_error(n, naive);

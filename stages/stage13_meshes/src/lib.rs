@@ -20,7 +20,7 @@ mod path;
 mod scene;
 
 pub use glass::{below, glass};
-pub use light::{above, direct_from_lamp, direct_light};
+pub use light::{above, direct_at, direct_from_lamp, direct_light};
 pub use mistakes::Mistake;
 pub use options::Options;
 pub use path::{Seen, path, radiance};

@@ -69,3 +69,22 @@ pub fn direct_from_lamp(
     Some(albedo * (lamp.radiance * cos * cone.solid_angle() / PI))
 }
 // ANCHOR_END: direct_from_lamp
+
+// ANCHOR: direct_at
+/// The direct light at a diffuse hit, as chapter 10's `direct_at` chose it: from
+/// the point light, or from the lamp by a shadow ray into its cone, each started
+/// [`above`] the surface. `None` from inside the lamp.
+pub fn direct_at(
+    scene: &Scene,
+    hit: &Hit,
+    albedo: DVec3,
+    lamp: Option<&Lamp>,
+    epsilon: f64,
+    rng: &mut PixelRng,
+) -> Option<DVec3> {
+    match lamp {
+        None => Some(direct_light(scene, hit, albedo, epsilon)),
+        Some(lamp) => direct_from_lamp(scene, hit, albedo, lamp, epsilon, rng),
+    }
+}
+// ANCHOR_END: direct_at

@@ -8,7 +8,7 @@ use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::Lamp;
 
 use crate::glass::glass;
-use crate::light::{above, direct_from_lamp, direct_light};
+use crate::light::{above, direct_at};
 
 /// What a path makes of each hit before shading it (the scene is the one hit).
 pub type Seen = for<'a> fn(&'a Scene, Hit<'a>) -> Hit<'a>;
@@ -41,11 +41,11 @@ pub fn path(
     seen: Seen,
 ) -> DVec3 {
     let lamp = Lamp::of(&scene.light);
-    let mut radiance = DVec3::ZERO;
-    let mut weight = DVec3::ONE;
+    let mut radiance = DVec3::ZERO; // the light gathered so far
+    let mut weight = DVec3::ONE; // what the light found next is worth
     let mut ray = ray;
     let mut bounces_left = scene.bounces;
-    let mut lamp_counts = true; // whether the lamp's light is still to be added
+    let mut lamp_counts = true; // whether meeting the lamp adds its light
     loop {
         let hit = scene.hit(&ray);
         if let Some(lamp) = &lamp
@@ -62,21 +62,14 @@ pub fn path(
         let (normal, lift) = (hit.normal, above(&hit, epsilon));
         ray = match *hit.material {
             Material::Diffuse { albedo } => {
-                match &lamp {
-                    None => {
-                        radiance +=
-                            weight * direct_light(scene, &hit, albedo, epsilon)
-                    }
-                    Some(lamp) => match direct_from_lamp(
-                        scene, &hit, albedo, lamp, epsilon, rng,
-                    ) {
-                        Some(direct) => {
-                            radiance += weight * direct;
-                            lamp_counts = false; // counted: not again if met
-                        }
-                        None => lamp_counts = true, // inside the lamp
-                    },
+                let direct =
+                    direct_at(scene, &hit, albedo, lamp.as_ref(), epsilon, rng);
+                if let Some(direct) = direct {
+                    radiance += weight * direct;
                 }
+                // Counted by the shadow ray, the lamp must not be added again by
+                // the next ray; inside the lamp there was no shadow ray.
+                lamp_counts = direct.is_none();
                 if bounces_left == 0 {
                     return radiance;
                 }
@@ -86,16 +79,18 @@ pub fn path(
                 }
                 Ray::new(lift, cosine_direction(normal, rng))
             }
+            // No bounce left for a mirror or glass.
             _ if bounces_left == 0 => return radiance,
             Material::Mirror => {
-                lamp_counts = true; // a mirror shows the lamp
+                lamp_counts = true;
                 Ray::new(lift, reflect(ray.direction, normal))
             }
             Material::Glass { ior } => {
                 lamp_counts = true;
                 glass(&ray, &hit, ior, epsilon, rng)
             }
-            _ => return radiance, // not shaded here: refused before rendering
+            // Not shaded here: `Stage::shades` refuses such scenes first.
+            _ => return radiance,
         };
         bounces_left -= 1;
     }

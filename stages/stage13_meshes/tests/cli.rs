@@ -28,14 +28,23 @@ fn scene_with_obj(file: &str) -> String {
 #[test]
 fn the_built_in_teapot_renders_from_any_folder() {
     let folder = tempfile::tempdir().expect("folder");
-    let run = args(&["--width", "16", "--height", "12", "--samples", "1"]);
+    let run = args(&[
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "--samples",
+        "1",
+        "-o",
+        "teapot.png",
+    ]);
     let output = run_in(BINARY, folder.path(), &run);
     assert!(
         output.status.success(),
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    assert!(folder.path().join("stage13_meshes.png").is_file());
+    assert!(folder.path().join("teapot.png").is_file());
     let scene = describe(BINARY);
     assert!(scene.contains("\"type\": \"teapot\""), "{scene}");
 }

@@ -7,7 +7,7 @@ use common::{DVec3, Material, Ray, Scene, Texture};
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::Lamp;
-use stage13_meshes::{above, direct_from_lamp, direct_light, glass};
+use stage13_meshes::{above, direct_at, glass};
 
 use crate::uv::uv;
 
@@ -40,11 +40,11 @@ pub fn path(
     look_up: LookUp,
 ) -> DVec3 {
     let lamp = Lamp::of(&scene.light);
-    let mut radiance = DVec3::ZERO;
-    let mut weight = DVec3::ONE;
+    let mut radiance = DVec3::ZERO; // the light gathered so far
+    let mut weight = DVec3::ONE; // what the light found next is worth
     let mut ray = ray;
     let mut bounces_left = scene.bounces;
-    let mut lamp_counts = true; // whether the lamp's light is still to be added
+    let mut lamp_counts = true; // whether meeting the lamp adds its light
     loop {
         let hit = scene.hit(&ray);
         if let Some(lamp) = &lamp
@@ -68,21 +68,14 @@ pub fn path(
         };
         ray = match (diffuse, *hit.material) {
             (Some(albedo), _) => {
-                match &lamp {
-                    None => {
-                        radiance +=
-                            weight * direct_light(scene, &hit, albedo, epsilon)
-                    }
-                    Some(lamp) => match direct_from_lamp(
-                        scene, &hit, albedo, lamp, epsilon, rng,
-                    ) {
-                        Some(direct) => {
-                            radiance += weight * direct;
-                            lamp_counts = false; // counted: not again if met
-                        }
-                        None => lamp_counts = true, // inside the lamp
-                    },
+                let direct =
+                    direct_at(scene, &hit, albedo, lamp.as_ref(), epsilon, rng);
+                if let Some(direct) = direct {
+                    radiance += weight * direct;
                 }
+                // Counted by the shadow ray, the lamp must not be added again by
+                // the next ray; inside the lamp there was no shadow ray.
+                lamp_counts = direct.is_none();
                 if bounces_left == 0 {
                     return radiance;
                 }
@@ -92,16 +85,18 @@ pub fn path(
                 }
                 Ray::new(lift, cosine_direction(normal, rng))
             }
+            // No bounce left for a mirror or glass.
             _ if bounces_left == 0 => return radiance,
             (None, Material::Mirror) => {
-                lamp_counts = true; // a mirror shows the lamp
+                lamp_counts = true;
                 Ray::new(lift, reflect(ray.direction, normal))
             }
             (None, Material::Glass { ior }) => {
                 lamp_counts = true;
                 glass(&ray, &hit, ior, epsilon, rng)
             }
-            _ => return radiance, // not shaded here: refused before rendering
+            // Not shaded here: `Stage::shades` refuses such scenes first.
+            _ => return radiance,
         };
         bounces_left -= 1;
     }

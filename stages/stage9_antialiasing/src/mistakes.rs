@@ -1,5 +1,5 @@
-//! Chapter 9's classic mistake, drawn on purpose with `--mistake` for the book's "What goes
-//! wrong".
+//! Chapter 9's classic mistake, drawn on purpose with `--mistake` for the book's
+//! "What goes wrong".
 
 use clap::ValueEnum;
 use common::{CameraRays, DVec3, Scene};
@@ -11,9 +11,9 @@ use crate::filter::{filter_offset, filter_weight};
 /// A mistake of chapter 9.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Mistake {
-    /// Points drawn in proportion to the filter, and each path's light multiplied by the
-    /// filter's weight as well: the filter counted twice. With the Gaussian, the mean weight is
-    /// 1/2, and the image is half as bright
+    /// Points drawn in proportion to the filter, and each path's light multiplied
+    /// by the filter's weight as well: the filter counted twice. With the Gaussian,
+    /// the mean weight is 1/2, and the image is half as bright
     WeightedTwice,
 }
 

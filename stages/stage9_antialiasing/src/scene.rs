@@ -2,8 +2,9 @@
 
 use common::{Filter, Scene};
 
-/// The standard deviation of the Gaussian filter, in pixels: pbrt's default, wide enough to
-/// smooth an edge over about two pixels, narrow enough to keep the image sharp.
+/// The standard deviation of the Gaussian filter, in pixels: pbrt's default, wide
+/// enough to smooth an edge over about two pixels, narrow enough to keep the image
+/// sharp.
 pub const SIGMA: f64 = 0.5;
 
 /// The box filter's side, in pixels: the pixel itself.

@@ -23,9 +23,7 @@ fn a_small_run_says_what_it_wrote_and_how_fast() {
         String::from_utf8_lossy(&output.stderr)
     );
     assert!(
-        line.starts_with(
-            "wrote stage9_antialiasing.png: 16 x 12 pixels, rendered in "
-        ),
+        line.starts_with("wrote renders/stage9_antialiasing-width16-height12-samples2.png: 16 x 12 pixels, rendered in "),
         "{line}"
     );
     assert!(line.contains("(2 samples per pixel, "), "{line}");

@@ -1,7 +1,8 @@
-//! The filters' offsets have the distributions they claim: the box's is uniform over its
-//! square, the Gaussian's (Box-Muller) normal with the right standard deviation along each
-//! axis, its two coordinates independent. Each statistic is checked to five standard errors,
-//! each histogram by a chi-square far beyond its usual range, for 200 000 draws.
+//! The filters' offsets have the distributions they claim: the box's is uniform
+//! over its square, the Gaussian's (Box-Muller) normal with the right standard
+//! deviation along each axis, its two coordinates independent. Each statistic is
+//! checked to five standard errors, each histogram by a chi-square far beyond its
+//! usual range, for 200 000 draws.
 
 use common::Filter;
 use common::random::PixelRng;
@@ -48,8 +49,8 @@ fn chi_square(counts: &[u32]) -> f64 {
         .sum()
 }
 
-/// A bound the chi-square of `bins` equal bins exceeds with a probability far below one in a
-/// million: its mean plus eight of its standard deviations.
+/// A bound the chi-square of `bins` equal bins exceeds with a probability far below
+/// one in a million: its mean plus eight of its standard deviations.
 fn chi_square_bound(bins: usize) -> f64 {
     let dof = (bins - 1) as f64;
     dof + 8.0 * (2.0 * dof).sqrt()
@@ -91,8 +92,8 @@ fn the_gaussian_is_normal_along_each_axis_with_independent_coordinates() {
     assert_mean(&draws, "mean y", 0.0, |(_, y)| y);
     assert_mean(&draws, "variance x", s2, |(x, _)| x * x);
     assert_mean(&draws, "variance y", s2, |(_, y)| y * y);
-    // A normal distribution's fourth moment is 3 sigma^4; a uniform one of the same variance
-    // would have 1.8 sigma^4.
+    // A normal distribution's fourth moment is 3 sigma^4; a uniform one of the same
+    // variance would have 1.8 sigma^4.
     assert_mean(&draws, "fourth moment x", 3.0 * s2 * s2, |(x, _)| {
         x * x * x * x
     });
@@ -102,8 +103,9 @@ fn the_gaussian_is_normal_along_each_axis_with_independent_coordinates() {
 
 #[test]
 fn the_gaussian_distances_and_angles_follow_box_muller() {
-    // r^2 / (2 sigma^2) is exponential of mean 1: P(r^2 / (2 sigma^2) < q) = 1 - exp(-q), so
-    // the ten bins split at -ln(1 - k / 10) hold a tenth of the draws each; the angle is uniform.
+    // r^2 / (2 sigma^2) is exponential of mean 1: P(r^2 / (2 sigma^2) < q) = 1 -
+    // exp(-q), so the ten bins split at -ln(1 - k / 10) hold a tenth of the draws
+    // each; the angle is uniform.
     let sigma = 0.5;
     let draws = draws(&Filter::Gaussian { sigma });
     let (mut radial, mut angular) = (vec![0u32; 10], vec![0u32; 16]);
@@ -142,8 +144,8 @@ fn the_centre_draws_nothing_and_a_pixel_point_lies_around_its_centre() {
 
 #[test]
 fn weighting_gaussian_samples_by_the_gaussian_halves_their_mean() {
-    // The mistake of the chapter: E[exp(-r^2 / (2 sigma^2))] over the Gaussian's own points
-    // is E[exp(-q)] for q exponential of mean 1, which is 1/2.
+    // The mistake of the chapter: E[exp(-r^2 / (2 sigma^2))] over the Gaussian's
+    // own points is E[exp(-q)] for q exponential of mean 1, which is 1/2.
     let filter = Filter::Gaussian { sigma: 0.5 };
     let draws = draws(&filter);
     assert_mean(&draws, "mean weight", 0.5, |d| filter_weight(&filter, d));
