@@ -23,7 +23,7 @@ pub struct StageEntry {
     /// pixels.
     pub fast_engine: bool,
     render: fn(&[&str], usize) -> Result<Rendered, FigureError>,
-    describe: fn() -> Result<Scene, FigureError>,
+    describe: fn(&[&str]) -> Result<Scene, FigureError>,
     accepts: fn(&[&str]) -> bool,
 }
 
@@ -45,7 +45,13 @@ impl StageEntry {
 
     /// The stage's own scene, as `--describe` prints it.
     pub fn scene(&self) -> Result<Scene, FigureError> {
-        (self.describe)()
+        (self.describe)(&[])
+    }
+
+    /// The scene the stage renders with `arguments` (those that change it, such as
+    /// `--filter box`), as `--describe` with them prints it.
+    pub fn scene_with(&self, arguments: &[&str]) -> Result<Scene, FigureError> {
+        (self.describe)(arguments)
     }
 }
 
@@ -98,8 +104,10 @@ fn accepts<C: StageCommand>(arguments: &[&str]) -> bool {
     C::try_parse_from(args).is_ok()
 }
 
-fn scene_of<C: StageCommand>() -> Result<Scene, FigureError> {
-    let command = C::try_parse_from([<C::Stage as Stage>::NAME]);
+fn scene_of<C: StageCommand>(arguments: &[&str]) -> Result<Scene, FigureError> {
+    let args =
+        std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
+    let command = C::try_parse_from(args);
     Ok(command
         .map_err(|e| FigureError(e.to_string()))?
         .stage()

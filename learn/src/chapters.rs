@@ -52,10 +52,88 @@ pub enum Check {
     Converged {
         /// What the check is called in the report.
         name: &'static str,
-        /// Arguments for the stage, besides the size, samples and output.
+        /// Arguments for the stage, besides the size, samples and output. With a
+        /// [`Variant`], those that make the scene (`--filter box`), which is then changed.
         arguments: &'static str,
+        /// The stage's scene changed, to show one feature plainly (`variant`).
+        variant: Option<Variant>,
+        /// What the report suggests when the estimate is off.
+        causes: &'static Causes,
     },
 }
+
+/// A change to the stage's scene for a Monte Carlo check, rendered from a scene file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Variant {
+    /// At most this many bounces: with none, the noise left is the chapter's own (the
+    /// points of a pixel, of a lens, of a lamp), and an answer that draws them wrongly is
+    /// off by far more than it.
+    pub bounces: Option<u32>,
+    /// The camera turned to the sphere of that name and narrowed to frame it, so that a
+    /// small image shows it large.
+    pub close_up: Option<&'static str>,
+}
+
+/// The likely causes a Monte Carlo check gives, in the chapter's terms, besides those every
+/// chapter shares (NaN, colours that drift).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Causes {
+    /// When the image is too bright overall.
+    pub brighter: &'static str,
+    /// When it is too dark overall.
+    pub darker: &'static str,
+    /// When its colours drift apart (one channel off more than the others).
+    pub drift: &'static str,
+    /// When it is noisier than the reference with as many paths.
+    pub noisier: &'static str,
+    /// When it is right on average but off in places.
+    pub places: &'static str,
+}
+
+/// Chapter 8's causes: the weight of a bounce, the density, the streams.
+pub const INDIRECT: Causes = Causes {
+    brighter: "at a diffuse bounce the next ray's light is weighed by the albedo alone (f cos / p = albedo for the density p = cos / pi). A direction drawn with the density cos / pi but divided by the uniform one, 1 / (2 pi), weighs light by cos^2; a weight without the albedo, or a missing 1/pi, make it brighter too",
+    darker: "a 1/pi too many in a bounce's weight (the BRDF's 1/pi cancels the pi of the density cos / pi), paths that stop early, or, with Russian roulette, a weight not divided by the probability of going on",
+    drift: "the weight is multiplied by the albedo at each diffuse bounce, once",
+    noisier: "are the paths of a pixel the same path? Each draws from its own stream, PixelRng::new(seed, x, y, sample)",
+    places: "the picture shows where",
+};
+
+/// Chapter 9's causes: the filter and the points it draws.
+pub const FILTER: Causes = Causes {
+    brighter: "a pixel is the plain mean of its paths: the points are drawn with the filter's density, so no path is weighted again",
+    darker: "the filter counted twice: points drawn in proportion to the filter and each path's light multiplied by its weight too (the Gaussian's mean weight is 1/2); or fewer paths summed than divided by",
+    drift: "a pixel's paths follow chapter 8's path, its weight multiplied by the albedo at each diffuse bounce, once",
+    noisier: "the points of the pixel are not the filter's: all at the centre (every edge a staircase), moved off the centre (an offset from 0 to 1 rather than centred on 0: the image shifts by half a pixel), or spread too narrow or too wide (the Gaussian's distance is sigma sqrt(-2 ln(1 - u1)))",
+    places: "the edges are not where the filter puts them: is the offset centred on the pixel's centre, x + 0.5 + dx?",
+};
+
+/// Chapter 10's causes: the lamp, its cone and counting it once.
+pub const LAMP: Causes = Causes {
+    brighter: "the lamp counted twice: a diffuse bounce that meets it adds its radiance, although the shadow ray at that bounce counted it already (lamp_counts false after a diffuse hit); or the cone's solid angle too large, 2 pi (1 - cos theta_max) being its size",
+    darker: "the lamp's light lost: its radiance P / (4 pi^2 r^2), the estimate (albedo / pi) L cos * solid_angle (multiplied by the cone's size, not divided), a lamp seen by the camera, a mirror or glass not counted, or 1 - cos theta_max computed as written, which a small lamp far away rounds to 0",
+    drift: "the lamp's light is white, and the surfaces colour it by their albedo: (albedo / pi) L cos * solid_angle",
+    noisier: "the directions are not spread evenly over the cone: cos theta uniform between cos theta_max and 1, the angle around the axis uniform",
+    places: "shadows in other places: the shadow ray stops only at what lies before the lamp's surface (blocker.t < distance), from P + epsilon N",
+};
+
+/// Chapter 11's causes: the lens.
+pub const LENS: Causes = Causes {
+    brighter: "more of the scene's bright parts blurred into view than the lens sees: is every ray aimed at the focus point, e + t focus / depth, from its point of the lens?",
+    darker: "less blur than the lens gives, or light lost: the lens point is the unit disc's point scaled by the aperture radius, along the camera's right and up",
+    drift: "the coloured walls blurred into the view or out of it: is the lens the scene's, its rays aimed at the plane in focus?",
+    noisier: "the lens is not the scene's: its point not scaled by the aperture, rays that keep the pinhole's direction (aimed at infinity), or points crowded at the lens's centre (the distance is sqrt(u1))",
+    places: "the blur is not the lens's where the picture shows: what lies on the plane in focus must be sharp, the rest spread over the circle of confusion",
+};
+
+/// Chapter 12's causes: Fresnel glass.
+pub const FRESNEL: Causes = Causes {
+    brighter: "glass that makes light: a path follows one of the two rays, the reflected one with probability R, its weight unchanged, not both with the whole weight",
+    darker: "glass that loses light: a path that stops at glass, or a weight multiplied by R or 1 - R as well as the ray drawn with that probability",
+    drift: "the glass shows the coloured walls where it should not: it reflects where it should refract, or the other way",
+    noisier: "the glass reflects in other proportions: R from the Fresnel equations with eta = n1 / n2 (1 / ior arriving from outside), the reflected ray when the random number is below R",
+    places: "the glass reflects where it should refract, or the other way: swapped indices (a mirror ring at the rim), or the choice of reflect and refract inverted",
+};
 
 const fn f(
     file: &'static str,
@@ -289,10 +367,285 @@ pub const CHAPTERS: &[Chapter] = &[
             Check::Converged {
                 name: "Figures 9 to 12: the paths",
                 arguments: "",
+                variant: None,
+                causes: &INDIRECT,
             },
             Check::Converged {
                 name: "the paths with Russian roulette (--roulette)",
                 arguments: "--roulette",
+                variant: None,
+                causes: &INDIRECT,
+            },
+        ],
+    },
+    Chapter {
+        number: 9,
+        title: "Anti-aliasing",
+        stage: "stage9_antialiasing",
+        page: "chapter9-antialiasing.md",
+        functions: &[
+            f(
+                "stages/stage9_antialiasing/src/filter.rs",
+                "box_offset",
+                "Drawing the points",
+            ),
+            f(
+                "stages/stage9_antialiasing/src/filter.rs",
+                "gaussian_offset",
+                "Drawing the points",
+            ),
+            f(
+                "stages/stage9_antialiasing/src/filter.rs",
+                "filter_offset",
+                "Drawing the points",
+            ),
+            f(
+                "common/src/random.rs",
+                "PixelRng::camera",
+                "Two streams of random numbers",
+            ),
+            f(
+                "stages/stage9_antialiasing/src/pixel.rs",
+                "Paths::mean",
+                "A pixel",
+            ),
+            f(
+                "stages/stage9_antialiasing/src/pixel.rs",
+                "pixel_point",
+                "A pixel",
+            ),
+            f(
+                "stages/stage9_antialiasing/src/lib.rs",
+                "Stage9::mean_radiance",
+                "A pixel",
+            ),
+            f(
+                "stages/stage9_antialiasing/src/scene.rs",
+                "scene",
+                "A pixel",
+            ),
+        ],
+        checks: &[
+            Check::Converged {
+                name: "the chapter's figure: paths through the Gaussian filter",
+                arguments: "",
+                variant: None,
+                causes: &FILTER,
+            },
+            Check::Converged {
+                name: "the Gaussian filter's points, direct light only (no bounce)",
+                arguments: "",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+                causes: &FILTER,
+            },
+            Check::Converged {
+                name: "the box filter's points, direct light only (--filter box, no bounce)",
+                arguments: "--filter box",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+                causes: &FILTER,
+            },
+        ],
+    },
+    Chapter {
+        number: 10,
+        title: "A spherical lamp",
+        stage: "stage10_area_light",
+        page: "chapter10-area-light.md",
+        functions: &[
+            f(
+                "stages/stage10_area_light/src/lamp.rs",
+                "Lamp::of",
+                "A glowing ball",
+            ),
+            f(
+                "stages/stage10_area_light/src/lamp.rs",
+                "Lamp::met_first",
+                "A glowing ball",
+            ),
+            f(
+                "stages/stage10_area_light/src/cone.rs",
+                "Cone::towards",
+                "Drawing a direction in the cone",
+            ),
+            f(
+                "stages/stage10_area_light/src/cone.rs",
+                "Cone::solid_angle",
+                "Drawing a direction in the cone",
+            ),
+            f(
+                "stages/stage10_area_light/src/cone.rs",
+                "Cone::sample",
+                "Drawing a direction in the cone",
+            ),
+            f(
+                "stages/stage10_area_light/src/direct.rs",
+                "direct_from_lamp",
+                "Drawing a direction in the cone",
+            ),
+            f(
+                "stages/stage10_area_light/src/path.rs",
+                "radiance",
+                "Counting the lamp once",
+            ),
+            f(
+                "stages/stage10_area_light/src/lib.rs",
+                "Stage10::mean_radiance",
+                "Counting the lamp once",
+            ),
+            f(
+                "stages/stage10_area_light/src/lib.rs",
+                "Stage10::mean_of",
+                "Counting the lamp once",
+            ),
+            f(
+                "stages/stage10_area_light/src/scene.rs",
+                "scene",
+                "Counting the lamp once",
+            ),
+            f(
+                "stages/stage10_area_light/src/chance.rs",
+                "radiance_by_chance",
+                "The figures",
+            ),
+        ],
+        checks: &[
+            Check::Converged {
+                name: "the chapter's figure: soft shadows, the lamp counted once",
+                arguments: "",
+                variant: None,
+                causes: &LAMP,
+            },
+            Check::Converged {
+                name: "the lamp found by chance (--by-chance)",
+                arguments: "--by-chance",
+                variant: None,
+                causes: &LAMP,
+            },
+            Check::Converged {
+                name: "a lamp of radius 1e-7, direct light only (--lamp-radius 1e-7, no bounce)",
+                arguments: "--lamp-radius 1e-7",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+                causes: &LAMP,
+            },
+        ],
+    },
+    Chapter {
+        number: 11,
+        title: "Depth of field",
+        stage: "stage11_depth_of_field",
+        page: "chapter11-depth-of-field.md",
+        functions: &[
+            f(
+                "stages/stage11_depth_of_field/src/lens.rs",
+                "disc_point",
+                "A thin lens",
+            ),
+            f(
+                "stages/stage11_depth_of_field/src/lens.rs",
+                "through_lens",
+                "A thin lens",
+            ),
+            f(
+                "stages/stage11_depth_of_field/src/lib.rs",
+                "Stage11::mean_radiance",
+                "A pixel",
+            ),
+            f(
+                "stages/stage11_depth_of_field/src/lib.rs",
+                "Stage11::mean_of",
+                "A pixel",
+            ),
+            f(
+                "stages/stage11_depth_of_field/src/scene.rs",
+                "scene",
+                "A pixel",
+            ),
+        ],
+        checks: &[
+            Check::Converged {
+                name: "the chapter's figure: the lens",
+                arguments: "",
+                variant: None,
+                causes: &LENS,
+            },
+            Check::Converged {
+                name: "a wide lens, direct light only (--aperture 6 --filter centre, no bounce)",
+                arguments: "--aperture 6 --filter centre",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+                causes: &LENS,
+            },
+        ],
+    },
+    Chapter {
+        number: 12,
+        title: "Fresnel",
+        stage: "stage12_fresnel",
+        page: "chapter12-fresnel.md",
+        functions: &[
+            f(
+                "stages/stage12_fresnel/src/fresnel.rs",
+                "fresnel",
+                "The Fresnel equations",
+            ),
+            f(
+                "stages/stage12_fresnel/src/glass.rs",
+                "fresnel_glass",
+                "Reflect or refract",
+            ),
+            f(
+                "stages/stage12_fresnel/src/glass.rs",
+                "unit",
+                "Reflect or refract",
+            ),
+            f(
+                "stages/stage12_fresnel/src/path.rs",
+                "radiance",
+                "Reflect or refract",
+            ),
+            f(
+                "stages/stage12_fresnel/src/lib.rs",
+                "Stage12::mean_radiance",
+                "Reflect or refract",
+            ),
+            f(
+                "stages/stage12_fresnel/src/scene.rs",
+                "furnace",
+                "The furnace",
+            ),
+        ],
+        checks: &[
+            Check::Converged {
+                name: "the chapter's figure: Fresnel glass",
+                arguments: "",
+                variant: None,
+                causes: &FRESNEL,
+            },
+            Check::Converged {
+                name: "the glass ball close up, without the lens (--aperture 0)",
+                arguments: "--aperture 0",
+                variant: Some(Variant {
+                    bounces: None,
+                    close_up: Some("glass"),
+                }),
+                causes: &FRESNEL,
+            },
+            Check::Converged {
+                name: "the furnace (--furnace)",
+                arguments: "--furnace",
+                variant: None,
+                causes: &FRESNEL,
             },
         ],
     },

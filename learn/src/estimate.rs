@@ -1,10 +1,12 @@
 //! The likely cause of a Monte Carlo estimate that is off: NaN, too bright or too dark
-//! overall, colours that drift, too much noise, or blocks off without an overall bias.
+//! overall, colours that drift, too much noise, or blocks off without an overall bias, each
+//! in the chapter's terms ([`Causes`]).
 
+use crate::chapters::Causes;
 use crate::montecarlo::{BLOCK, Converged, MAX_BIAS, MAX_NOISE, MAX_OUTLYING, Z};
 
-/// The likely causes, most telling first.
-pub fn likely_causes(result: &Converged) -> Vec<String> {
+/// The likely causes, most telling first, in the terms of `causes`.
+pub fn likely_causes(result: &Converged, causes_of: &Causes) -> Vec<String> {
     let mut causes = Vec::new();
     if result.nan > 0 {
         causes.push(format!(
@@ -14,31 +16,23 @@ pub fn likely_causes(result: &Converged) -> Vec<String> {
     }
     let [r, g, b] = result.ratio;
     let (low, high) = (r.min(g).min(b), r.max(g).max(b));
-    if low > 1.0 + MAX_BIAS {
-        causes.push(
-            "too bright overall: at a diffuse bounce the next ray's light is weighed by the albedo \
-             alone (f cos / p = albedo for the density p = cos / pi). A direction drawn with the \
-             density cos / pi but divided by the uniform one, 1 / (2 pi), weighs light by cos^2; \
-             a weight without the albedo, or a missing 1/pi, make it brighter too"
-                .to_string(),
-        );
-    } else if high < 1.0 - MAX_BIAS {
-        causes.push(
-            "too dark overall: a 1/pi too many in a bounce's weight (the BRDF's 1/pi cancels the \
-             pi of the density cos / pi), paths that stop early, or, with Russian roulette, a \
-             weight not divided by the probability of going on"
-                .to_string(),
-        );
+    let bias = result.max_bias();
+    if low > 1.0 + bias {
+        causes.push(format!("too bright overall: {}", causes_of.brighter));
+    } else if high < 1.0 - bias {
+        causes.push(format!("too dark overall: {}", causes_of.darker));
     }
     if high > low * (1.0 + 2.0 * MAX_BIAS) && low > 0.0 {
         causes.push(format!(
-            "and the colours drift (red, green, blue: {r:.3}, {g:.3}, {b:.3}): the weight is multiplied by the albedo at each diffuse bounce, once"
+            "and the colours drift (red, green, blue: {r:.3}, {g:.3}, {b:.3}): {}",
+            causes_of.drift
         ));
     }
-    if result.noise > MAX_NOISE {
+    // An image black all over has no noise to compare.
+    if result.noise > MAX_NOISE && high > 1e-3 {
         causes.push(format!(
-            "yours is {:.1} times as noisy as the reference with as many paths: are the paths of a pixel the same path? Each draws from its own stream, PixelRng::new(seed, x, y, sample)",
-            result.noise
+            "yours is {:.1} times as noisy as the reference with as many paths: {}",
+            result.noise, causes_of.noisier
         ));
     }
     let too_many =
@@ -60,7 +54,8 @@ pub fn likely_causes(result: &Converged) -> Vec<String> {
             columns.max().unwrap_or(0) + BLOCK - 1,
         );
         causes.push(format!(
-            "the image is right on average but off in places (rows {top} to {bottom}, columns {left} to {right}): the picture shows where"
+            "the image is right on average but off in places (rows {top} to {bottom}, columns {left} to {right}): {}",
+            causes_of.places
         ));
     }
     causes

@@ -29,3 +29,4 @@ pub mod shown;
 pub mod source;
 pub mod speckle;
 pub mod surfaces;
+pub mod variant;

@@ -9,7 +9,8 @@
 //! values is near normal (63 degrees of freedom): beyond [`Z`] = 4 with probability 2e-4, so
 //! about 0.1 of the 768 values of a 128 x 128 image, where [`MAX_OUTLYING`] allows 2 % of the
 //! blocks. Besides, the image's mean must be within [`MAX_BIAS`] of the reference's (its
-//! standard error, [`Converged::error`], is about 0.1 %), and its noise (relative to its mean) no more than
+//! standard error, [`Converged::error`], is about 0.1 % for chapter 8's room; where it is
+//! more than a quarter of that, within [`Z`] standard errors), and its noise (relative to its mean) no more than
 //! [`MAX_NOISE`] times the reference's at the same number of paths.
 
 use common::Image;
@@ -71,11 +72,21 @@ pub struct Converged {
 }
 
 impl Converged {
+    /// How far the image's mean may be from the reference's: [`MAX_BIAS`], or [`Z`] times
+    /// its standard error where the scene is so noisy that this is more (a glass ball seen
+    /// close up, which shows the lamp through caustics).
+    pub fn max_bias(&self) -> f64 {
+        MAX_BIAS.max(Z * self.error)
+    }
+
     /// Whether the image is the reference's estimate, within its noise.
     pub fn passes(&self) -> bool {
         self.nan == 0
             && self.outlying as f64 <= MAX_OUTLYING * self.blocks.len() as f64
-            && self.ratio.iter().all(|r| (r - 1.0).abs() <= MAX_BIAS)
+            && self
+                .ratio
+                .iter()
+                .all(|r| (r - 1.0).abs() <= self.max_bias())
             && self.noise <= MAX_NOISE
     }
 }

@@ -56,9 +56,19 @@ pub fn converged(
 ) -> Result<Linear, Failure> {
     let fingerprint = render(stage, &self::arguments("--samples 2", 16))?;
     let hash = common::hash::pixel_hash(16, 16, &fingerprint.image.to_rgb8(1.0));
+    // A path among the arguments (a scene file) is named by its file name alone.
+    let named: Vec<&str> = arguments
+        .iter()
+        .map(|a| {
+            Path::new(a)
+                .file_name()
+                .and_then(|n| n.to_str())
+                .unwrap_or(a)
+        })
+        .collect();
     let name = format!(
         "{stage}{}-{}.exr",
-        arguments.join("").replace("--", "-"),
+        named.join("").replace("--", "-"),
         hash.trim_start_matches("fnv1a64:")
     );
     let path = cache.join(name);

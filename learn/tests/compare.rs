@@ -264,7 +264,7 @@ fn a_monte_carlo_estimate_passes_with_other_noise_and_fails_when_biased_or_noisy
     let result = montecarlo::compare(&converged, &darker, &same);
     assert!(!result.passes());
     assert!(says(
-        &learn::estimate::likely_causes(&result),
+        &learn::estimate::likely_causes(&result, &learn::chapters::INDIRECT),
         "too dark overall"
     ));
 
@@ -272,14 +272,14 @@ fn a_monte_carlo_estimate_passes_with_other_noise_and_fails_when_biased_or_noisy
     let result = montecarlo::compare(&converged, &redder, &same);
     assert!(!result.passes());
     assert!(says(
-        &learn::estimate::likely_causes(&result),
+        &learn::estimate::likely_causes(&result, &learn::chapters::INDIRECT),
         "colours drift"
     ));
 
     let result = montecarlo::compare(&converged, &at(2, 5), &same);
     assert!(!result.passes() && result.noise > 3.0, "{}", result.noise);
     assert!(says(
-        &learn::estimate::likely_causes(&result),
+        &learn::estimate::likely_causes(&result, &learn::chapters::INDIRECT),
         "times as noisy"
     ));
 }

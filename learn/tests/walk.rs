@@ -208,6 +208,145 @@ const PLANTS: &[Plant] = &[
         passes: true,
         picture: false,
     },
+    Plant {
+        chapter: 9,
+        file: "stages/stage9_antialiasing/src/filter.rs",
+        from: "(width * (u1 - 0.5), width * (u2 - 0.5))",
+        to: "(width * u1, width * u2)",
+        says: &[
+            "box filter's points, direct light only (--filter box, no bounce): DIFFERS",
+            "times as noisy",
+            "moved off the centre",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 9,
+        file: "stages/stage9_antialiasing/src/lib.rs",
+        from: "radiance(scene, camera.through(u, v), rng, epsilon, roulette)",
+        to: "// The Gaussian's weight as well: the filter counted twice.
+            let offset = (u - f64::from(x) - 0.5, v - f64::from(y) - 0.5);
+            filter_weight(&scene.filter, offset)
+                * radiance(scene, camera.through(u, v), rng, epsilon, roulette)",
+        says: &[
+            "the Gaussian filter: DIFFERS",
+            "too dark overall",
+            "the filter counted twice",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 9,
+        file: "stages/stage9_antialiasing/src/pixel.rs",
+        from: "(f64::from(x) + 0.5 + dx, f64::from(y) + 0.5 + dy)",
+        to: "(f64::from(x) + dx, f64::from(y) + dy)",
+        says: &[
+            "Gaussian filter's points, direct light only (no bounce): DIFFERS",
+            "times as noisy",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 9,
+        file: "stages/stage9_antialiasing/src/filter.rs",
+        from: "(distance * cos, distance * sin)",
+        to: "(distance * sin, distance * cos)",
+        says: &["All 3 checks of chapter 9 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        chapter: 10,
+        file: "stages/stage10_area_light/src/path.rs",
+        from: "lamp_counts = direct.is_none();",
+        to: "lamp_counts = true;",
+        says: &[
+            "soft shadows, the lamp counted once: DIFFERS",
+            "too bright overall",
+            "the lamp counted twice",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 10,
+        file: "stages/stage10_area_light/src/cone.rs",
+        from: "2.0 * PI * self.one_minus_cos_max",
+        to: "4.0 * PI * self.one_minus_cos_max",
+        says: &[
+            "soft shadows, the lamp counted once: DIFFERS",
+            "too bright overall",
+            "solid angle too large",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 10,
+        file: "stages/stage10_area_light/src/cone.rs",
+        from: "let one_minus_cos_max = sin2_max / (1.0 + cos_max);",
+        to: "let one_minus_cos_max = 1.0 - cos_max;",
+        says: &[
+            "(--lamp-radius 1e-7, no bounce): DIFFERS",
+            "too dark overall",
+            "1 - cos theta_max computed as written",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 11,
+        file: "stages/stage11_depth_of_field/src/lens.rs",
+        from: "+ lens.aperture_radius * (a * camera.right() + b * camera.up());",
+        to: "+ (a * camera.right() + b * camera.up());",
+        says: &[
+            "a wide lens, direct light only (--aperture 6 --filter centre, no bounce): DIFFERS",
+            "too dark overall",
+            "scaled by the aperture radius",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 11,
+        file: "stages/stage11_depth_of_field/src/lens.rs",
+        from: "Ray::new(on_lens, (in_focus - on_lens).normalize())",
+        to: "Ray::new(on_lens, towards.normalize())",
+        says: &[
+            "the chapter's figure: the lens: DIFFERS",
+            "a wide lens, direct light only (--aperture 6 --filter centre, no bounce): DIFFERS",
+            "aimed at the focus point",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 12,
+        file: "stages/stage12_fresnel/src/glass.rs",
+        from: "fresnel(cos_i, eta)",
+        to: "fresnel(cos_i, 1.0 / eta)",
+        says: &[
+            "the glass ball close up, without the lens (--aperture 0): DIFFERS",
+            "the furnace (--furnace): agrees",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 12,
+        file: "stages/stage12_fresnel/src/glass.rs",
+        from: "if rng.uniform() < reflectance {",
+        to: "if rng.uniform() >= reflectance {",
+        says: &[
+            "the glass ball close up, without the lens (--aperture 0): DIFFERS",
+            "too bright overall",
+        ],
+        passes: false,
+        picture: true,
+    },
 ];
 
 /// Runs `learn` with `args`: its exit code and what it printed on stdout and stderr.
@@ -349,7 +488,8 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
     }
     let planted = PLANTS.len();
     eprintln!(
-        "walked 8 chapters with {planted} planted changes in {:.1} s",
+        "walked {} chapters with {planted} planted changes in {:.1} s",
+        CHAPTERS.len(),
         start.elapsed().as_secs_f64()
     );
 }

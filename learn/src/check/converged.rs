@@ -4,22 +4,35 @@ use super::{
     CONVERGED_SAMPLES, Context, MONTE_CARLO_SIZE, SAMPLES, Verdict, picture,
     yours_path,
 };
+use crate::chapters::{Causes, Variant};
 use crate::error::Failure;
 use crate::learner;
 use crate::montecarlo;
 use crate::reference;
 use crate::shown::shown;
+use crate::variant;
 
-/// Checks a Monte Carlo estimate against a converged reference (`montecarlo`).
+/// Checks a Monte Carlo estimate against a converged reference (`montecarlo`): of the
+/// stage's scene with `arguments`, or of that scene changed by `variant`, from a file.
 pub(super) fn check(
     context: &Context,
     arguments: &str,
+    variant: Option<&Variant>,
+    causes: &Causes,
 ) -> Result<Verdict, Failure> {
     let stage = context.chapter.stage;
     let size = context.size.unwrap_or(MONTE_CARLO_SIZE);
-    let with =
-        |extra: &str| reference::arguments(&format!("{arguments} {extra}"), size);
     let cache = reference::cache(&context.directories.target);
+    let run_arguments = match variant {
+        Some(variant) => {
+            let path = variant::write(&cache, stage, arguments, variant)?;
+            format!("--scene {}", path.display())
+        }
+        None => arguments.to_string(),
+    };
+    let with = |extra: &str| {
+        reference::arguments(&format!("{run_arguments} {extra}"), size)
+    };
     let converged = reference::converged(
         stage,
         &with(&format!("--samples {CONVERGED_SAMPLES} --seed 1")),
@@ -29,7 +42,11 @@ pub(super) fn check(
     let entry =
         figures::stages::find(stage).map_err(|e| Failure::io(e.to_string()))?;
     let plain = if entry.fast_engine { "--plain" } else { "" };
-    let file = format!("{stage}{}.exr", arguments.replace(' ', ""));
+    let mut file = format!("{stage}{}", arguments.replace(' ', ""));
+    if let Some(variant) = variant {
+        file += &variant::suffix(variant);
+    }
+    file += ".exr";
     let exr = yours_path(context, &file, "exr")?;
     let your_arguments = with(&format!("--samples {SAMPLES} {plain}"));
     if let Err(stopped) = learner::run(context.copy, stage, &your_arguments, &exr)?
@@ -60,19 +77,19 @@ pub(super) fn check(
             b = montecarlo::BLOCK
         ),
         format!(
-            "overall yours is {:.3}, {:.3}, {:.3} times the reference (red, green, blue; standard error {:.2} %, within {:.0} % may), and {:.2} times as noisy ({} may)",
+            "overall yours is {:.3}, {:.3}, {:.3} times the reference (red, green, blue; standard error {:.2} %, within {:.1} % may), and {:.2} times as noisy ({} may)",
             result.ratio[0],
             result.ratio[1],
             result.ratio[2],
             100.0 * result.error,
-            100.0 * montecarlo::MAX_BIAS,
+            100.0 * result.max_bias(),
             result.noise,
             montecarlo::MAX_NOISE
         ),
     ];
     let passed = result.passes();
     if !passed {
-        for cause in crate::estimate::likely_causes(&result) {
+        for cause in crate::estimate::likely_causes(&result, causes) {
             lines.push(format!("likely cause: {cause}"));
         }
     }

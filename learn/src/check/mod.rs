@@ -139,9 +139,15 @@ pub fn run(
             Check::Speckle { noisy, clean } => {
                 (title_of(noisy)?, speckled::check(&context, noisy, clean)?)
             }
-            Check::Converged { name, arguments } => {
-                (name.to_string(), converged::check(&context, arguments)?)
-            }
+            Check::Converged {
+                name,
+                arguments,
+                ref variant,
+                causes,
+            } => (
+                name.to_string(),
+                converged::check(&context, arguments, variant.as_ref(), causes)?,
+            ),
         };
         let word = if verdict.passed { "agrees" } else { "DIFFERS" };
         say(out, &format!("\n{title}: {word}"));
