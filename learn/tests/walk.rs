@@ -425,6 +425,7 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
 
     for chapter in CHAPTERS {
         let n = chapter.number;
+        let chapter_start = Instant::now();
         if n > 1 {
             let (code, text) = learn(&["next", copy_arg]);
             assert_eq!(code, 0, "{text}");
@@ -485,6 +486,10 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
         let (code, text) = check(copy_arg);
         assert_eq!(code, 0, "chapter {n}, the reference's answers: {text}");
         assert!(!text.contains("picture:"), "{text}");
+        eprintln!(
+            "chapter {n}: {:.1} s",
+            chapter_start.elapsed().as_secs_f64()
+        );
     }
     let planted = PLANTS.len();
     eprintln!(
