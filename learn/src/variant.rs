@@ -40,7 +40,7 @@ pub fn scene(
         let (center, radius) = (sphere.center, sphere.radius);
         let camera = &mut scene.camera;
         let distance = (center - camera.position).length();
-        let half_angle = (radius / distance).min(1.0).asin();
+        let half_angle = libm::asin((radius / distance).min(1.0));
         camera.look_at = center;
         camera.fov_degrees =
             (2.0 * half_angle / CLOSE_UP_FILL).to_degrees().min(179.0);
@@ -57,8 +57,19 @@ pub fn write(
     arguments: &str,
     variant: &Variant,
 ) -> Result<PathBuf, Failure> {
-    let scene = scene(stage, arguments, variant)?;
-    let name = format!("{stage}{}{}", arguments.replace(' ', ""), suffix(variant));
+    let text = scene_file::describe(&scene(stage, arguments, variant)?);
+    // The name carries a hash of the text, so that a converged reference kept under the
+    // file's name (`reference::converged`) is never that of another scene.
+    let name = format!(
+        "{stage}{}{}-{:016x}",
+        arguments.replace(' ', ""),
+        suffix(variant),
+        {
+            let mut hash = common::hash::Fnv1a64::new();
+            hash.write(text.as_bytes());
+            hash.finish()
+        }
+    );
     let folder = folder.join("scenes");
     std::fs::create_dir_all(&folder).map_err(|e| {
         Failure::io(format!("cannot create {}: {}", folder.display(), e.kind()))
@@ -67,7 +78,7 @@ pub fn write(
     // Written whole under another name, then renamed: a check running beside this one
     // never reads half a file.
     let partial = folder.join(format!(".{name}.{}.partial", std::process::id()));
-    std::fs::write(&partial, scene_file::describe(&scene))
+    std::fs::write(&partial, &text)
         .and_then(|()| std::fs::rename(&partial, &path))
         .map_err(|e| {
             Failure::io(format!("cannot write {}: {}", path.display(), e.kind()))
