@@ -69,8 +69,8 @@ fn bad_input_gets_one_line_and_exit_code_2() {
     let no_copy = nowhere();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
-            vec!["new", "9"],
-            "there is no chapter 9 to write: the chapters are 1 to 8",
+            vec!["new", "13"],
+            "there is no chapter 13 to write: the chapters are 1 to 12",
         ),
         (vec!["new", "0"], "there is no chapter 0"),
         (vec!["new", "x"], "invalid value 'x'"),
