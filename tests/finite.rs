@@ -20,9 +20,12 @@ fn count_not_finite(image: &Image) -> usize {
 #[test]
 fn every_figure_of_part_two_is_finite_for_any_seed() {
     for figure in FIGURES.iter().filter(|f| {
-        ["stage9", "stage10", "stage11", "stage12"]
-            .iter()
-            .any(|s| f.stage.starts_with(&format!("{s}_")))
+        [
+            "stage9", "stage10", "stage11", "stage12", "stage13", "stage14",
+            "stage15",
+        ]
+        .iter()
+        .any(|s| f.stage.starts_with(&format!("{s}_")))
     }) {
         for seed in ["0", "1", "12345", "18446744073709551615"] {
             let mut arguments = without_samples(figure.arguments);

@@ -108,7 +108,11 @@ fn run(options: &Options) -> Result<String, Box<dyn std::error::Error>> {
     for stage in STAGES {
         let mut arguments = vec![];
         let mut per_pass = 1;
-        if stage.accepts(&["--samples", "1"]) {
+        if stage.name == "stage13_meshes" {
+            // Chapter 13 tests every triangle for every ray: one pass of it takes
+            // as long as sixteen of the others, so one pass is timed.
+            arguments.extend(["--samples", "1"]);
+        } else if stage.accepts(&["--samples", "1"]) {
             arguments.extend(["--samples", samples.as_str()]);
             per_pass = options.samples;
         }
@@ -143,8 +147,9 @@ fn run(options: &Options) -> Result<String, Box<dyn std::error::Error>> {
         table.push_str(&row);
     }
     table.push_str(&format!(
-        "\nSeconds per pass at 512 x 512 (one path per pixel; a render of {} samples divided by {}), \
-         median of {} rounds in which every stage and engine is rendered in turn; {}.\n",
+        "\nSeconds per pass at 512 x 512 (one path per pixel; a render of {} samples divided by {}, \
+         but for stage 13, timed over one pass), median of {} rounds in which every stage and \
+         engine is rendered in turn; {}.\n",
         options.samples,
         options.samples,
         options.repeat,
