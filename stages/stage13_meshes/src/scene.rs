@@ -14,7 +14,7 @@ pub const ICOSPHERE_SUBDIVISIONS: u32 = 2;
 /// What stands in the middle of the room.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
 pub enum Centre {
-    /// The Utah teapot, 15.75 units high (the chapter's figure)
+    /// The Utah teapot, 15.75 units high (chapter 13's figure)
     #[default]
     Teapot,
     /// The Stanford bunny, 19.3 units high
