@@ -47,6 +47,21 @@ pub enum Check {
         /// The same scene without the noise.
         clean: &'static str,
     },
+    /// An image that draws no random number, rendered with these stage arguments and one
+    /// path per pixel, compared pixel by pixel like a figure (within the tolerance of
+    /// `compare`). Its scene (with the variant) has a pinhole, a point light, the pixel's
+    /// centre and no bounce, so that the reference and a right answer, in whatever order it
+    /// draws its random numbers, give the same pixels: a check of geometry (a triangle, a
+    /// tree of boxes, a texture) that chapter 13's slow code can render in a second.
+    Exact {
+        /// What the check is called in the report.
+        name: &'static str,
+        /// Arguments for the stage, besides the size, samples and output; with a
+        /// [`Variant`], those that make the scene, which is then changed.
+        arguments: &'static str,
+        /// The stage's scene changed (`variant`): no bounce, for one.
+        variant: Option<Variant>,
+    },
     /// A Monte Carlo estimate with these stage arguments, compared block by block with a
     /// converged reference of the same scene (`montecarlo`).
     Converged {
@@ -133,6 +148,24 @@ pub const FRESNEL: Causes = Causes {
     drift: "the glass shows the coloured walls where it should not: it reflects where it should refract, or the other way",
     noisier: "the glass reflects in other proportions: R from the Fresnel equations with eta = n1 / n2 (1 / ior arriving from outside), the reflected ray when the random number is below R",
     places: "the glass reflects where it should refract, or the other way: swapped indices (a mirror ring at the rim), or the choice of reflect and refract inverted",
+};
+
+/// Chapter 13's causes: the chapter's loop with meshes.
+pub const MESHES: Causes = Causes {
+    brighter: "the chapter's loop is chapter 12's: at a diffuse bounce the weight is multiplied by the albedo once, the lamp counted once (lamp_counts false after a shadow ray), glass reflecting or refracting with the whole weight",
+    darker: "light lost in the chapter's loop: a bounce that stops early, a shadow ray that starts below the surface (above(hit, epsilon) lifts it along the geometric normal), or a direction worked out with a normal that is not unit",
+    drift: "a pixel's paths follow chapter 12's loop, the weight multiplied by the albedo at each diffuse bounce, once",
+    noisier: "the paths are not chapter 12's: a diffuse bounce drawn about the smooth normal (cosine_direction(hit.normal, rng)), the lamp's cone and the glass's choice as chapter 12 made them",
+    places: "the mesh is shaded wrong where the picture shows: directions are worked out with the smooth normal, rays leave from above(hit, epsilon)",
+};
+
+/// Chapter 15's causes: a textured surface in the chapter's loop.
+pub const TEXTURES: Causes = Causes {
+    brighter: "the textured surface reflects more than its texture says: its albedo is the texture's at the hit, and the weight is multiplied by it once at a bounce, as by a diffuse albedo",
+    darker: "the textured surface reflects less than its texture says: is it shaded as diffuse, with direct light and a bounce, the weight multiplied by the texture's albedo?",
+    drift: "the texture's colours are not the ones that reach the image: the albedo looked up at the hit's (u, v), the same for the direct light and the bounce",
+    noisier: "the paths are not chapter 13's: a textured surface is diffuse, its bounce drawn about the smooth normal, as chapter 13's loop does",
+    places: "the texture is not where the picture shows: the hit's coordinates (uv) on the sphere it hit, and the picture looked up at them",
 };
 
 const fn f(
@@ -646,6 +679,171 @@ pub const CHAPTERS: &[Chapter] = &[
                 arguments: "--furnace",
                 variant: None,
                 causes: &FRESNEL,
+            },
+        ],
+    },
+    Chapter {
+        number: 13,
+        title: "Triangle meshes",
+        stage: "stage13_meshes",
+        page: "chapter13-meshes.md",
+        functions: &[
+            f(
+                "common/src/obj.rs",
+                "read",
+                "A mesh, and where it comes from",
+            ),
+            f(
+                "common/src/triangle.rs",
+                "intersect",
+                "Where a ray meets a triangle",
+            ),
+            f(
+                "common/src/triangle_mesh.rs",
+                "TriangleMesh::closest",
+                "Every triangle, after the spheres",
+            ),
+            f(
+                "common/src/scene.rs",
+                "Scene::closer_mesh_hit",
+                "Every triangle, after the spheres",
+            ),
+            f(
+                "common/src/triangle_mesh.rs",
+                "TriangleMesh::normal_at",
+                "Smooth normals",
+            ),
+            f("common/src/teapot.rs", "patch_point", "Smooth normals"),
+            f("common/src/teapot.rs", "tessellate", "Smooth normals"),
+            f(
+                "common/src/triangle_mesh.rs",
+                "smooth_normals",
+                "Smooth normals",
+            ),
+            f("common/src/hit.rs", "Hit::on_triangle", "Smooth normals"),
+            f(
+                "stages/stage13_meshes/src/light.rs",
+                "above",
+                "Leaving the surface along the geometric normal",
+            ),
+            f(
+                "stages/stage13_meshes/src/path.rs",
+                "path",
+                "Leaving the surface along the geometric normal",
+            ),
+        ],
+        checks: &[
+            Check::Exact {
+                name: "the teapot, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre)",
+                arguments: "--lamp-radius 0 --aperture 0 --filter centre",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+            },
+            Check::Exact {
+                name: "the bunny, its normals computed, no bounce (--model bunny --lamp-radius 0 --aperture 0 --filter centre)",
+                arguments: "--model bunny --lamp-radius 0 --aperture 0 --filter centre",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+            },
+            Check::Converged {
+                name: "the chapter's loop: a ball of 20 triangles in the room (--model icosphere --detail 0)",
+                arguments: "--model icosphere --detail 0",
+                variant: None,
+                causes: &MESHES,
+            },
+        ],
+    },
+    Chapter {
+        number: 14,
+        title: "A bounding volume hierarchy",
+        stage: "stage14_bvh",
+        page: "chapter14-bvh.md",
+        functions: &[
+            f("common/src/aabb.rs", "inverse", "Boxes inside boxes"),
+            f("common/src/aabb.rs", "Aabb::entry", "Boxes inside boxes"),
+            f("common/src/bvh.rs", "split", "Building the tree"),
+            f("common/src/bvh.rs", "Bvh::build_with", "Building the tree"),
+            f("common/src/bvh.rs", "Bvh::grow", "Building the tree"),
+            f(
+                "stages/stage14_bvh/src/lib.rs",
+                "Stage14::with_bvhs",
+                "Building the tree",
+            ),
+            f("common/src/bvh.rs", "Bvh::closest", "Walking the tree"),
+            f("common/src/bvh.rs", "Bvh::any_closer", "Walking the tree"),
+            f("common/src/mesh.rs", "Mesh::closest", "Walking the tree"),
+            f("common/src/mesh.rs", "Mesh::any_closer", "Walking the tree"),
+        ],
+        checks: &[
+            Check::Exact {
+                name: "the bunny through its tree, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre)",
+                arguments: "--lamp-radius 0 --aperture 0 --filter centre",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+            },
+            Check::Exact {
+                name: "a fine teapot through its tree, no bounce (--model teapot --detail 16 --lamp-radius 0 --aperture 0 --filter centre)",
+                arguments: "--model teapot --detail 16 --lamp-radius 0 --aperture 0 --filter centre",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+            },
+        ],
+    },
+    Chapter {
+        number: 15,
+        title: "Textures",
+        stage: "stage15_textures",
+        page: "chapter15-textures.md",
+        functions: &[
+            f("common/src/sphere.rs", "Sphere::uv", "Texture coordinates"),
+            f(
+                "stages/stage15_textures/src/uv.rs",
+                "uv",
+                "Texture coordinates",
+            ),
+            f("common/src/texture.rs", "Texture::albedo", "Two textures"),
+            f("common/src/picture.rs", "Picture::bilinear", "Two textures"),
+            f(
+                "common/src/picture.rs",
+                "Picture::decode",
+                "A picture's values are not albedos",
+            ),
+            f(
+                "stages/stage15_textures/src/path.rs",
+                "path",
+                "The textured surface",
+            ),
+        ],
+        checks: &[
+            Check::Exact {
+                name: "the test card on the centre sphere, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre)",
+                arguments: "--lamp-radius 0 --aperture 0 --filter centre",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+            },
+            Check::Exact {
+                name: "a checker on the teapot, no bounce (--model teapot --detail 16 --texture checker --lamp-radius 0 --aperture 0 --filter centre)",
+                arguments: "--model teapot --detail 16 --texture checker --lamp-radius 0 --aperture 0 --filter centre",
+                variant: Some(Variant {
+                    bounces: Some(0),
+                    close_up: None,
+                }),
+            },
+            Check::Converged {
+                name: "the chapter's figure: the test card in the room's light",
+                arguments: "",
+                variant: None,
+                causes: &TEXTURES,
             },
         ],
     },

@@ -116,8 +116,15 @@ mod tests {
 
     #[test]
     fn names_are_found_short_long_or_by_chapter() {
-        let (c, f) = function("intersect", None, None).unwrap();
+        let (c, f) = function("Sphere::intersect", None, None).unwrap();
         assert_eq!((c.number, f.name), (1, "Sphere::intersect"));
+        // Chapter 13's triangle has one too: the copy's chapter says which.
+        let (c, _) = function("intersect", None, Some(1)).unwrap();
+        assert_eq!(c.number, 1);
+        let (c, f) = function("intersect", None, Some(13)).unwrap();
+        assert_eq!((c.number, f.file), (13, "common/src/triangle.rs"));
+        let (c, _) = function("stage13_meshes::intersect", None, None).unwrap();
+        assert_eq!(c.number, 13);
         let (c, _) = function("stage4_shadows::radiance", None, None).unwrap();
         assert_eq!(c.number, 4);
         let (c, _) = function("radiance", Some(6), None).unwrap();

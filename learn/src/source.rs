@@ -17,8 +17,9 @@ pub struct FoundFn {
     pub body: Range<usize>,
     /// Its doc comment, one string per line, without the `///`.
     pub doc: Vec<String>,
-    /// The names of its arguments, `self` first for a method; patterns other than a plain
-    /// name are left out.
+    /// The names of its arguments, `self` first for a method, and those an array or tuple
+    /// pattern binds (`p0, p1, p2` of `[p0, p1, p2]: [DVec3; 3]`); other patterns are left
+    /// out.
     pub arguments: Vec<String>,
 }
 
@@ -94,7 +95,7 @@ fn describe(
         item: start(attrs, vis, sig)..body.end,
         body,
         doc: doc_lines(attrs),
-        arguments: sig.inputs.iter().filter_map(argument_name).collect(),
+        arguments: sig.inputs.iter().flat_map(argument_names).collect(),
     }
 }
 
@@ -124,15 +125,22 @@ fn start(attrs: &[Attribute], vis: &Visibility, sig: &Signature) -> usize {
     starts.into_iter().min().unwrap_or(0)
 }
 
-fn argument_name(argument: &FnArg) -> Option<String> {
+fn argument_names(argument: &FnArg) -> Vec<String> {
     match argument {
-        FnArg::Receiver(_) => Some("self".to_string()),
-        FnArg::Typed(typed) => match &*typed.pat {
-            Pat::Ident(ident) if !ident.ident.to_string().starts_with('_') => {
-                Some(ident.ident.to_string())
-            }
-            _ => None,
-        },
+        FnArg::Receiver(_) => vec!["self".to_string()],
+        FnArg::Typed(typed) => pattern_names(&typed.pat),
+    }
+}
+
+/// The names a pattern binds: `p0, p1, p2` of `[p0, p1, p2]`; none for `_name`.
+fn pattern_names(pattern: &Pat) -> Vec<String> {
+    match pattern {
+        Pat::Ident(ident) if !ident.ident.to_string().starts_with('_') => {
+            vec![ident.ident.to_string()]
+        }
+        Pat::Slice(slice) => slice.elems.iter().flat_map(pattern_names).collect(),
+        Pat::Tuple(tuple) => tuple.elems.iter().flat_map(pattern_names).collect(),
+        _ => Vec::new(),
     }
 }
 

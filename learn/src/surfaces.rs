@@ -1,7 +1,7 @@
 //! Which surface each pixel shows, from the reference scene: the report says *where* an
 //! image differs by naming them ("the floor", "the mirror").
 
-use common::{Scene, Surface};
+use common::{Material, Scene, Surface};
 
 /// The name of what a pixel's camera ray meets first, for every pixel.
 #[derive(Clone, Debug)]
@@ -9,6 +9,10 @@ pub struct Surfaces {
     width: u32,
     names: Vec<String>,
     index: Vec<usize>,
+    /// Which surfaces are meshes (chapter 13).
+    meshes: Vec<bool>,
+    /// Which surfaces wear a texture (chapter 15).
+    textured: Vec<bool>,
 }
 
 /// What a pixel shows when its ray meets nothing.
@@ -16,31 +20,55 @@ pub const NOTHING: &str = "nothing (no hit)";
 
 impl Surfaces {
     /// The surfaces of `scene` at `width` x `height`, through the reference's camera and
-    /// closest hit.
+    /// closest hit: its spheres, then its meshes (each one surface, through a tree of
+    /// boxes built here, so that a mesh of many triangles takes no longer than a sphere).
     pub fn of(scene: &Scene, width: u32, height: u32) -> Self {
         let camera = scene.camera.rays(width, height);
+        let name = |name: &str, what: &str, i: usize| {
+            if name.is_empty() {
+                format!("{what} {i}")
+            } else {
+                name.to_string()
+            }
+        };
         let mut names: Vec<String> = scene
             .spheres
             .iter()
             .enumerate()
-            .map(|(i, s)| {
-                if s.name.is_empty() {
-                    format!("sphere {i}")
-                } else {
-                    s.name.clone()
-                }
-            })
+            .map(|(i, s)| name(&s.name, "sphere", i))
             .collect();
+        let meshes = names.len();
+        names.extend(
+            scene
+                .meshes
+                .iter()
+                .enumerate()
+                .map(|(i, m)| name(&m.name, "mesh", i)),
+        );
         let nothing = names.len();
         names.push(NOTHING.to_string());
+        let mut meshes_of = vec![false; names.len()];
+        meshes_of[meshes..nothing].fill(true);
+        let is_textured = |m: &Material| matches!(m, Material::Textured { .. });
+        let textured: Vec<bool> = scene
+            .spheres
+            .iter()
+            .map(|s| is_textured(&s.material))
+            .chain(scene.meshes.iter().map(|m| is_textured(&m.material)))
+            .chain([false])
+            .collect();
+        let mut scene = scene.clone();
+        for mesh in scene.meshes.iter_mut().filter(|m| m.bvh.is_none()) {
+            mesh.build_bvh();
+        }
         let mut index = Vec::with_capacity(width as usize * height as usize);
         for y in 0..height {
             for x in 0..width {
-                let hit = scene.closest_hit(&camera.through_pixel(x, y));
+                let hit = scene.hit(&camera.through_pixel(x, y));
                 index.push(match hit.map(|h| h.surface) {
                     Some(Surface::Sphere { index }) => index,
-                    // `closest_hit` meets spheres only (Part I's scenes).
-                    Some(Surface::Triangle { .. }) | None => nothing,
+                    Some(Surface::Triangle { mesh, .. }) => meshes + mesh,
+                    None => nothing,
                 });
             }
         }
@@ -48,6 +76,8 @@ impl Surfaces {
             width,
             names,
             index,
+            meshes: meshes_of,
+            textured,
         }
     }
 
@@ -59,6 +89,16 @@ impl Surfaces {
     /// The name of surface `surface`.
     pub fn name(&self, surface: usize) -> &str {
         &self.names[surface]
+    }
+
+    /// Whether surface `surface` is a mesh.
+    pub fn is_mesh(&self, surface: usize) -> bool {
+        self.meshes[surface]
+    }
+
+    /// Whether surface `surface` wears a texture.
+    pub fn is_textured(&self, surface: usize) -> bool {
+        self.textured[surface]
     }
 
     /// How many surfaces there are, "nothing" included.

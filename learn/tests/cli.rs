@@ -69,8 +69,8 @@ fn bad_input_gets_one_line_and_exit_code_2() {
     let no_copy = nowhere();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
-            vec!["new", "13"],
-            "there is no chapter 13 to write: the chapters are 1 to 12",
+            vec!["new", "16"],
+            "there is no chapter 16 to write: the chapters are 1 to 15",
         ),
         (vec!["new", "0"], "there is no chapter 0"),
         (vec!["new", "x"], "invalid value 'x'"),

@@ -78,7 +78,7 @@ fn the_chapters_follow_the_stages_and_check_their_own_figures() {
             let files = match *check {
                 Check::Figure(file) => vec![file],
                 Check::Speckle { noisy, clean } => vec![noisy, clean],
-                Check::Converged { .. } => vec![],
+                Check::Exact { .. } | Check::Converged { .. } => vec![],
             };
             for file in files {
                 let figure = FIGURES.iter().find(|f| f.file == file);
@@ -106,12 +106,57 @@ fn every_figure_of_a_chapter_is_checked() {
         let checked = chapter.checks.iter().any(|check| match *check {
             Check::Figure(file) => file == figure.file,
             Check::Speckle { noisy, .. } => noisy == figure.file,
-            Check::Converged { .. } => true,
+            // They render the stage's own scenes (its figures' at a smaller size).
+            Check::Exact { .. } | Check::Converged { .. } => true,
         });
         assert!(
             checked,
             "{} is not checked in chapter {}",
             figure.file, chapter.number
         );
+    }
+}
+
+#[test]
+fn an_exact_check_renders_a_scene_that_draws_no_random_number() {
+    // A pinhole, a point light, every path through the pixel's centre and no bounce: the
+    // reference and a right answer give the same pixels, whatever the order in which the
+    // learner's code would draw random numbers.
+    for chapter in CHAPTERS {
+        for check in chapter.checks {
+            let Check::Exact {
+                name,
+                arguments,
+                ref variant,
+            } = *check
+            else {
+                continue;
+            };
+            let scene = match variant {
+                Some(variant) => {
+                    learn::variant::scene(chapter.stage, arguments, variant)
+                        .expect("the variant's scene")
+                }
+                None => {
+                    let words: Vec<&str> = arguments.split_whitespace().collect();
+                    figures::stages::find(chapter.stage)
+                        .and_then(|s| s.scene_with(&words))
+                        .expect("the stage's scene")
+                }
+            };
+            let random = [
+                (scene.camera.aperture_radius > 0.0, "a lens"),
+                (scene.light.radius > 0.0, "a lamp"),
+                (!scene.filter.is_centre(), "a pixel filter"),
+                (scene.bounces > 0, "bounces"),
+            ];
+            for (draws, what) in random {
+                assert!(
+                    !draws,
+                    "chapter {}, {name}: the scene has {what}, which draws random numbers",
+                    chapter.number
+                );
+            }
+        }
     }
 }

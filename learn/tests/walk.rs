@@ -347,6 +347,139 @@ const PLANTS: &[Plant] = &[
         passes: false,
         picture: true,
     },
+    Plant {
+        chapter: 13,
+        file: "common/src/triangle.rs",
+        from: "b2 >= 0.0 && b1 + b2 <= 1.0",
+        to: "b2 >= 0.0",
+        says: &[
+            "the teapot, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "b1 + b2 <= 1",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 13,
+        file: "common/src/triangle_mesh.rs",
+        from: "        blend
+            .try_normalize()
+            .unwrap_or_else(|| self.face_normal(index))",
+        to: "        blend",
+        says: &[
+            "the teapot, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "only the mesh differs",
+            "made unit length again",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        // Along the smooth normal: a limit of the check (the book's Exercise 2 of chapter 13
+        // finds 24 pixels of 262 144 that change, at 512 x 512).
+        chapter: 13,
+        file: "stages/stage13_meshes/src/light.rs",
+        from: "hit.point + epsilon * hit.geometric_normal",
+        to: "hit.point + epsilon * hit.normal",
+        says: &["All 3 checks of chapter 13 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        chapter: 14,
+        file: "common/src/bvh.rs",
+        from: "Boxes::AroundTriangles => bounds.padded(),",
+        to: "Boxes::AroundTriangles => Aabb::around(items.iter().map(|i| i.centre)),",
+        says: &[
+            "the bunny through its tree, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "the tree finds other hits than testing every triangle does",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 14,
+        file: "common/src/aabb.rs",
+        from: "direction.recip().clamp(-largest, largest)",
+        to: "direction.clamp(-largest, largest)",
+        says: &[
+            "a fine teapot through its tree, no bounce (--model teapot --detail 16 --lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "a box of the tree holds every corner of its triangles",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        // The far child first: right, only slower (the check does not time the tree).
+        chapter: 14,
+        file: "common/src/bvh.rs",
+        from: "if ray.direction[usize::from(n.axis)] < 0.0 {",
+        to: "if ray.direction[usize::from(n.axis)] > 0.0 {",
+        says: &["All 2 checks of chapter 14 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        // A strict comparison against the box's entry: a limit of the check (a hit exactly
+        // at a box's face, at the nearest distance so far, is rarer than a pixel).
+        chapter: 14,
+        file: "common/src/aabb.rs",
+        from: "(near <= far).then_some(near)",
+        to: "(near < far).then_some(near)",
+        says: &["All 2 checks of chapter 14 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        chapter: 15,
+        file: "common/src/texture.rs",
+        from: "(1.0 - uv.y) * height as f64",
+        to: "uv.y * height as f64",
+        says: &[
+            "the test card on the centre sphere, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "where: centre",
+            "only the textured surface differs",
+            "row (1 - v) height",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 15,
+        file: "common/src/picture.rs",
+        from: "libm::pow(f64::from(c) / 255.0, TEXTURE_GAMMA)",
+        to: "f64::from(c) / 255.0",
+        says: &[
+            "the test card on the centre sphere, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "(c / 255)^2.2",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 15,
+        file: "common/src/sphere.rs",
+        from: "DVec2::new(0.5 + longitude / TAU, 1.0 - polar / PI)",
+        to: "DVec2::new(1.0 - polar / PI, 0.5 + longitude / TAU)",
+        says: &[
+            "the test card on the centre sphere, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "only the textured surface differs",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 15,
+        file: "stages/stage15_textures/src/path.rs",
+        from: "                weight *= albedo;\n",
+        to: "",
+        says: &[
+            "the test card in the room's light: DIFFERS",
+            "too bright overall",
+        ],
+        passes: false,
+        picture: true,
+    },
 ];
 
 /// Runs `learn` with `args`: its exit code and what it printed on stdout and stderr.

@@ -7,18 +7,37 @@ use crate::error::Failure;
 use crate::reference::{self, Linear};
 use crate::shown::shown;
 use crate::surfaces::Surfaces;
+use common::Scene;
 
 /// Checks a figure pixel by pixel, within the tolerance of `compare`.
 pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
     let figure = reference::figure(file)?;
     let size = context.size.unwrap_or(FIGURE_SIZE);
     let arguments = reference::arguments(figure.arguments, size);
+    let stage = figures::stages::find(figure.stage)
+        .map_err(|e| Failure::io(e.to_string()))?;
+    let scene = stage.scene().map_err(|e| Failure::io(e.to_string()))?;
+    pixel_by_pixel(context, figure.stage, &arguments, &scene, file, size)
+}
+
+/// Renders `stage` with `arguments` (which set the size, `size` x `size`) by the reference
+/// and by the learner's binary, and compares the two pixel by pixel; `scene` is what the
+/// arguments render, whose surfaces the report names. `file` names the learner's image and
+/// the picture of the difference.
+pub(super) fn pixel_by_pixel(
+    context: &Context,
+    stage: &str,
+    arguments: &[String],
+    scene: &Scene,
+    file: &str,
+    size: u32,
+) -> Result<Verdict, Failure> {
     let Linear {
         image: linear,
         gamma,
-    } = reference::render(figure.stage, &arguments)?;
+    } = reference::render(stage, arguments)?;
     let reference = picture::to_rgb8(&linear, gamma);
-    let yours = match yours(context, file, &arguments)? {
+    let yours = match yours(context, file, arguments)? {
         Ok(rendered) => rendered,
         Err(stopped) => {
             return Ok(Verdict::stopped(context.chapter.stage, &stopped));
@@ -32,13 +51,10 @@ pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
     let yours_linear = if passed {
         None
     } else {
-        yours_linear(context, file, &arguments)?
+        yours_linear(context, file, arguments)?
             .filter(|l| (l.width(), l.height()) == yours.dimensions())
     };
-    let stage = figures::stages::find(figure.stage)
-        .map_err(|e| Failure::io(e.to_string()))?;
-    let scene = stage.scene().map_err(|e| Failure::io(e.to_string()))?;
-    let surfaces = Surfaces::of(&scene, size, size);
+    let surfaces = Surfaces::of(scene, size, size);
     let evidence = Evidence {
         reference: &reference,
         yours: &yours,

@@ -2,6 +2,7 @@
 //! binary, compares it with the reference, and says how it differs.
 
 mod converged;
+mod exact;
 mod figure;
 mod speckled;
 
@@ -23,6 +24,10 @@ use crate::shown::shown;
 /// The size of the figures' check, in pixels: the book's.
 pub const FIGURE_SIZE: u32 = 512;
 
+/// The size of a check of an image that draws no random number (`Check::Exact`): chapter
+/// 13's brute force renders it in a second or two.
+pub const EXACT_SIZE: u32 = 128;
+
 /// The size of a Monte Carlo check: small enough to take seconds.
 pub const MONTE_CARLO_SIZE: u32 = 128;
 
@@ -38,7 +43,8 @@ pub struct Request {
     /// The chapter to check (default: the copy's).
     pub chapter: Option<u32>,
     /// The size of the renders, in pixels (default: [`FIGURE_SIZE`], and
-    /// [`MONTE_CARLO_SIZE`] for Monte Carlo checks).
+    /// [`EXACT_SIZE`] for images that draw no random number, [`MONTE_CARLO_SIZE`] for Monte
+    /// Carlo checks).
     pub size: Option<u32>,
 }
 
@@ -139,6 +145,14 @@ pub fn run(
             Check::Speckle { noisy, clean } => {
                 (title_of(noisy)?, speckled::check(&context, noisy, clean)?)
             }
+            Check::Exact {
+                name,
+                arguments,
+                ref variant,
+            } => (
+                name.to_string(),
+                exact::check(&context, arguments, variant.as_ref())?,
+            ),
             Check::Converged {
                 name,
                 arguments,

@@ -5,6 +5,7 @@
 
 mod encoding;
 mod factor;
+mod meshes;
 mod places;
 mod shapes;
 
@@ -59,10 +60,21 @@ pub fn likely_causes(e: &Evidence) -> Vec<String> {
             return causes;
         }
     }
+    if let Some(cause) = meshes::only_on(e) {
+        causes.push(cause);
+        return causes;
+    }
     match shapes::speckle(e) {
         // Speckle clusters too: what is black beyond it is the same mistake.
         Some(speckle) => causes.push(speckle),
-        None => causes.extend(shapes::shadows(e)),
+        None => {
+            let shadows = shapes::shadows(e);
+            let moved = shadows.is_some();
+            causes.extend(shadows);
+            if moved {
+                causes.extend(meshes::moved(e));
+            }
+        }
     }
     causes
 }
