@@ -32,17 +32,18 @@ pub(super) fn pixel_by_pixel(
     file: &str,
     size: u32,
 ) -> Result<Verdict, Failure> {
-    let Linear {
-        image: linear,
-        gamma,
-    } = reference::render(stage, arguments)?;
-    let reference = picture::to_rgb8(&linear, gamma);
+    // Yours first: a copy that stops at a todo!() need not wait for the reference.
     let yours = match yours(context, file, arguments)? {
         Ok(rendered) => rendered,
         Err(stopped) => {
             return Ok(Verdict::stopped(context.chapter.stage, &stopped));
         }
     };
+    let Linear {
+        image: linear,
+        gamma,
+    } = reference::render(stage, arguments)?;
+    let reference = picture::to_rgb8(&linear, gamma);
     if yours.dimensions() != reference.dimensions() {
         return Ok(Verdict::wrong_size(yours.dimensions(), size));
     }

@@ -77,8 +77,9 @@ pub(super) fn moved(e: &Evidence) -> Option<String> {
         "or, with a mesh in the scene, triangles where there are none or none where there \
          are: a point is inside a triangle when b1 >= 0, b2 >= 0 and b1 + b2 <= 1, at t > 0; \
          the closest of every triangle wins, after the spheres; and from chapter 14 on, a box \
-         of the tree holds every corner of its triangles, and a ray that enters it before the \
-         nearest hit so far visits it"
+         of the tree holds every corner of its triangles, a ray is in it from the latest of \
+         its slab entries to the earliest exit (with 1 / d), and a ray that enters it before \
+         the nearest hit so far visits it"
             .to_string()
     })
 }
