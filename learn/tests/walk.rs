@@ -4,7 +4,8 @@
 //! order (they pass), the reference's answer (it passes), and `next`. At each chapter the copy
 //! is compared with a fresh `learn new N`, so every chapter's copy is the one that is built.
 //!
-//! One copy is compiled once and then incrementally; the renders are 64 x 64 (`--size`).
+//! One copy is compiled once and then incrementally; the renders are 64 x 64 (`--size`), 32 x 32
+//! from chapter 13 on.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -347,6 +348,117 @@ const PLANTS: &[Plant] = &[
         passes: false,
         picture: true,
     },
+    Plant {
+        chapter: 13,
+        file: "common/src/triangle.rs",
+        from: "b2 >= 0.0 && b1 + b2 <= 1.0",
+        to: "b2 >= 0.0",
+        says: &[
+            "the teapot, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "b1 + b2 <= 1",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 13,
+        file: "common/src/triangle_mesh.rs",
+        from: "        blend
+            .try_normalize()
+            .unwrap_or_else(|| self.face_normal(index))",
+        to: "        blend",
+        says: &[
+            "the teapot, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "only the mesh differs",
+            "made unit length again",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        // Along the smooth normal: a limit of the check (the book's Exercise 2 of chapter 13
+        // finds 24 pixels of 262 144 that change, at 512 x 512).
+        chapter: 13,
+        file: "stages/stage13_meshes/src/light.rs",
+        from: "hit.point + epsilon * hit.geometric_normal",
+        to: "hit.point + epsilon * hit.normal",
+        says: &["All 3 checks of chapter 13 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        chapter: 14,
+        file: "common/src/bvh.rs",
+        from: "Boxes::AroundTriangles => bounds.padded(),",
+        to: "Boxes::AroundTriangles => Aabb::around(items.iter().map(|i| i.centre)),",
+        says: &[
+            "the bunny through its tree, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "holds every corner of its triangles",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 14,
+        file: "common/src/aabb.rs",
+        from: "direction.recip().clamp(-largest, largest)",
+        to: "direction.clamp(-largest, largest)",
+        says: &[
+            "a fine teapot through its tree, no bounce (--model teapot --detail 16 --lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "with 1 / d",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        // A strict comparison against the box's entry: a limit of the check (a hit exactly
+        // at a box's face, at the nearest distance so far, is rarer than a pixel).
+        chapter: 14,
+        file: "common/src/aabb.rs",
+        from: "(near <= far).then_some(near)",
+        to: "(near < far).then_some(near)",
+        says: &["All 2 checks of chapter 14 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        chapter: 15,
+        file: "common/src/texture.rs",
+        from: "(1.0 - uv.y) * height as f64",
+        to: "uv.y * height as f64",
+        says: &[
+            "the test card on the centre sphere, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "where: centre",
+            "only the textured surface differs",
+            "row (1 - v) height",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 15,
+        file: "common/src/picture.rs",
+        from: "libm::pow(f64::from(c) / 255.0, TEXTURE_GAMMA)",
+        to: "f64::from(c) / 255.0",
+        says: &[
+            "the test card on the centre sphere, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre): DIFFERS",
+            "(c / 255)^2.2",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        chapter: 15,
+        file: "stages/stage15_textures/src/path.rs",
+        from: "                weight *= albedo;\n",
+        to: "",
+        says: &[
+            "the test card in the room's light: DIFFERS",
+            "too bright overall",
+        ],
+        passes: false,
+        picture: true,
+    },
 ];
 
 /// Runs `learn` with `args`: its exit code and what it printed on stdout and stderr.
@@ -394,8 +506,10 @@ fn tree(root: &Path) -> Vec<(PathBuf, String)> {
     files
 }
 
-fn check(copy: &str) -> (i32, String) {
-    learn(&["check", copy, "--size", "64"])
+/// The renders are 64 x 64; from chapter 13 on, whose brute force is slow, 32 x 32.
+fn check(copy: &str, chapter: u32) -> (i32, String) {
+    let size = if chapter >= 13 { "32" } else { "64" };
+    learn(&["check", copy, "--size", size])
 }
 
 fn plant(copy: &Path, plant: &Plant) -> String {
@@ -441,7 +555,7 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
             "chapter {n}: the copy made by `next` is not what `new {n}` makes"
         );
 
-        let (code, text) = check(copy_arg);
+        let (code, text) = check(copy_arg, n);
         assert_eq!(code, 1, "chapter {n}, all todo!(): {text}");
         let named = chapter.functions.iter().any(|f| {
             text.contains(&format!(
@@ -460,7 +574,7 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
 
         for planted in PLANTS.iter().filter(|p| p.chapter == n) {
             let before = plant(&copy, planted);
-            let (code, text) = check(copy_arg);
+            let (code, text) = check(copy_arg, n);
             std::fs::write(copy.join(planted.file), before).expect("restore");
             assert_eq!(
                 code,
@@ -485,7 +599,7 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
             }
         }
 
-        let (code, text) = check(copy_arg);
+        let (code, text) = check(copy_arg, n);
         assert_eq!(code, 0, "chapter {n}, the reference's answers: {text}");
         assert!(!text.contains("picture:"), "{text}");
         eprintln!(
