@@ -13,9 +13,11 @@ use crate::{Centre, Mistake, Stage13};
 
 /// Chapter 13, meshes: triangles from OBJ files, with smooth normals.
 ///
-/// Run with no options to render the chapter's figure (the teapot in the room) to
-/// stage13_meshes.png; a scene without meshes gives chapter 12's image, bit for
-/// bit. Every triangle is tested for every ray: chapter 14 makes it fast.
+/// Run with --samples 16 to render the chapter's figure (the teapot in the room) to
+/// renders/stage13_meshes-samples16.png, in about five minutes on two cores; a
+/// scene without meshes gives chapter 12's image, bit for bit. Every triangle is
+/// tested for every ray, so the default 100 paths per pixel take about 18 minutes:
+/// chapter 14 makes it fast.
 #[derive(Parser)]
 #[command(name = "stage13_meshes", version)]
 pub struct Options {

@@ -16,7 +16,7 @@ use crate::{Mistake, Stage14};
 /// Chapter 14, a bounding volume hierarchy over each mesh.
 ///
 /// Run with no options to render the chapter's figure (the bunny in the room) to
-/// stage14_bvh.png. Every image is chapter 13's, bit for bit, sooner.
+/// renders/stage14_bvh.png. Every image is chapter 13's, bit for bit, sooner.
 #[derive(Parser)]
 #[command(name = "stage14_bvh", version)]
 pub struct Options {

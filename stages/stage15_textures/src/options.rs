@@ -17,8 +17,8 @@ use crate::{Mistake, Pattern, Stage15};
 /// Chapter 15, textures: a checker and pictures on spheres and meshes.
 ///
 /// Run with no options to render the chapter's figure (the centre sphere wearing
-/// the test card) to stage15_textures.png; a scene without textures gives chapter
-/// 14's image, bit for bit.
+/// the test card) to renders/stage15_textures.png; a scene without textures gives
+/// chapter 14's image, bit for bit.
 #[derive(Parser)]
 #[command(name = "stage15_textures", version)]
 pub struct Options {
