@@ -54,12 +54,10 @@ pub fn in_room(mut room: Scene, centre: Centre, detail: Option<u32>) -> Scene {
             (Model::Teapot { steps }, 5.0, -40.0, floor)
         }
     };
-    if position == floor {
-        // Chapter 11's lens focused on the model, not on the spheres behind it.
-        let camera = &room.camera;
-        let view = (camera.look_at - camera.position).normalize();
-        room.camera.focus_distance = Some((position - camera.position).dot(view));
-    }
+    // Chapter 11's lens focused on the model, not on the spheres behind it.
+    let camera = &room.camera;
+    let view = (camera.look_at - camera.position).normalize();
+    room.camera.focus_distance = Some((position - camera.position).dot(view));
     room.meshes
         .push(placed(centre, model, scale, turn, position, ball.material));
     room
