@@ -7,6 +7,7 @@ pub mod convergence;
 pub mod diagrams;
 pub mod listings;
 pub mod manifest;
+pub mod pages;
 pub mod stages;
 
 use common::Image;

@@ -2,7 +2,9 @@
 //! `book/book`) reads correctly offline. Every resource its pages and stylesheets
 //! load (scripts, stylesheets, images, fonts) must be a file of the book itself:
 //! nothing from another host, nothing missing. Links the reader may follow
-//! (`<a href>`) are not loads and are not checked.
+//! (`<a href>`) are not loads and are not checked. Every page must also show what
+//! its Markdown says ([`figures::pages`]): no raw markup in a code block, no empty
+//! block, no command turned into prose, every answer's `<details>` closed.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -25,10 +27,20 @@ fn main() -> ExitCode {
     collect(&book, &mut files);
     let mut problems = Vec::new();
     let mut loads = 0;
+    let mut pages = 0;
     for file in &files {
         let Ok(text) = std::fs::read_to_string(file) else {
             continue;
         };
+        let shown = file.strip_prefix(&book).unwrap_or(file).display();
+        let is_page = file.extension().is_some_and(|e| e == "html");
+        // mdBook's print.html repeats every page; 404.html is its own.
+        if is_page && !file.ends_with("print.html") {
+            pages += 1;
+            for problem in figures::pages::page_problems(&text) {
+                problems.push(format!("{shown}: {problem}"));
+            }
+        }
         let references = match file.extension().and_then(|e| e.to_str()) {
             Some("html") => html_loads(&text),
             Some("css") => css_loads(&text),
@@ -36,7 +48,6 @@ fn main() -> ExitCode {
         };
         for reference in references {
             loads += 1;
-            let shown = file.strip_prefix(&book).unwrap_or(file).display();
             if is_external(&reference) {
                 problems
                     .push(format!("{shown}: loads {reference} from another host"));
@@ -52,13 +63,15 @@ fn main() -> ExitCode {
     }
     if problems.is_empty() {
         println!(
-            "book_check: {} files, {loads} loads, all from the book itself",
+            "book_check: {} files, {loads} loads, all from the book itself; \
+             {pages} pages show their Markdown as written",
             files.len()
         );
         ExitCode::SUCCESS
     } else {
         eprintln!(
-            "error: {} resources the book cannot load offline",
+            "error: {} problems: resources the book cannot load offline, or pages \
+             that do not show what their Markdown says",
             problems.len()
         );
         ExitCode::FAILURE
