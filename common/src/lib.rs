@@ -5,11 +5,10 @@
 //! parallel render loop, the command line every stage shares, and a stable pixel
 //! hash. The shading, which is what each chapter teaches, lives in the stage
 //! crates. The geometry of Part II is here too, since every later stage shares it:
-//! triangles and meshes with their models (chapter 13), bounding volume
-//! hierarchies (chapter 14), textures (chapter 15).
+//! triangles and meshes with their models (chapter 13) and textures (chapter 15);
+//! chapter 14's tree lives in its own crate, installed in a mesh as its
+//! [`mesh::Accelerator`].
 
-pub mod aabb;
-pub mod bvh;
 pub mod camera;
 pub mod cli;
 pub mod encode;

@@ -7,7 +7,6 @@ use std::sync::Arc;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use crate::bvh::Bvh;
 use crate::icosphere::icosphere;
 use crate::material::Material;
 use crate::obj;
@@ -52,7 +51,7 @@ pub enum Model {
 // ANCHOR: mesh
 /// A mesh of the scene: a model, scaled, turned about the vertical and moved into
 /// place, and the material of all its triangles.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Mesh {
     /// A name for people reading the scene ("bunny"); the renderer ignores it.
@@ -75,12 +74,37 @@ pub struct Mesh {
     /// The triangles where they stand in the scene, made by [`Mesh::load`].
     #[serde(skip)]
     pub triangles: Arc<TriangleMesh>,
-    /// The bounding volume hierarchy over them, once a stage has built it (chapter
-    /// 14); without it every triangle is tested.
+    /// A faster way to find what a ray meets among them, if a later chapter
+    /// installs one (chapter 14's tree); without it every triangle is tested.
     #[serde(skip)]
-    pub bvh: Option<Arc<Bvh>>,
+    pub accelerator: Option<Arc<dyn Accelerator>>,
 }
 // ANCHOR_END: mesh
+
+/// Answers a mesh's two questions faster than testing every triangle, and with
+/// exactly the same answers. Chapter 13 knows no such thing; chapter 14's tree is
+/// one.
+pub trait Accelerator: std::fmt::Debug + Send + Sync {
+    /// What [`TriangleMesh::closest`] answers.
+    fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)>;
+
+    /// What [`TriangleMesh::any_closer`] answers.
+    fn any_closer(&self, ray: &Ray, t_max: f64) -> bool;
+}
+
+/// Two meshes are the same when their descriptions and triangles are: an
+/// accelerator changes how fast they answer, not what.
+impl PartialEq for Mesh {
+    fn eq(&self, other: &Mesh) -> bool {
+        self.name == other.name
+            && self.model == other.model
+            && self.scale == other.scale
+            && self.turn_degrees == other.turn_degrees
+            && self.position == other.position
+            && self.material == other.material
+            && self.triangles == other.triangles
+    }
+}
 
 impl Model {
     /// The model as a message names it: "the bunny", "the OBJ model cube.obj".
@@ -130,7 +154,7 @@ impl Mesh {
             position,
             material,
             triangles: Arc::default(),
-            bvh: None,
+            accelerator: None,
         };
         mesh.load(Path::new("."))?;
         Ok(mesh)
@@ -138,7 +162,7 @@ impl Mesh {
 
     /// Makes the triangles of the model, placed in the scene: reads the OBJ file
     /// (relative to the folder `base`, at most [`MAX_MODEL_BYTES`]), or makes a
-    /// built-in model. Drops any BVH, which was for the old triangles. An error is
+    /// built-in model. Drops any accelerator, which was for the old triangles. An error is
     /// one line: the file, and what is wrong with it.
     pub fn load(&mut self, base: &Path) -> Result<(), LoadError> {
         let model = match &self.model {
@@ -161,31 +185,25 @@ impl Mesh {
         };
         let placed = model.placed(self.scale, self.turn_degrees, self.position);
         self.triangles = Arc::new(placed);
-        self.bvh = None;
+        self.accelerator = None;
         Ok(())
     }
 
-    /// Builds the mesh's bounding volume hierarchy, which its queries use from then
-    /// on.
-    pub fn build_bvh(&mut self) {
-        self.bvh = Some(Arc::new(Bvh::build(&self.triangles)));
-    }
-
     // ANCHOR: closest
-    /// The triangle the ray meets first, closer than `t_max`: through the BVH if
-    /// the mesh has one, by testing every triangle if not. Both give the same
-    /// answer.
+    /// The triangle the ray meets first, closer than `t_max`: by testing every
+    /// triangle, or through the accelerator a later chapter installed, which gives
+    /// the same answer.
     pub fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)> {
-        match &self.bvh {
-            Some(bvh) => bvh.closest(ray, t_max),
+        match &self.accelerator {
+            Some(faster) => faster.closest(ray, t_max),
             None => self.triangles.closest(ray, t_max),
         }
     }
 
     /// Whether the ray meets a triangle closer than `t_max`.
     pub fn any_closer(&self, ray: &Ray, t_max: f64) -> bool {
-        match &self.bvh {
-            Some(bvh) => bvh.any_closer(ray, t_max),
+        match &self.accelerator {
+            Some(faster) => faster.any_closer(ray, t_max),
             None => self.triangles.any_closer(ray, t_max),
         }
     }
@@ -208,8 +226,8 @@ mod tests {
             Mesh::new("bunny", Model::Bunny, 1.0, DVec3::ZERO, grey()).unwrap();
         assert_eq!(bunny.triangles.positions.len(), 1839);
         assert_eq!(bunny.triangles.triangles.len(), 3674);
-        let bounds = bunny.triangles.bounds();
-        assert!((bounds.max.y - 9.654748).abs() < 1e-12 && bounds.min.y > -0.01);
+        let (min, max) = bunny.triangles.bounds();
+        assert!((max.y - 9.654748).abs() < 1e-12 && min.y > -0.01);
         // Its triangles face outwards: the normal at the top of the head points up.
         let top = (0..1839)
             .max_by(|&a, &b| {
@@ -231,27 +249,11 @@ mod tests {
             grey(),
         )
         .unwrap();
-        let bounds = mesh.triangles.bounds();
-        assert!(
-            (bounds.max.y - 7.0).abs() < 1e-12
-                && (bounds.min.y - 3.0).abs() < 1e-12
-        );
+        let (min, max) = mesh.triangles.bounds();
+        assert!((max.y - 7.0).abs() < 1e-12 && (min.y - 3.0).abs() < 1e-12);
         mesh.turn_degrees = 90.0;
         mesh.load(Path::new(".")).unwrap();
-        assert!((mesh.triangles.bounds().max.y - 7.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn the_bvh_changes_the_speed_not_the_answer() {
-        let mut mesh =
-            Mesh::new("", Model::Teapot { steps: 3 }, 1.0, DVec3::ZERO, grey())
-                .unwrap();
-        let ray = Ray::new(DVec3::new(0.1, 1.0, 10.0), DVec3::NEG_Z);
-        let brute = mesh.closest(&ray, f64::INFINITY);
-        assert!(brute.is_some());
-        mesh.build_bvh();
-        assert_eq!(mesh.closest(&ray, f64::INFINITY), brute);
-        assert!(mesh.any_closer(&ray, 100.0) && !mesh.any_closer(&ray, 1.0));
+        assert!((mesh.triangles.bounds().1.y - 7.0).abs() < 1e-12);
     }
 
     #[test]

@@ -109,8 +109,8 @@ pub fn load_files(scene: &mut Scene, folder: &Path) -> Result<(), LoadError> {
                 "meshes[{index}] is textured, but its model has no texture coordinates"
             )));
         }
-        let bounds = mesh.triangles.bounds();
-        let reach = bounds.min.abs().max(bounds.max.abs()).max_element();
+        let (min, max) = mesh.triangles.bounds();
+        let reach = min.abs().max(max.abs()).max_element();
         if reach > MAX_COORDINATE {
             return Err(LoadError::Invalid(format!(
                 "meshes[{index}] reaches {reach:.4e} from the origin once placed, beyond the {MAX_COORDINATE:e} a coordinate may be"

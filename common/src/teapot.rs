@@ -176,8 +176,8 @@ mod tests {
 
     #[test]
     fn it_stands_on_y_0_and_its_body_faces_outwards() {
-        let bounds = tessellate(4).bounds();
-        assert!(bounds.min.y.abs() < 1e-12 && (bounds.max.y - 3.15).abs() < 1e-12);
+        let (min, max) = tessellate(4).bounds();
+        assert!(min.y.abs() < 1e-12 && (max.y - 3.15).abs() < 1e-12);
         // Patches 0 to 3 are the rim, 4 to 11 the body, 12 to 15 the handle, 16 to
         // 19 the spout, 20 to 27 the lid, 28 to 31 the bottom. Across the body, the
         // normals point away from the vertical axis.

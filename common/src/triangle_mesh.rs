@@ -4,7 +4,6 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::aabb::Aabb;
 use crate::ray::Ray;
 use crate::triangle::{self, TriangleHit};
 
@@ -134,10 +133,14 @@ impl TriangleMesh {
         Some((1.0 - b1 - b2) * t0 + b1 * t1 + b2 * t2)
     }
 
-    /// The box around every vertex that a triangle uses.
-    pub fn bounds(&self) -> Aabb {
+    /// The lowest and the highest coordinates of the vertices that a triangle
+    /// uses (infinite, the wrong way round, for a mesh of no triangle).
+    pub fn bounds(&self) -> (DVec3, DVec3) {
         let corners = self.triangles.iter().flatten();
-        Aabb::around(corners.map(|&v| self.positions[v as usize]))
+        corners.fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(min, max), &v| {
+            let point = self.positions[v as usize];
+            (min.min(point), max.max(point))
+        })
     }
 
     // ANCHOR: closest

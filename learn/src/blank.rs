@@ -93,6 +93,19 @@ pub fn is_todo(body: &str) -> bool {
     body.contains("todo!(")
 }
 
+/// Whether the function's body in `text` is exactly the `todo!()` body that `new` or
+/// `next` wrote: nothing of the learner's in it. A body they touched, even one that still
+/// has a `todo!()` in it, is theirs.
+pub fn is_untouched(
+    text: &str,
+    found: &FoundFn,
+    chapter: &Chapter,
+    function: &Function,
+) -> bool {
+    let indent = source::indentation(text, found.body.end - 1);
+    text[found.body.clone()] == todo_body(chapter, function, found, indent)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -763,18 +763,46 @@ pub const CHAPTERS: &[Chapter] = &[
         stage: "stage14_bvh",
         page: "chapter14-bvh.md",
         functions: &[
-            f("common/src/aabb.rs", "inverse", "Boxes inside boxes"),
-            f("common/src/aabb.rs", "Aabb::entry", "Boxes inside boxes"),
-            f("common/src/bvh.rs", "split", "Building the tree"),
-            f("common/src/bvh.rs", "Bvh::build_with", "Building the tree"),
-            f("common/src/bvh.rs", "Bvh::grow", "Building the tree"),
+            f(
+                "stages/stage14_bvh/src/aabb.rs",
+                "inverse",
+                "Boxes inside boxes",
+            ),
+            f(
+                "stages/stage14_bvh/src/aabb.rs",
+                "Aabb::entry",
+                "Boxes inside boxes",
+            ),
+            f(
+                "stages/stage14_bvh/src/bvh.rs",
+                "split",
+                "Building the tree",
+            ),
+            f(
+                "stages/stage14_bvh/src/bvh.rs",
+                "Bvh::build_with",
+                "Building the tree",
+            ),
+            f(
+                "stages/stage14_bvh/src/bvh.rs",
+                "Bvh::grow",
+                "Building the tree",
+            ),
             f(
                 "stages/stage14_bvh/src/lib.rs",
                 "Stage14::with_bvhs",
                 "Building the tree",
             ),
-            f("common/src/bvh.rs", "Bvh::closest", "Walking the tree"),
-            f("common/src/bvh.rs", "Bvh::any_closer", "Walking the tree"),
+            f(
+                "stages/stage14_bvh/src/bvh.rs",
+                "Bvh::closest",
+                "Walking the tree",
+            ),
+            f(
+                "stages/stage14_bvh/src/bvh.rs",
+                "Bvh::any_closer",
+                "Walking the tree",
+            ),
             f("common/src/mesh.rs", "Mesh::closest", "Walking the tree"),
             f("common/src/mesh.rs", "Mesh::any_closer", "Walking the tree"),
         ],

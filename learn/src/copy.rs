@@ -162,10 +162,12 @@ pub fn create(
 
 /// Adds the chapter after the copy's to it: its stage from the reference, its functions
 /// `todo!()` (also those in files the learner already has), the learner's answers kept.
+/// A function of the new chapter in a file the learner has, and that they edited (it is no
+/// longer the reference's), is left as they wrote it: it is returned, to be told.
 pub fn next(
     repository: &Repository,
     copy: &LearnerCopy,
-) -> Result<LearnerCopy, Failure> {
+) -> Result<(LearnerCopy, Vec<&'static Function>), Failure> {
     let current = copy.record.chapter;
     let chapter = lookup::next_chapter(current).ok_or_else(|| {
         Failure::usage(format!(
@@ -182,6 +184,7 @@ pub fn next(
     // Blank the learner's own files in memory first, so that nothing is written if one of
     // them lacks its function.
     let mut theirs: Vec<(PathBuf, String)> = Vec::new();
+    let mut edited = Vec::new();
     for function in chapter.functions {
         if function.file.starts_with(&stage_folder) {
             continue;
@@ -194,7 +197,16 @@ pub fn next(
                 theirs.len() - 1
             }
         };
-        let blanked = blank::blank(&theirs[index].1, &path, chapter, function)?;
+        let text = &theirs[index].1;
+        let found = blank::locate(text, &path, function)?;
+        let reference_path = repository.path(function.file);
+        let reference = error::read(&reference_path)?;
+        let original = blank::locate(&reference, &reference_path, function)?;
+        if text[found.body] != reference[original.body] {
+            edited.push(function);
+            continue;
+        }
+        let blanked = blank::blank(text, &path, chapter, function)?;
         theirs[index].1 = blanked;
     }
     let stages = stages_up_to(chapter.number);
@@ -213,7 +225,81 @@ pub fn next(
         chapter: chapter.number,
         ..copy.record.clone()
     };
-    finish(repository, &copy.root, record, &stages)
+    Ok((finish(repository, &copy.root, record, &stages)?, edited))
+}
+
+/// Where a check of chapter `number` that passed leaves its mark.
+fn pass_mark(copy: &LearnerCopy, number: u32) -> PathBuf {
+    copy.path(&format!("check/passed-{number}"))
+}
+
+/// Notes that chapter `number`'s check passed on the copy's sources as they are.
+pub fn mark_passed(copy: &LearnerCopy, number: u32) -> Result<(), Failure> {
+    error::write(&pass_mark(copy, number), &(copy.fingerprint()? + "\n"))
+}
+
+/// Whether chapter `number`'s check passed, and on the sources as they are now.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Passed {
+    /// It passed, and no source changed since.
+    Yes,
+    /// It passed, then a source changed.
+    BeforeAChange,
+    /// It never passed.
+    Never,
+}
+
+impl LearnerCopy {
+    /// Whether the check of `number` passed, on these sources.
+    pub fn passed(&self, number: u32) -> Result<Passed, Failure> {
+        let Ok(mark) = std::fs::read_to_string(pass_mark(self, number)) else {
+            return Ok(Passed::Never);
+        };
+        Ok(match mark.trim() == self.fingerprint()? {
+            true => Passed::Yes,
+            false => Passed::BeforeAChange,
+        })
+    }
+
+    /// A hash of every file of the copy's crates (`common/`, `stages/`), by path and
+    /// contents, build outputs aside.
+    pub fn fingerprint(&self) -> Result<String, Failure> {
+        let mut files = Vec::new();
+        for top in ["common", "stages"] {
+            list_files(&self.path(top), &mut files)?;
+        }
+        files.sort();
+        let mut hash = common::hash::Fnv1a64::new();
+        for file in files {
+            let bytes = std::fs::read(&file).map_err(|e| {
+                Failure::io(format!("cannot read {}: {}", file.display(), e.kind()))
+            })?;
+            let relative = file.strip_prefix(&self.root).unwrap_or(&file);
+            hash.write(relative.as_os_str().as_encoded_bytes());
+            hash.write(&(bytes.len() as u64).to_le_bytes());
+            hash.write(&bytes);
+        }
+        Ok(format!("{:016x}", hash.finish()))
+    }
+}
+
+/// Every file under `folder` but build outputs, into `files`.
+fn list_files(folder: &Path, files: &mut Vec<PathBuf>) -> Result<(), Failure> {
+    let entries = std::fs::read_dir(folder).map_err(|e| {
+        Failure::io(format!("cannot read {}: {}", folder.display(), e.kind()))
+    })?;
+    for entry in entries.filter_map(Result::ok) {
+        let path = entry.path();
+        if path.file_name().is_some_and(|name| name == "target") {
+            continue;
+        }
+        if path.is_dir() {
+            list_files(&path, files)?;
+        } else {
+            files.push(path);
+        }
+    }
+    Ok(())
 }
 
 /// The stage crates of chapters 1 to `number`.

@@ -8,14 +8,19 @@
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use crate::copy::LearnerCopy;
 use crate::error::Failure;
+use crate::interrupt;
 use crate::repository::{Directories, cargo};
 
 /// The longest a render of the learner's may take.
 pub const TIME_LIMIT: Duration = Duration::from_secs(300);
+
+/// How much of the start of a stage's error output is kept, and as much of its end: a
+/// stage that prints without end costs no more than twice this.
+pub const KEPT_OUTPUT: usize = 16 * 1024;
 
 /// Builds the learner's `stage` (dev profile, offline); cargo's messages go to the terminal.
 pub fn build(
@@ -23,15 +28,17 @@ pub fn build(
     stage: &str,
     directories: &Directories,
 ) -> Result<(), Failure> {
-    let status = Command::new(cargo())
+    let mut command = Command::new(cargo());
+    command
         .args(["build", "--quiet", "--offline", "-p", stage])
         .current_dir(&copy.root)
         .env("CARGO_BUILD_BUILD_DIR", &directories.build)
         .env("CARGO_TARGET_DIR", copy.path("target"))
-        .stdin(Stdio::null())
-        .status()
-        .map_err(|e| Failure::io(format!("cannot run cargo: {e}")))?;
-    if status.success() {
+        .stdin(Stdio::null());
+    let cannot = |e: std::io::Error| Failure::io(format!("cannot run cargo: {e}"));
+    let (running, _) = interrupt::spawn(&mut command).map_err(cannot)?;
+    let status = running.wait(None).map_err(cannot)?;
+    if status.is_some_and(|status| status.success()) {
         Ok(())
     } else {
         Err(Failure::build(format!(
@@ -57,40 +64,25 @@ pub fn run(
     output: &Path,
 ) -> Result<Result<(), Stopped>, Failure> {
     let program = binary(copy, stage);
-    let mut child = Command::new(&program)
+    let mut command = Command::new(&program);
+    command
         .args(arguments)
         .arg("--output")
         .arg(output)
         .stdin(Stdio::null())
         .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .map_err(|e| {
-            Failure::io(format!("cannot run {}: {e}", program.display()))
-        })?;
-    let mut stderr = child.stderr.take();
-    let reader = std::thread::spawn(move || {
-        let mut text = String::new();
-        if let Some(pipe) = stderr.as_mut() {
-            let _ = pipe.read_to_string(&mut text);
-        }
-        text
+        .stderr(Stdio::piped());
+    let (running, stderr) = interrupt::spawn(&mut command).map_err(|e| {
+        Failure::io(format!("cannot run {}: {e}", program.display()))
+    })?;
+    let reader = std::thread::spawn(move || match stderr {
+        Some(pipe) => bounded(pipe, KEPT_OUTPUT),
+        None => String::new(),
     });
-    let start = Instant::now();
-    let status = loop {
-        match child.try_wait() {
-            Ok(Some(status)) => break Some(status),
-            Ok(None) if start.elapsed() > TIME_LIMIT => {
-                let _ = child.kill();
-                let _ = child.wait();
-                break None;
-            }
-            Ok(None) => std::thread::sleep(Duration::from_millis(20)),
-            Err(e) => {
-                return Err(Failure::io(format!("cannot wait for {stage}: {e}")));
-            }
-        }
-    };
+    let status = running
+        .wait(Some(TIME_LIMIT))
+        .map_err(|e| Failure::io(format!("cannot wait for {stage}: {e}")))?;
+    drop(running);
     let stderr = reader.join().unwrap_or_default();
     Ok(match status {
         None => Err(Stopped(format!(
@@ -100,6 +92,44 @@ pub fn run(
         Some(status) if status.success() => Ok(()),
         Some(status) => Err(Stopped(why_stopped(&stderr, status.code()))),
     })
+}
+
+/// What `pipe` gives until it closes, read as text, with no more than `limit` bytes kept
+/// of its start (where a panic's message is) and `limit` of its end (where the last
+/// words are): the middle of a longer output is left out, and a line says so.
+pub fn bounded(mut pipe: impl Read, limit: usize) -> String {
+    let mut head: Vec<u8> = Vec::new();
+    let mut tail: Vec<u8> = Vec::new();
+    let mut left_out = 0usize;
+    let mut chunk = [0u8; 8192];
+    loop {
+        let read = match pipe.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(read) => read,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(_) => break,
+        };
+        let mut bytes = &chunk[..read];
+        let room = limit - head.len();
+        let (first, rest) = bytes.split_at(room.min(bytes.len()));
+        head.extend_from_slice(first);
+        bytes = rest;
+        tail.extend_from_slice(bytes);
+        if tail.len() > 2 * limit {
+            left_out += tail.len() - limit;
+            tail.drain(..tail.len() - limit);
+        }
+    }
+    if tail.len() > limit {
+        left_out += tail.len() - limit;
+        tail.drain(..tail.len() - limit);
+    }
+    let mut text = String::from_utf8_lossy(&head).into_owned();
+    if left_out > 0 {
+        text.push_str(&format!("\n[... {left_out} bytes left out ...]\n"));
+    }
+    text.push_str(&String::from_utf8_lossy(&tail));
+    text
 }
 
 /// What a failed run's error output says, in a line or two.
@@ -143,6 +173,17 @@ pub fn why_stopped(stderr: &str, code: Option<i32>) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn only_the_start_and_the_end_of_endless_output_are_kept() {
+        let lines: String = (0..100_000).map(|i| format!("line {i}\n")).collect();
+        let kept = bounded(lines.as_bytes(), 1000);
+        assert!(kept.len() < 2100, "{}", kept.len());
+        assert!(kept.starts_with("line 0\nline 1\n"), "{kept}");
+        assert!(kept.contains(" bytes left out ...]\n"), "{kept}");
+        assert!(kept.ends_with("line 99999\n"), "{kept}");
+        assert_eq!(bounded("short\n".as_bytes(), 1000), "short\n");
+    }
 
     #[test]
     fn a_todo_a_panic_and_an_overflow_are_told_apart() {

@@ -69,14 +69,26 @@ pub fn solution(
     Ok(out)
 }
 
-/// Puts the reference's body of the function into the copy. The body it replaces, unless it
-/// was still `todo!()`, is kept in `replaced/` and its path returned.
+/// What `solution --apply` did with the learner's body.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Applied {
+    /// Theirs was the untouched `todo!()` body: nothing of theirs to keep.
+    OverTodo,
+    /// Theirs was already the reference's: nothing changed.
+    AlreadyThere,
+    /// Theirs was kept in this file before it was replaced.
+    Kept(PathBuf),
+}
+
+/// Puts the reference's body of the function into the copy. A body of the learner's (any
+/// but the untouched `todo!()` one, or the reference's itself) is first kept, whole
+/// function, in `replaced/NAME.N.rs`, N the first number not used yet.
 pub fn apply(
     repository: &Repository,
     copy: &LearnerCopy,
     chapter: &Chapter,
     function: &Function,
-) -> Result<Option<PathBuf>, Failure> {
+) -> Result<Applied, Failure> {
     if chapter.number > copy.record.chapter {
         return Err(Failure::usage(format!(
             "{} is in chapter {}, which your copy has not reached (it is at chapter {})",
@@ -84,19 +96,39 @@ pub fn apply(
         )));
     }
     let (reference_text, reference_found) = reference(repository, function)?;
+    let body = &reference_text[reference_found.body];
     let path = copy.path(function.file);
     let text = error::read(&path)?;
     let found = blank::locate(&text, &path, function)?;
-    let theirs = &text[found.body.clone()];
-    let kept = if blank::is_todo(theirs) {
-        None
+    if text[found.body.clone()] == *body {
+        return Ok(Applied::AlreadyThere);
+    }
+    let applied = if blank::is_untouched(&text, &found, chapter, function) {
+        Applied::OverTodo
     } else {
-        let name = unique_name(chapter, function).replace("::", "__");
-        let kept = copy.path(&format!("replaced/{name}.rs"));
-        error::write(&kept, &format!("{}\n", &text[found.item.clone()]))?;
-        Some(kept)
+        Applied::Kept(keep(copy, chapter, function, &text[found.item.clone()])?)
     };
-    let body = &reference_text[reference_found.body];
     error::write(&path, &blank::splice(&text, &found, body))?;
+    Ok(applied)
+}
+
+/// Saves a function of the learner's under `replaced/`, in a file of its own that no
+/// later save reuses, and returns its path.
+pub fn keep(
+    copy: &LearnerCopy,
+    chapter: &Chapter,
+    function: &Function,
+    item: &str,
+) -> Result<PathBuf, Failure> {
+    let name = unique_name(chapter, function).replace("::", "__");
+    let mut number = 1;
+    let kept = loop {
+        let kept = copy.path(&format!("replaced/{name}.{number}.rs"));
+        if !kept.exists() {
+            break kept;
+        }
+        number += 1;
+    };
+    error::write(&kept, &format!("{item}\n"))?;
     Ok(kept)
 }

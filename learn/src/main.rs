@@ -30,7 +30,7 @@ use learn::shown::shown;
     name = "learn",
     bin_name = "cargo learn",
     version,
-    after_help = "Exit codes: 0 done (for check: every figure agrees); 1 check: a figure differs, or your stage stopped; 2 a bad command line or input; 3 your copy does not compile; 4 a file could not be read or written, or cargo failed."
+    after_help = "Exit codes: 0 done (for check: every figure agrees); 1 check: a figure differs, or your stage stopped; 2 a bad command line or input; 3 your copy does not compile; 4 a file could not be read or written, or cargo failed; 130, 143, 129 stopped by Ctrl-C, SIGTERM or SIGHUP (your stage with it)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -51,6 +51,9 @@ enum Command {
     Next {
         /// Your copy
         folder: Option<PathBuf>,
+        /// Move on even though the current chapter's check has not passed
+        #[arg(long)]
+        anyway: bool,
     },
     /// Build your stage, render the chapter's figures with it and compare them with the
     /// reference; say what differs and where, and write a picture of it
@@ -85,9 +88,15 @@ enum Command {
         /// Your copy
         #[arg(long, value_name = "FOLDER")]
         copy: Option<PathBuf>,
-        /// Put the reference's body into your copy (yours is kept in replaced/)
+        /// Put the reference's body into your copy (yours is kept in replaced/NAME.N.rs)
         #[arg(long)]
         apply: bool,
+    },
+    /// Print chapter N's step: each file of its stage against the same file of the nearest
+    /// earlier stage that has it, as a unified diff
+    Diff {
+        /// The chapter
+        chapter: u32,
     },
     /// List the chapters and the functions each has you write (with a copy: which are done)
     List {
@@ -98,6 +107,7 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli: Cli = common::cli::parse();
+    learn::interrupt::watch();
     let repository = Repository::here();
     let mut out = std::io::stdout();
     match run(&repository, cli.command, &mut out) {
@@ -138,10 +148,24 @@ fn run(
             todo_list(out, repository, &copy)?;
             Ok(true)
         }
-        Command::Next { folder } => {
+        Command::Next { folder, anyway } => {
             let copy = LearnerCopy::find(folder.as_deref(), repository)?;
+            let current = copy.record.chapter;
+            let passed = copy.passed(current)?;
+            if passed != copy::Passed::Yes && !anyway {
+                let when = match passed {
+                    copy::Passed::BeforeAChange => {
+                        "has not passed since your last change"
+                    }
+                    _ => "has not passed yet",
+                };
+                return Err(Failure::usage(format!(
+                    "chapter {current}'s check {when}: run `cargo learn check`, or \
+                     `cargo learn next --anyway` to move on all the same"
+                )));
+            }
             let left = copy.unwritten(copy.chapter())?;
-            let next = copy::next(repository, &copy)?;
+            let (next, edited) = copy::next(repository, &copy)?;
             let chapter = next.chapter();
             say(
                 out,
@@ -152,6 +176,19 @@ fn run(
                     shown(&next.root)
                 ),
             );
+            for function in edited {
+                say(
+                    out,
+                    &format!(
+                        "Kept your own {} in {}, which you had changed: it is not \
+                         todo!() for you to write again. `cargo learn solution {} \
+                         --apply` puts the reference's in (keeping yours in replaced/).",
+                        function.name,
+                        function.file,
+                        unique_name(chapter, function)
+                    ),
+                );
+            }
             if !left.is_empty() {
                 let names: Vec<String> =
                     left.iter().map(|f| f.name.to_string()).collect();
@@ -205,18 +242,27 @@ fn run(
                 return Ok(true);
             }
             let learner = LearnerCopy::find(copy.as_deref(), repository)?;
-            let kept = listing::apply(repository, &learner, chapter, function)?;
-            say(
-                out,
-                &format!(
-                    "Put the reference's {} into {}.",
+            let applied = listing::apply(repository, &learner, chapter, function)?;
+            let file = shown(&learner.path(function.file));
+            let words = match applied {
+                listing::Applied::AlreadyThere => {
+                    format!("{file} already has the reference's {}.", function.name)
+                }
+                listing::Applied::OverTodo => {
+                    format!("Put the reference's {} into {file}.", function.name)
+                }
+                listing::Applied::Kept(kept) => format!(
+                    "Put the reference's {} into {file}; yours is kept in {}.",
                     function.name,
-                    shown(&learner.path(function.file))
+                    shown(&kept)
                 ),
-            );
-            if let Some(kept) = kept {
-                say(out, &format!("Your version is kept in {}.", shown(&kept)));
-            }
+            };
+            say(out, &words);
+            Ok(true)
+        }
+        Command::Diff { chapter } => {
+            let chapter = lookup::chapter(chapter)?;
+            let _ = write!(out, "{}", learn::diff::diff(repository, chapter)?);
             Ok(true)
         }
         Command::List { folder } => {

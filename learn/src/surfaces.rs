@@ -57,10 +57,8 @@ impl Surfaces {
             .chain(scene.meshes.iter().map(|m| is_textured(&m.material)))
             .chain([false])
             .collect();
-        let mut scene = scene.clone();
-        for mesh in scene.meshes.iter_mut().filter(|m| m.bvh.is_none()) {
-            mesh.build_bvh();
-        }
+        // Chapter 14's trees: the same hits, sooner.
+        let scene = stage14_bvh::Stage14::default().with_bvhs(scene);
         let mut index = Vec::with_capacity(width as usize * height as usize);
         for y in 0..height {
             for x in 0..width {

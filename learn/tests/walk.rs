@@ -388,7 +388,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 14,
-        file: "common/src/bvh.rs",
+        file: "stages/stage14_bvh/src/bvh.rs",
         from: "Boxes::AroundTriangles => bounds.padded(),",
         to: "Boxes::AroundTriangles => Aabb::around(items.iter().map(|i| i.centre)),",
         says: &[
@@ -400,7 +400,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 14,
-        file: "common/src/aabb.rs",
+        file: "stages/stage14_bvh/src/aabb.rs",
         from: "direction.recip().clamp(-largest, largest)",
         to: "direction.clamp(-largest, largest)",
         says: &[
@@ -414,7 +414,7 @@ const PLANTS: &[Plant] = &[
         // A strict comparison against the box's entry: a limit of the check (a hit exactly
         // at a box's face, at the nearest distance so far, is rarer than a pixel).
         chapter: 14,
-        file: "common/src/aabb.rs",
+        file: "stages/stage14_bvh/src/aabb.rs",
         from: "(near <= far).then_some(near)",
         to: "(near < far).then_some(near)",
         says: &["All 2 checks of chapter 14 agree"],

@@ -1,11 +1,11 @@
 //! Chapter 14: the top of the bounding volume hierarchy over chapter 13's teapot
-//! (`common::bvh::Bvh::build`), seen from the camera: the box around the whole
+//! (`stage14_bvh::Bvh::build`), seen from the camera: the box around the whole
 //! mesh, its two children, their four, and so on down three levels.
 
 use common::Stage;
-use common::bvh::Bvh;
 use common::glam::DVec2;
 use stage13_meshes::Stage13;
+use stage14_bvh::Bvh;
 
 use super::style::{BLUE, GREEN, INK, LABEL, NOTE, ORANGE, RED, WIDTH};
 use super::svg::{Anchor, Pen, Svg, View};

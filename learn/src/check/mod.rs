@@ -171,6 +171,9 @@ pub fn run(
         failed += usize::from(!verdict.passed);
     }
     let total = chapter.checks.len();
+    if failed == 0 {
+        crate::copy::mark_passed(copy, chapter.number)?;
+    }
     let last = if failed == 0 {
         let next = match lookup::next_chapter(chapter.number) {
             Some(next) if copy.record.chapter == chapter.number => format!(

@@ -81,7 +81,7 @@ fn placed(
         position,
         material,
         triangles: Default::default(),
-        bvh: None,
+        accelerator: None,
     };
     // Built-in models read no file: only a broken build could fail here.
     mesh.load(std::path::Path::new("."))

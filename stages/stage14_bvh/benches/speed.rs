@@ -12,11 +12,11 @@
 
 use std::time::{Duration, Instant};
 
-use common::bvh::Bvh;
 use common::render::{Watch, render};
 use common::{Scene, Stage};
 use stage8_indirect::Stage8;
 use stage13_meshes::{Centre, Stage13, in_room};
+use stage14_bvh::Bvh;
 use stage14_bvh::Stage14;
 
 const SIZE: u32 = 512;

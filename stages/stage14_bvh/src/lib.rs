@@ -11,9 +11,13 @@
 //! every triangle finds (a property test checks it), so the stage renders chapter
 //! 13's pixels, bit for bit, only sooner.
 
+pub mod aabb;
+pub mod bvh;
 mod mistakes;
 mod options;
 
+pub use aabb::Aabb;
+pub use bvh::Bvh;
 pub use mistakes::Mistake;
 pub use options::Options;
 
@@ -21,7 +25,6 @@ use std::borrow::Cow;
 use std::sync::Arc;
 use std::time::Duration;
 
-use common::bvh::Bvh;
 use common::{CameraRays, DVec3, Feature, Material, Scene, Stage};
 use stage13_meshes::{Centre, Stage13, in_room};
 
@@ -52,12 +55,14 @@ impl Stage14 {
     /// queries use it from then on ([`Mesh::closest`](common::Mesh::closest)).
     pub fn with_bvhs(&self, scene: &Scene) -> Scene {
         let mut scene = scene.clone();
-        for mesh in scene.meshes.iter_mut().filter(|mesh| mesh.bvh.is_none()) {
-            let bvh = match self.mistake {
-                Some(mistake) => mistake.build(&mesh.triangles),
-                None => Bvh::build(&mesh.triangles),
-            };
-            mesh.bvh = Some(Arc::new(bvh));
+        for mesh in scene.meshes.iter_mut() {
+            if mesh.accelerator.is_none() {
+                let bvh = match self.mistake {
+                    Some(mistake) => mistake.build(&mesh.triangles),
+                    None => Bvh::build(&mesh.triangles),
+                };
+                mesh.accelerator = Some(Arc::new(bvh));
+            }
         }
         scene
     }
@@ -85,7 +90,7 @@ impl Stage for Stage14 {
     }
 
     fn prepare<'a>(&self, scene: &'a Scene) -> Cow<'a, Scene> {
-        if scene.meshes.iter().all(|mesh| mesh.bvh.is_some()) {
+        if scene.meshes.iter().all(|mesh| mesh.accelerator.is_some()) {
             return Cow::Borrowed(scene); // no mesh, or every tree built already
         }
         Cow::Owned(self.with_bvhs(scene))

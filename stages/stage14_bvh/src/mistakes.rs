@@ -1,9 +1,9 @@
 //! Chapter 14's classic mistake, drawn on purpose with `--mistake` for the book's
 //! "What goes wrong".
 
+use crate::bvh::Bvh;
 use clap::ValueEnum;
 use common::TriangleMesh;
-use common::bvh::Bvh;
 
 /// A mistake of chapter 14.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

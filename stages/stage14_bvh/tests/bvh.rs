@@ -5,9 +5,9 @@
 //! ones on a grid, whose shared edges and corners rays along the axes pass exactly
 //! through (ties between triangles).
 
-use common::bvh::Bvh;
 use common::{DVec3, Ray, TriangleMesh};
 use proptest::prelude::*;
+use stage14_bvh::Bvh;
 
 fn point(range: f64) -> impl Strategy<Value = DVec3> {
     (-range..range, -range..range, -range..range)

@@ -1,9 +1,7 @@
 //! Axis-aligned boxes, and whether a ray passes through one: the bounding volumes
 //! of chapter 14.
 
-use glam::DVec3;
-
-use crate::ray::Ray;
+use common::{DVec3, Ray};
 
 /// A box with faces parallel to the axes, from its lowest corner to its highest.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -9,12 +9,11 @@
 //! triangle is tested by the same function and ties go to the lower triangle
 //! number, as in the brute-force loop.
 
-use glam::DVec3;
+use common::mesh::Accelerator;
+use common::triangle::{self, TriangleHit};
+use common::{DVec3, Ray, TriangleMesh};
 
 use crate::aabb::{self, Aabb};
-use crate::ray::Ray;
-use crate::triangle::{self, TriangleHit};
-use crate::triangle_mesh::TriangleMesh;
 
 /// Triangles in a leaf at most, unless they cannot be told apart.
 const MAX_LEAF: usize = 4;
@@ -356,10 +355,24 @@ fn split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
 }
 // ANCHOR_END: split
 
+// ANCHOR: accelerator
+/// The tree answers a mesh's questions in place of testing every triangle, once a
+/// stage installs it (`Stage14::with_bvhs`).
+impl Accelerator for Bvh {
+    fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)> {
+        Bvh::closest(self, ray, t_max)
+    }
+
+    fn any_closer(&self, ray: &Ray, t_max: f64) -> bool {
+        Bvh::any_closer(self, ray, t_max)
+    }
+}
+// ANCHOR_END: accelerator
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::icosphere::icosphere;
+    use common::icosphere::icosphere;
 
     #[test]
     fn every_triangle_is_in_exactly_one_leaf_inside_its_box() {
