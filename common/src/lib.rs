@@ -10,9 +10,9 @@
 //! [`mesh::Accelerator`].
 
 pub mod camera;
-pub mod cli;
 pub mod encode;
 pub mod feature;
+pub mod files;
 pub mod filter;
 pub mod hash;
 pub mod hit;
@@ -53,7 +53,7 @@ pub use light::PointLight;
 pub use material::Material;
 pub use mesh::{Mesh, Model};
 pub use ray::Ray;
-pub use run::run;
+pub use run::{cli, run};
 pub use scene::Scene;
 pub use sphere::Sphere;
 pub use spheres::Spheres;

@@ -1,5 +1,7 @@
 //! What a surface does with the light that reaches it.
 
+mod file;
+
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -14,7 +16,7 @@ use serde::{Deserialize, Serialize};
 #[non_exhaustive]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
 // Read through MaterialFile, which refuses a mirror's unknown fields.
-#[serde(from = "crate::scene_file::material::MaterialFile")]
+#[serde(from = "file::MaterialFile")]
 pub enum Material {
     /// Scatters light equally in every direction (Lambert): BRDF `albedo / pi`.
     Diffuse {

@@ -7,11 +7,11 @@ use std::sync::Arc;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+use crate::files::{self as read, LoadError, MAX_MODEL_BYTES};
 use crate::icosphere::icosphere;
 use crate::material::Material;
 use crate::obj;
 use crate::ray::Ray;
-use crate::scene_file::{LoadError, MAX_MODEL_BYTES, read};
 use crate::teapot;
 use crate::triangle::TriangleHit;
 use crate::triangle_mesh::TriangleMesh;

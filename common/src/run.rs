@@ -5,6 +5,7 @@
 //! could not do what was asked; 128 plus the signal's number when a signal stopped
 //! the run, and 141 when standard output was closed by its reader. See [`failure`].
 
+pub mod cli;
 pub mod default_output;
 pub mod failure;
 pub mod stop;

@@ -3,8 +3,6 @@
 
 mod json;
 pub mod limits;
-pub(crate) mod material;
-pub(crate) mod read;
 
 use std::fmt;
 use std::path::Path;
@@ -12,13 +10,14 @@ use std::path::Path;
 use crate::material::Material;
 use crate::scene::Scene;
 
+use crate::files as read;
+pub use crate::files::{LoadError, MAX_MODEL_BYTES, MAX_SCENE_BYTES};
 pub use limits::{
     LIGHT_CLEARANCE, MAX_BOUNCES, MAX_COORDINATE, MAX_FOV_DEGREES, MAX_IOR,
     MAX_POWER, MAX_RADIUS, MAX_SUBDIVISIONS, MAX_TEAPOT_STEPS, MIN_CAMERA_LENGTH,
     MIN_FOV_DEGREES, MIN_IOR, MIN_RADIUS, validate,
 };
 pub use limits::{MAX_FILTER_SIZE, MAX_LAMP_RADIANCE};
-pub use read::{MAX_MODEL_BYTES, MAX_SCENE_BYTES};
 
 /// A scene that cannot be rendered, with where the problem is.
 #[derive(Debug, PartialEq)]
@@ -31,28 +30,6 @@ impl fmt::Display for SceneError {
 }
 
 impl std::error::Error for SceneError {}
-
-/// Why a scene file gave no scene.
-#[derive(Debug, PartialEq)]
-pub enum LoadError {
-    /// The file is there but the system would not let it be read (permission, a
-    /// read error).
-    Unreadable(String),
-    /// The path names no file, or the file holds no scene that can be rendered.
-    Invalid(String),
-}
-
-impl fmt::Display for LoadError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            LoadError::Unreadable(why) | LoadError::Invalid(why) => {
-                f.write_str(why)
-            }
-        }
-    }
-}
-
-impl std::error::Error for LoadError {}
 
 /// Reads and checks the scene in a JSON file of at most [`MAX_SCENE_BYTES`]. The
 /// files it names (OBJ models, PNG pictures) are found relative to the scene file's

@@ -7,8 +7,8 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
+use crate::files::{self as read, LoadError, MAX_MODEL_BYTES};
 use crate::picture::{Picture, TEST_CARD_PNG};
-use crate::scene_file::{LoadError, MAX_MODEL_BYTES, read};
 
 // ANCHOR: texture
 /// An albedo over the unit square of texture coordinates `(u, v)`, `v` going up:

@@ -9,7 +9,7 @@
 use glam::DVec3;
 use serde::Deserialize;
 
-use crate::material::Material;
+use super::Material;
 
 /// [`Material`], as read from JSON.
 #[derive(Deserialize)]

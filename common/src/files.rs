@@ -1,10 +1,33 @@
-//! Reading a scene file, with a limit on its size.
+//! Reading the files a scene is made of (the scene file, its models and pictures),
+//! each with a limit on its size, and why one could not be read: the lowest layer of
+//! the scene files, below the geometry that is read from them.
 
+use std::fmt;
 use std::fs::File;
 use std::io::{ErrorKind, Read};
 use std::path::Path;
 
-use super::LoadError;
+/// Why a scene file gave no scene.
+#[derive(Debug, PartialEq)]
+pub enum LoadError {
+    /// The file is there but the system would not let it be read (permission, a
+    /// read error).
+    Unreadable(String),
+    /// The path names no file, or the file holds no scene that can be rendered.
+    Invalid(String),
+}
+
+impl fmt::Display for LoadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            LoadError::Unreadable(why) | LoadError::Invalid(why) => {
+                f.write_str(why)
+            }
+        }
+    }
+}
+
+impl std::error::Error for LoadError {}
 
 /// The largest scene file read, in bytes (1 MiB): some thousands of spheres, far
 /// more than a scene without an acceleration structure can render in a reasonable
