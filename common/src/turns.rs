@@ -28,7 +28,8 @@ pub fn sin_cos_turns(r: f64) -> (f64, f64) {
     let k = steps.floor();
     let (sin_k, cos_k) = TABLE[k as usize % STEPS];
     // The rest of the angle, under 2 pi / 256 = 0.0245: the first terms left out of
-    // these series are below 1e-18.
+    // these series are below 9e-21 (sine) and 3.3e-18 (cosine), under the rounding
+    // of a double near 1 (1.1e-16).
     let d = (steps - k) * (TAU / STEPS as f64);
     let d2 = d * d;
     let sin_d =

@@ -141,7 +141,10 @@ pub fn draw() -> String {
     let path = path();
     let room = 600.0;
     let legend_line = 27.0;
-    let height = room + 30.0 + legend_line * path.steps.len() as f64 + 20.0;
+    let crossings = seeming_crossings(&scene, &path);
+    let notes = crossings.len() as f64;
+    let height =
+        room + 30.0 + legend_line * (path.steps.len() as f64 + notes) + 20.0;
     let view = View::fit(
         DVec2::new(-68.0, -68.0),
         DVec2::new(68.0, 68.0),
@@ -277,5 +280,50 @@ pub fn draw() -> String {
         ),
         &NOTE,
     );
+    for note in &crossings {
+        y += legend_line;
+        svg.text(DVec2::new(16.0, y + 6.0), note, &NOTE);
+    }
     svg.finish()
+}
+
+/// For each ball that a shadow ray in sight of the light seems to cross, seen from
+/// above, a note that says which rays, and that they pass above or below it: the
+/// plan hides heights, and glass stops shadow rays.
+fn seeming_crossings(scene: &Scene, path: &Path) -> Vec<String> {
+    let light = scene.light.position;
+    let mut notes = Vec::new();
+    for ball in scene.spheres.iter().filter(|s| s.radius < 100.0) {
+        let (mut which, mut above) = (Vec::new(), true);
+        let lit_elsewhere = path
+            .steps
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.lit && s.name != ball.name);
+        for (k, step) in lit_elsewhere {
+            // The point of the segment nearest the ball's centre, seen from above.
+            let (a, b, c) = (top(step.point), top(light), top(ball.center));
+            let along = (b - a).dot(c - a) / (b - a).length_squared();
+            let s = along.clamp(0.0, 1.0);
+            if (a + s * (b - a) - c).length() < ball.radius {
+                which.push(format!("P{}", k + 1));
+                above &= (step.point + s * (light - step.point)).y > ball.center.y;
+            }
+        }
+        if let Some(last) = which.pop() {
+            let rays = match which.is_empty() {
+                true => format!("the shadow ray of {last} seems"),
+                false => format!(
+                    "the shadow rays of {} and {last} seem",
+                    which.join(", ")
+                ),
+            };
+            let side = if above { "above" } else { "below" };
+            notes.push(format!(
+                "seen from above, {rays} to cross the {} ball: they pass {side} it",
+                ball.name
+            ));
+        }
+    }
+    notes
 }

@@ -199,3 +199,37 @@ fn schlicks_approximation_is_off_by_up_to_0_068_for_the_course_glass() {
         "{error} at {at}"
     );
 }
+
+#[test]
+fn from_air_schlick_reflects_too_little_up_to_64_7_degrees_and_too_much_past_it() {
+    let eta = 1.0 / 1.3;
+    let error = |degrees: f64| {
+        let cos = cos_of(degrees);
+        schlick(cos, eta) - fresnel(cos, eta).unpolarised()
+    };
+    // Below: at most 0.0072 too little, near 55 degrees (exact 0.0381, Schlick
+    // 0.0309).
+    let (mut lowest, mut at) = (0.0f64, 0.0);
+    let mut crossing = None;
+    for k in 100..=90_000 {
+        let degrees = f64::from(k) / 1000.0;
+        let e = error(degrees);
+        if e < lowest {
+            (lowest, at) = (e, degrees);
+        }
+        if crossing.is_none() && e > 0.0 {
+            crossing = Some(degrees);
+        }
+    }
+    assert!(
+        (lowest + 0.00724).abs() < 5e-5 && (at - 54.95).abs() < 0.05,
+        "{lowest} at {at}"
+    );
+    let (exact, approximate) = (
+        fresnel(cos_of(55.0), eta).unpolarised(),
+        schlick(cos_of(55.0), eta),
+    );
+    assert!((exact - 0.0381).abs() < 5e-5 && (approximate - 0.0309).abs() < 5e-5);
+    let crossing = crossing.expect("Schlick crosses the exact curve");
+    assert!((crossing - 64.66).abs() < 0.01, "crosses at {crossing}");
+}
