@@ -7,6 +7,8 @@ pub mod limits;
 use std::fmt;
 use std::path::Path;
 
+use glam::DVec3;
+
 use crate::material::Material;
 use crate::scene::Scene;
 
@@ -93,8 +95,59 @@ pub fn load_files(scene: &mut Scene, folder: &Path) -> Result<(), LoadError> {
                 "meshes[{index}] reaches {reach:.4e} from the origin once placed, beyond the {MAX_COORDINATE:e} a coordinate may be"
             )));
         }
+        // As for spheres: on a surface the light's 1 / d^2 has no value.
+        let light = scene.light.position;
+        let clearance = LIGHT_CLEARANCE * reach.max(1.0);
+        let triangles = &mesh.triangles;
+        let nearest = (0..triangles.triangles.len())
+            .map(|t| distance_to_triangle(light, triangles.corners(t)))
+            .fold(f64::INFINITY, f64::min);
+        if nearest < clearance {
+            return Err(LoadError::Invalid(format!(
+                "light.position must not lie on the surface of meshes[{index}] (it is {nearest:.3e} from it; the least is {clearance:.3e})"
+            )));
+        }
     }
     Ok(())
+}
+
+/// The distance from `p` to the nearest point of the triangle `[a, b, c]` (Ericson,
+/// Real-Time Collision Detection, 5.1.5: which region of the triangle's plane `p`
+/// projects to, a corner's, an edge's or the inside).
+fn distance_to_triangle(p: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
+    let (ab, ac, ap) = (b - a, c - a, p - a);
+    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return p.distance(a);
+    }
+    let bp = p - b;
+    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return p.distance(b);
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return p.distance(a + ab * (d1 / (d1 - d3)));
+    }
+    let cp = p - c;
+    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return p.distance(c);
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return p.distance(a + ac * (d2 / (d2 - d6)));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        return p.distance(b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
+    }
+    let total = va + vb + vc;
+    if total == 0.0 {
+        // No area: the nearest of its three edges' ends will do.
+        return p.distance(a).min(p.distance(b)).min(p.distance(c));
+    }
+    p.distance(a + ab * (vb / total) + ac * (vc / total))
 }
 
 /// Reads a scene from JSON text and checks its numbers, without reading the files
@@ -120,8 +173,6 @@ pub fn describe(scene: &Scene) -> String {
 
 #[cfg(test)]
 mod tests {
-    use glam::DVec3;
-
     use super::*;
     use crate::camera::Camera;
     use crate::light::PointLight;
@@ -438,6 +489,75 @@ mod tests {
                 "expected {expected:?} in {error:?}"
             );
             assert!(!error.contains('\n'), "{error}");
+        }
+    }
+
+    #[test]
+    fn a_light_on_a_triangle_of_a_mesh_is_refused_and_one_beside_it_is_not() {
+        let folder = tempfile::tempdir().unwrap();
+        std::fs::write(
+            folder.path().join("tri.obj"),
+            "v -5 0 -5\nv 5 0 -5\nv 0 0 5\nf 1 2 3\n",
+        )
+        .unwrap();
+        let mut scene = scene();
+        let mut mesh = crate::mesh::Mesh::new(
+            "",
+            crate::mesh::Model::Bunny,
+            1.0,
+            DVec3::ZERO,
+            Material::Mirror,
+        )
+        .unwrap();
+        mesh.model = crate::mesh::Model::Obj {
+            file: "tri.obj".into(),
+        };
+        scene.meshes.push(mesh);
+        let path = folder.path().join("scene.json");
+        for (height, refused) in
+            [(0.0, true), (1e-300, true), (1e-7, true), (1e-3, false)]
+        {
+            scene.light.position = DVec3::new(0.5, height, 0.5);
+            std::fs::write(&path, describe(&scene)).unwrap();
+            let result = load(&path);
+            assert_eq!(result.is_err(), refused, "{height}: {result:?}");
+            if let Err(error) = result {
+                assert!(
+                    error.to_string().contains(
+                        ": light.position must not lie on the surface of meshes[0]"
+                    ),
+                    "{error}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_distance_to_a_triangle_is_the_least_over_its_points() {
+        let corners = [
+            DVec3::new(0.0, 0.0, 0.0),
+            DVec3::new(4.0, 0.0, 0.0),
+            DVec3::new(1.0, 3.0, 0.0),
+        ];
+        let mut rng = crate::random::PixelRng::new(1, 2, 3, 4);
+        for _ in 0..200 {
+            let p = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 10.0
+                - 3.0;
+            let mut least = f64::INFINITY;
+            for i in 0..=100 {
+                for j in 0..=(100 - i) {
+                    let (u, v) = (f64::from(i) / 100.0, f64::from(j) / 100.0);
+                    let q = corners[0]
+                        + u * (corners[1] - corners[0])
+                        + v * (corners[2] - corners[0]);
+                    least = least.min(p.distance(q));
+                }
+            }
+            let exact = distance_to_triangle(p, corners);
+            assert!(
+                exact <= least + 1e-12 && least - exact < 0.05,
+                "{p}: {exact} {least}"
+            );
         }
     }
 }

@@ -727,9 +727,14 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Leaving the surface along the geometric normal",
             ),
             f(
+                "stages/stage13_meshes/src/side.rs",
+                "leaves",
+                "A ray through the plane carries no light",
+            ),
+            f(
                 "stages/stage13_meshes/src/path.rs",
                 "path",
-                "Leaving the surface along the geometric normal",
+                "A ray through the plane carries no light",
             ),
         ],
         checks: &[

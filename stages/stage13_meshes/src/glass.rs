@@ -8,6 +8,7 @@ use stage6_refraction::refract;
 use stage12_fresnel::{fresnel, unit};
 
 use crate::light::above;
+use crate::side::leaves;
 
 /// Where a ray entering the surface starts: a little below the point, along the
 /// geometric normal.
@@ -18,27 +19,35 @@ pub fn below(hit: &Hit, epsilon: f64) -> common::DVec3 {
 // ANCHOR: glass
 /// Chapter 12's glass: reflected with the Fresnel probability, refracted otherwise,
 /// about the smooth normal; the reflected ray starts [`above`] the surface and the
-/// refracted one [`below`] it.
+/// refracted one [`below`] it. `None` when the smooth normal sends the ray to the
+/// wrong side of the triangle's plane ([`leaves`]): it carries no light.
 pub fn glass(
     ray: &Ray,
     hit: &Hit,
     ior: f64,
     epsilon: f64,
     rng: &mut PixelRng,
-) -> Ray {
+) -> Option<Ray> {
     let eta = if hit.outside { 1.0 / ior } else { ior };
     let normal = hit.normal;
     // The smooth normal may lean past a grazing ray: then the ray arrives along the
     // surface, where glass reflects everything.
     let cos_i = f64::max(-ray.direction.dot(normal), 0.0);
     let reflectance = fresnel(cos_i, eta).unpolarised();
-    let reflected =
-        || Ray::new(above(hit, epsilon), unit(reflect(ray.direction, normal)));
+    let reflected = || {
+        let direction = unit(reflect(ray.direction, normal));
+        leaves(hit, direction, true)
+            .then(|| Ray::new(above(hit, epsilon), direction))
+    };
     if rng.uniform() < reflectance {
         return reflected();
     }
     match refract(ray.direction, normal, eta) {
-        Some(direction) => Ray::new(below(hit, epsilon), unit(direction)),
+        Some(direction) => {
+            let direction = unit(direction);
+            leaves(hit, direction, false)
+                .then(|| Ray::new(below(hit, epsilon), direction))
+        }
         None => reflected(),
     }
 }

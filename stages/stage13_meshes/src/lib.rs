@@ -18,6 +18,7 @@ mod mistakes;
 mod options;
 mod path;
 mod scene;
+mod side;
 
 pub use glass::{below, glass};
 pub use light::{above, direct_at, direct_from_lamp, direct_light};
@@ -25,6 +26,7 @@ pub use mistakes::Mistake;
 pub use options::Options;
 pub use path::{Seen, path, radiance};
 pub use scene::{Centre, ICOSPHERE_SUBDIVISIONS, TEAPOT_STEPS, in_room, scene};
+pub use side::leaves;
 
 use std::time::Duration;
 

@@ -9,6 +9,7 @@ use stage10_area_light::Lamp;
 
 use crate::glass::glass;
 use crate::light::{above, direct_at};
+use crate::side::leaves;
 
 /// What a path makes of each hit before shading it (the scene is the one hit).
 pub type Seen = for<'a> fn(&'a Scene, Hit<'a>) -> Hit<'a>;
@@ -29,7 +30,8 @@ pub fn radiance(
 /// The light one random path brings back along `ray`: chapter 12's loop, where
 /// meshes are hit like spheres (`scene.hit` meets both), shaded with their smooth
 /// normal, and every ray leaving a surface starts along its geometric normal
-/// ([`above`]). `seen` is what the loop makes of each hit (the chapter's mistakes
+/// ([`above`]); a ray the smooth normal sends through the triangle's plane carries
+/// no light ([`leaves`]). `seen` is what the loop makes of each hit (the chapter's mistakes
 /// change it; [`radiance`] leaves it alone). Without meshes, this is chapter 12's
 /// loop exactly: for a sphere both normals are the same.
 pub fn path(
@@ -77,17 +79,28 @@ pub fn path(
                 if roulette && !survives(&mut weight, albedo, rng) {
                     return radiance;
                 }
-                Ray::new(lift, cosine_direction(normal, rng))
+                let direction = cosine_direction(normal, rng);
+                if !leaves(&hit, direction, true) {
+                    return radiance; // into the triangle's plane: no light
+                }
+                Ray::new(lift, direction)
             }
             // No bounce left for a mirror or glass.
             _ if bounces_left == 0 => return radiance,
             Material::Mirror => {
                 lamp_counts = true;
-                Ray::new(lift, reflect(ray.direction, normal))
+                let direction = reflect(ray.direction, normal);
+                if !leaves(&hit, direction, true) {
+                    return radiance;
+                }
+                Ray::new(lift, direction)
             }
             Material::Glass { ior } => {
                 lamp_counts = true;
-                glass(&ray, &hit, ior, epsilon, rng)
+                let Some(next) = glass(&ray, &hit, ior, epsilon, rng) else {
+                    return radiance;
+                };
+                next
             }
             // Not shaded here: `Stage::shades` refuses such scenes first.
             _ => return radiance,

@@ -7,7 +7,7 @@ use common::{DVec3, Material, Ray, Scene, Texture};
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::Lamp;
-use stage13_meshes::{above, direct_at, glass};
+use stage13_meshes::{above, direct_at, glass, leaves};
 
 use crate::uv::uv;
 
@@ -83,17 +83,28 @@ pub fn path(
                 if roulette && !survives(&mut weight, albedo, rng) {
                     return radiance;
                 }
-                Ray::new(lift, cosine_direction(normal, rng))
+                let direction = cosine_direction(normal, rng);
+                if !leaves(&hit, direction, true) {
+                    return radiance; // into the triangle's plane: no light
+                }
+                Ray::new(lift, direction)
             }
             // No bounce left for a mirror or glass.
             _ if bounces_left == 0 => return radiance,
             (None, Material::Mirror) => {
                 lamp_counts = true;
-                Ray::new(lift, reflect(ray.direction, normal))
+                let direction = reflect(ray.direction, normal);
+                if !leaves(&hit, direction, true) {
+                    return radiance;
+                }
+                Ray::new(lift, direction)
             }
             (None, Material::Glass { ior }) => {
                 lamp_counts = true;
-                glass(&ray, &hit, ior, epsilon, rng)
+                let Some(next) = glass(&ray, &hit, ior, epsilon, rng) else {
+                    return radiance;
+                };
+                next
             }
             // Not shaded here: `Stage::shades` refuses such scenes first.
             _ => return radiance,
