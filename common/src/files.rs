@@ -57,9 +57,13 @@ pub(crate) fn bytes(
     what: &str,
     limit: u64,
 ) -> Result<Vec<u8>, LoadError> {
-    let name = path.display();
+    let name = shown(path);
     let cannot = |e: std::io::Error| {
+        // ELOOP, which std names only in an unstable kind.
+        let looped = cfg!(target_os = "linux") && e.raw_os_error() == Some(40);
         let why = match e.kind() {
+            _ if looped => "a loop of symbolic links".to_string(),
+            ErrorKind::InvalidInput => "the path holds a NUL byte".to_string(),
             ErrorKind::NotFound => "no such file".to_string(),
             ErrorKind::IsADirectory => "it is a folder, not a file".to_string(),
             ErrorKind::NotADirectory => {
@@ -74,15 +78,27 @@ pub(crate) fn bytes(
         match e.kind() {
             // The path names no file that could hold a scene: the command must
             // change.
+            _ if looped => LoadError::Invalid(message),
             ErrorKind::NotFound
             | ErrorKind::IsADirectory
             | ErrorKind::NotADirectory
+            | ErrorKind::InvalidInput
             | ErrorKind::InvalidFilename => LoadError::Invalid(message),
             // A file is there, and the system will not give its bytes.
             _ => LoadError::Unreadable(message),
         }
     };
-    let file = File::open(path).map_err(cannot)?;
+    let file = open_without_waiting(path).map_err(cannot)?;
+    let kind = file.metadata().map_err(cannot)?.file_type();
+    if !kind.is_file() {
+        let why = match kind.is_dir() {
+            true => "it is a folder, not a file",
+            false => "not a regular file (a FIFO, a device or a socket)",
+        };
+        return Err(LoadError::Invalid(format!(
+            "cannot read {what} {name}: {why}"
+        )));
+    }
     let mut bytes = Vec::new();
     file.take(limit + 1)
         .read_to_end(&mut bytes)
@@ -96,23 +112,93 @@ pub(crate) fn bytes(
     Ok(bytes)
 }
 
+/// The file opened for reading, without waiting: opening a FIFO that no program
+/// writes to would wait for one forever, before there is a file to look at.
+fn open_without_waiting(path: &Path) -> std::io::Result<File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(all(
+        target_os = "linux",
+        any(
+            target_arch = "x86_64",
+            target_arch = "x86",
+            target_arch = "aarch64",
+            target_arch = "arm",
+            target_arch = "riscv64"
+        )
+    ))]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        const O_NONBLOCK: i32 = 0o4000; // Linux's value on these processors
+        options.custom_flags(O_NONBLOCK);
+    }
+    options.open(path)
+}
+
+/// A path as a message shows it: control characters (a NUL, a newline) escaped, so
+/// that the message stays one line of text.
+pub fn shown(path: &Path) -> String {
+    let text = path.display().to_string();
+    if !text.chars().any(char::is_control) {
+        return text;
+    }
+    text.chars()
+        .map(|c| match c.is_control() {
+            true => c.escape_default().to_string(),
+            false => c.to_string(),
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn an_endless_file_is_refused_after_the_limit() {
+    fn a_device_is_refused_as_no_regular_file() {
         let path = Path::new("/dev/zero");
         if !path.exists() {
             return;
         }
-        let start = std::time::Instant::now();
         let error = text(path).unwrap_err();
         assert!(
-            matches!(&error, LoadError::Invalid(why) if why.contains("larger than 1048576 bytes")),
+            matches!(&error, LoadError::Invalid(why) if why.ends_with("/dev/zero: not a regular file (a FIFO, a device or a socket)")),
             "{error:?}"
         );
-        assert!(start.elapsed().as_secs() < 2);
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn a_fifo_a_loop_of_links_and_a_nul_byte_are_wrong_paths_told_at_once() {
+        let folder = tempfile::tempdir().unwrap();
+        let fifo = folder.path().join("pipe.obj");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if made.is_ok_and(|status| status.success()) {
+            // Nothing writes to it: opening it must not wait.
+            let error = bytes(&fifo, "model", MAX_MODEL_BYTES).unwrap_err();
+            assert!(
+                matches!(&error, LoadError::Invalid(why) if why.contains("not a regular file")),
+                "{error:?}"
+            );
+        }
+        let a = folder.path().join("a.obj");
+        let b = folder.path().join("b.obj");
+        std::os::unix::fs::symlink(&b, &a).unwrap();
+        std::os::unix::fs::symlink(&a, &b).unwrap();
+        let error = bytes(&a, "model", MAX_MODEL_BYTES).unwrap_err();
+        assert!(
+            matches!(&error, LoadError::Invalid(why) if why.ends_with("a.obj: a loop of symbolic links")),
+            "{error:?}"
+        );
+        let nul = Path::new("bad\0name.obj");
+        let error = bytes(nul, "model", MAX_MODEL_BYTES).unwrap_err();
+        assert_eq!(
+            error,
+            LoadError::Invalid(
+                "cannot read model bad\\u{0}name.obj: the path holds a NUL byte"
+                    .to_string()
+            )
+        );
     }
 
     #[test]

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(from = "FilterFile")]
 pub enum Filter {
     /// Every path through the centre of its pixel: chapters 1 to 8, and the default
     /// (left out of scene files).
@@ -29,6 +30,27 @@ pub enum Filter {
     },
 }
 // ANCHOR_END: filter
+
+/// [`Filter`] as a scene file spells it: the centre as a variant with no fields,
+/// which refuses any (serde lets a unit variant of a tagged enum take unknown
+/// fields without a word: `{"type": "centre", "sigma": 2}`).
+#[derive(Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+enum FilterFile {
+    Centre {},
+    Box { width: f64 },
+    Gaussian { sigma: f64 },
+}
+
+impl From<FilterFile> for Filter {
+    fn from(read: FilterFile) -> Self {
+        match read {
+            FilterFile::Centre {} => Filter::Centre,
+            FilterFile::Box { width } => Filter::Box { width },
+            FilterFile::Gaussian { sigma } => Filter::Gaussian { sigma },
+        }
+    }
+}
 
 impl Filter {
     /// The filter's name as scene files and `--filter` spell it.

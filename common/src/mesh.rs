@@ -24,6 +24,7 @@ pub const BUNNY_OBJ: &str = include_str!("../models/bunny.obj");
 /// Where a mesh's triangles come from.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(from = "ModelFile")]
 pub enum Model {
     /// The Stanford bunny, built in: 3674 triangles, 9.66 units high, standing on y
     /// = 0.
@@ -31,13 +32,13 @@ pub enum Model {
     /// The Utah teapot, built in: its 32 patches each cut into `steps x steps`
     /// squares of two triangles, 3.15 units high, standing on y = 0.
     Teapot {
-        /// Squares along each side of a patch, from 1 to 256.
+        /// Squares along each side of a patch, from 1 to 128.
         steps: u32,
     },
     /// The unit sphere as triangles: an icosahedron subdivided `subdivisions` times
     /// (20 x 4^n triangles), centred on the origin.
     Icosphere {
-        /// Times each triangle is cut into four, from 0 to 8.
+        /// Times each triangle is cut into four, from 0 to 7.
         subdivisions: u32,
     },
     /// A Wavefront OBJ file, its path relative to the scene file.
@@ -103,6 +104,31 @@ impl PartialEq for Mesh {
             && self.position == other.position
             && self.material == other.material
             && self.triangles == other.triangles
+    }
+}
+
+/// [`Model`] as a scene file spells it: the bunny as a variant with no fields, which
+/// refuses any (`{"type": "bunny", "steps": 3}` would otherwise be taken without a
+/// word).
+#[derive(Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+enum ModelFile {
+    Bunny {},
+    Teapot { steps: u32 },
+    Icosphere { subdivisions: u32 },
+    Obj { file: PathBuf },
+}
+
+impl From<ModelFile> for Model {
+    fn from(read: ModelFile) -> Self {
+        match read {
+            ModelFile::Bunny {} => Model::Bunny,
+            ModelFile::Teapot { steps } => Model::Teapot { steps },
+            ModelFile::Icosphere { subdivisions } => {
+                Model::Icosphere { subdivisions }
+            }
+            ModelFile::Obj { file } => Model::Obj { file },
+        }
     }
 }
 

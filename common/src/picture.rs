@@ -13,6 +13,11 @@ pub const TEXTURE_GAMMA: f64 = 2.2;
 /// so that a picture the wrong way round or upside down shows at once.
 pub const TEST_CARD_PNG: &[u8] = include_bytes!("../models/test-card.png");
 
+/// The most texels a picture may have: 4096 x 4096, which take 400 MB once
+/// decoded (24 bytes each). The size a PNG file declares is checked before it is
+/// decoded: a small file can declare a huge picture.
+pub const MAX_TEXELS: u64 = 1 << 24;
+
 /// A grid of texels, row 0 at the top, each a linear colour from 0 to 1.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Picture {
@@ -26,12 +31,21 @@ impl Picture {
     /// The picture in a PNG file's bytes (`name` starts the error message if they
     /// are not one). Each 8-bit channel `c` becomes the linear value `(c /
     /// 255)^2.2`: the file holds values encoded for a display, as the course's own
-    /// images are (chapter 7), and light is computed on linear values.
+    /// images are (chapter 7), and light is computed on linear values. A picture
+    /// of more than [`MAX_TEXELS`] is refused before it is decoded.
     pub fn decode(bytes: &[u8], name: &str) -> Result<Picture, String> {
         let format = image::ImageFormat::Png;
-        let image = image::load_from_memory_with_format(bytes, format)
-            .map_err(|e| format!("{name}: not a PNG picture: {e}"))?
-            .to_rgb8();
+        let reader =
+            || image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
+        let not_png =
+            |e: image::ImageError| format!("{name}: not a PNG picture: {e}");
+        let (width, height) = reader().into_dimensions().map_err(not_png)?;
+        if u64::from(width) * u64::from(height) > MAX_TEXELS {
+            return Err(format!(
+                "{name}: {width} x {height} texels, more than the {MAX_TEXELS} (4096 x 4096) a picture may have"
+            ));
+        }
+        let image = reader().decode().map_err(not_png)?.to_rgb8();
         let linear: Vec<f64> = (0..=255u8)
             .map(|c| libm::pow(f64::from(c) / 255.0, TEXTURE_GAMMA))
             .collect();
@@ -155,5 +169,50 @@ mod tests {
         let error = Picture::decode(b"GIF89a", "cat.gif").unwrap_err();
         assert!(error.starts_with("cat.gif: not a PNG picture"), "{error}");
         assert!(!error.contains('\n'));
+    }
+
+    #[test]
+    fn a_small_file_that_declares_a_huge_picture_is_refused_before_decoding() {
+        // A PNG of 16000 x 16000 RGB pixels, in 65 bytes.
+        let mut png = Vec::new();
+        png.extend_from_slice(b"\x89PNG\r\n\x1a\n");
+        let mut ihdr = Vec::new();
+        ihdr.extend_from_slice(&16000u32.to_be_bytes());
+        ihdr.extend_from_slice(&16000u32.to_be_bytes());
+        ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
+        // The header, a first block of (too few) pixels, and the end.
+        let zlib: &[u8] = &[0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01];
+        for (kind, data) in
+            [(&b"IHDR"[..], &ihdr[..]), (b"IDAT", zlib), (b"IEND", &[])]
+        {
+            png.extend_from_slice(&(data.len() as u32).to_be_bytes());
+            let mut chunk = kind.to_vec();
+            chunk.extend_from_slice(data);
+            png.extend_from_slice(&chunk);
+            png.extend_from_slice(&crc32(&chunk).to_be_bytes());
+        }
+        let error = Picture::decode(&png, "huge.png").unwrap_err();
+        assert_eq!(
+            error,
+            "huge.png: 16000 x 16000 texels, more than the 16777216 (4096 x 4096) a picture may have"
+        );
+        let error = Picture::decode(b"GIF89a", "gif.png").unwrap_err();
+        assert!(error.starts_with("gif.png: not a PNG picture"), "{error}");
+    }
+
+    /// The CRC of a PNG chunk (ISO 3309).
+    fn crc32(bytes: &[u8]) -> u32 {
+        let mut crc = !0u32;
+        for &byte in bytes {
+            crc ^= u32::from(byte);
+            for _ in 0..8 {
+                crc = if crc & 1 == 1 {
+                    (crc >> 1) ^ 0xEDB8_8320
+                } else {
+                    crc >> 1
+                };
+            }
+        }
+        !crc
     }
 }

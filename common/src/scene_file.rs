@@ -92,7 +92,8 @@ pub fn load_files(scene: &mut Scene, folder: &Path) -> Result<(), LoadError> {
         let reach = min.abs().max(max.abs()).max_element();
         if reach > MAX_COORDINATE {
             return Err(LoadError::Invalid(format!(
-                "meshes[{index}] reaches {reach:.4e} from the origin once placed, beyond the {MAX_COORDINATE:e} a coordinate may be"
+                "meshes[{index}] reaches {reach} from the origin once placed, {} beyond the {MAX_COORDINATE:e} a coordinate may be",
+                reach - MAX_COORDINATE
             )));
         }
         // As for spheres: on a surface the light's 1 / d^2 has no value.
@@ -439,7 +440,7 @@ mod tests {
         let error = load(&path).unwrap_err().to_string();
         assert!(
             error.ends_with(
-                "models/tri.obj: line 4: face vertex index out of bounds"
+                "models/tri.obj: line 4: face corner \"4\" names a position 4, and 3 are defined above it"
             ),
             "{error}"
         );
@@ -559,5 +560,59 @@ mod tests {
                 "{p}: {exact} {least}"
             );
         }
+    }
+
+    #[test]
+    fn unknown_fields_are_refused_in_every_tagged_part_of_a_scene() {
+        let described = describe(&scene());
+        for (part, with) in [
+            (
+                "\"bounces\"",
+                r#""filter": {"type": "centre", "sigma": 2.0}, "bounces""#,
+            ),
+            (
+                "\"bounces\"",
+                r#""filter": {"type": "box", "width": 1.0, "sigma": 2.0}, "bounces""#,
+            ),
+            (
+                "\"bounces\"",
+                r#""textures": [{"type": "test_card", "file": "a.png"}], "bounces""#,
+            ),
+            (
+                "\"bounces\"",
+                r#""meshes": [{"model": {"type": "bunny", "steps": 3}, "material": {"type": "mirror"}}], "bounces""#,
+            ),
+        ] {
+            let text = described.replacen(part, with, 1);
+            let error = parse(&text).expect_err(with).to_string();
+            assert!(error.contains("unknown field"), "{with}: {error}");
+        }
+    }
+
+    #[test]
+    fn a_mesh_past_the_limit_says_by_how_much() {
+        let folder = tempfile::tempdir().unwrap();
+        let far = "v 1000000.5 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
+        std::fs::write(folder.path().join("far.obj"), far).unwrap();
+        let mut scene = scene();
+        let mut mesh = crate::mesh::Mesh::new(
+            "",
+            crate::mesh::Model::Bunny,
+            1.0,
+            DVec3::ZERO,
+            Material::Mirror,
+        )
+        .unwrap();
+        mesh.model = crate::mesh::Model::Obj {
+            file: "far.obj".into(),
+        };
+        scene.meshes.push(mesh);
+        let path = folder.path().join("scene.json");
+        std::fs::write(&path, describe(&scene)).unwrap();
+        let error = load(&path).unwrap_err().to_string();
+        assert!(
+            error.ends_with("meshes[0] reaches 1000000.5 from the origin once placed, 0.5 beyond the 1e6 a coordinate may be"),
+            "{error}"
+        );
     }
 }

@@ -37,7 +37,7 @@ pub fn cases() -> Vec<Case> {
         cases.push(Case::new(
             &["--scene", "/dev/zero"],
             2,
-            "larger than 1048576 bytes",
+            "/dev/zero: not a regular file (a FIFO, a device or a socket)",
         ));
     }
     if cfg!(target_os = "linux") {

@@ -94,7 +94,7 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
         Case::new(
             &["--scene", "s.json"],
             2,
-            "meshes[0]: ./bad.obj: line 3: position parse error",
+            "meshes[0]: ./bad.obj: line 3: position: \"x\" is not a number",
         )
         .with_file("s.json", &scene_with_obj("bad.obj"))
         .with_file("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 x 0\nf 1 2 3\n"),
