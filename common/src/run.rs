@@ -32,7 +32,7 @@ use stop::Signal;
 /// its stage.
 pub fn main<C: StageCommand>() -> ExitCode {
     let command: C = crate::cli::parse();
-    run(command.common(), &command.stage())
+    run_noting(command.common(), &command.stage(), command.note())
 }
 
 /// Runs a stage as a command-line tool: reads or builds the scene, renders it and
@@ -41,8 +41,17 @@ pub fn main<C: StageCommand>() -> ExitCode {
 /// when the system fails (a file cannot be read or written, memory runs out), 128 +
 /// the signal's number when stopped by one.
 pub fn run<S: Stage>(args: &CommonArgs, stage: &S) -> ExitCode {
+    run_noting(args, stage, None)
+}
+
+/// [`run`], then `note`, if any, on a line of its own after the image is written.
+fn run_noting<S: Stage>(
+    args: &CommonArgs,
+    stage: &S,
+    note: Option<String>,
+) -> ExitCode {
     let default = default_output::default_output(S::NAME, std::env::args_os());
-    match execute(args, stage, &default) {
+    match execute(args, stage, &default, note) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
             if let Some(message) = failure.message() {
@@ -57,6 +66,7 @@ fn execute<S: Stage>(
     args: &CommonArgs,
     stage: &S,
     default: &Path,
+    note: Option<String>,
 ) -> Result<(), Failure> {
     let scene = match &args.scene {
         Some(path) => scene_file::load(path).map_err(|e| match e {
@@ -157,7 +167,11 @@ fn execute<S: Stage>(
         rays as f64 / seconds.max(1e-9) / 1e6,
     );
     let written = format!("the image {} was written", path.display());
-    streams::print(&line, &written)
+    streams::print(&line, &written)?;
+    match note {
+        Some(note) => streams::print(&note, &written),
+        None => Ok(()),
+    }
 }
 
 fn stop_requested() -> bool {

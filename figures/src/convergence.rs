@@ -141,7 +141,8 @@ pub fn plot(
     let first = points.first().ok_or("no points")?.1;
     let last = points.last().ok_or("no points")?;
     let (y_low, y_high) = (last.1 / 2.0, first * 2.0);
-    let root = SVGBackend::new(path, (640, 440)).into_drawing_area();
+    let mut svg = String::new();
+    let root = SVGBackend::with_string(&mut svg, (640, 440)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -185,5 +186,8 @@ pub fn plot(
         .border_style(BLACK)
         .draw()?;
     root.present()?;
+    drop(chart);
+    drop(root);
+    crate::write::atomically(path, svg.as_bytes())?;
     Ok(())
 }

@@ -9,6 +9,7 @@ pub mod listings;
 pub mod manifest;
 pub mod pages;
 pub mod stages;
+pub mod write;
 
 use common::Image;
 

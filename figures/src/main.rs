@@ -168,5 +168,5 @@ fn times(manifest: &Manifest) -> String {
 }
 
 fn write_text(path: &Path, text: &str) -> std::io::Result<()> {
-    std::fs::write(path, text)
+    figures::write::atomically(path, text.as_bytes())
 }

@@ -76,6 +76,12 @@ pub trait StageCommand: Parser {
 
     /// The stage, as its own options set it up.
     fn stage(&self) -> Self::Stage;
+
+    /// A line to print after the image is written, if any: how to render the
+    /// chapter's figure, when a bare run renders less of it.
+    fn note(&self) -> Option<String> {
+        None
+    }
 }
 
 /// Parses the command line into `P`. `--help` and `--version` print and exit 0 (1

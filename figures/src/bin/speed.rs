@@ -45,10 +45,10 @@ fn main() -> ExitCode {
                 env!("CARGO_MANIFEST_DIR"),
                 "/../book/src/figures/speed.md"
             ));
-            match std::fs::write(&out, &table) {
+            match figures::write::atomically(&out, table.as_bytes()) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
-                    eprintln!("error: cannot write {}: {e}", out.display());
+                    eprintln!("error: {e}");
                     ExitCode::FAILURE
                 }
             }

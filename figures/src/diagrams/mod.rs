@@ -169,7 +169,10 @@ pub fn write_all(folder: &Path) -> std::io::Result<Vec<String>> {
     std::fs::create_dir_all(&out)?;
     let mut written = Vec::new();
     for diagram in &DIAGRAMS {
-        std::fs::write(out.join(diagram.file), (diagram.draw)())?;
+        crate::write::atomically(
+            &out.join(diagram.file),
+            (diagram.draw)().as_bytes(),
+        )?;
         written.push(diagram.file.to_string());
     }
     Ok(written)

@@ -13,11 +13,11 @@ use crate::{Centre, Mistake, Stage13};
 
 /// Chapter 13, meshes: triangles from OBJ files, with smooth normals.
 ///
-/// Run with --samples 16 to render the chapter's figure (the teapot in the room) to
-/// renders/stage13_meshes-samples16.png, in about five minutes on two cores; a
-/// scene without meshes gives chapter 12's image, bit for bit. Every triangle is
-/// tested for every ray, so the default 100 paths per pixel take about 18 minutes:
-/// chapter 14 makes it fast.
+/// Every triangle is tested for every ray, so a bare run takes 4 paths per pixel,
+/// about a minute on two cores; run with --samples 16 to render the chapter's figure
+/// (the teapot in the room) to renders/stage13_meshes-samples16.png, in about five
+/// minutes. A scene without meshes gives chapter 12's image, bit for bit. Chapter 14
+/// makes it fast.
 #[derive(Parser)]
 #[command(name = "stage13_meshes", version)]
 pub struct Options {
@@ -71,7 +71,7 @@ impl Options {
     pub fn chapter12(&self) -> Stage12 {
         Stage12 {
             chapter11: Stage11 {
-                paths: self.paths.paths(&self.offset),
+                paths: self.paths.paths_by_default(&self.offset, BARE_SAMPLES),
                 filter: self.filter.filter(),
                 aperture_radius: self.lens.aperture,
                 focus_distance: self.lens.focus,
@@ -99,4 +99,19 @@ impl StageCommand for Options {
             mistake: self.mistake,
         }
     }
+
+    fn note(&self) -> Option<String> {
+        let bare = self.paths.samples.is_none() && self.common.scene.is_none();
+        bare.then(|| {
+            format!(
+                "{BARE_SAMPLES} paths per pixel, for a first look; the chapter's figure has {FIGURE_SAMPLES}: cargo run --release -p stage13_meshes -- --samples {FIGURE_SAMPLES} (about five minutes on two cores)"
+            )
+        })
+    }
 }
+
+/// Paths per pixel of a run without `--samples`: brute force is slow.
+pub const BARE_SAMPLES: u32 = 4;
+
+/// Paths per pixel of the chapter's figure.
+pub const FIGURE_SAMPLES: u32 = 16;

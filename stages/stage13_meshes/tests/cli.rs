@@ -50,6 +50,36 @@ fn the_built_in_teapot_renders_from_any_folder() {
 }
 
 #[test]
+fn a_bare_run_takes_4_paths_and_says_how_to_render_the_figure() {
+    let folder = tempfile::tempdir().expect("folder");
+    let bare = args(&["--width", "8", "--height", "8", "-o", "bare.png"]);
+    let output = run_in(BINARY, folder.path(), &bare);
+    assert!(output.status.success());
+    let out = String::from_utf8_lossy(&output.stdout);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 2, "{out}");
+    assert!(lines[0].contains("4 samples per pixel"), "{out}");
+    assert!(
+        lines[1].starts_with("4 paths per pixel, for a first look; the chapter's figure has 16: cargo run --release -p stage13_meshes -- --samples 16"),
+        "{out}"
+    );
+    let chosen = args(&[
+        "--width",
+        "8",
+        "--height",
+        "8",
+        "--samples",
+        "2",
+        "-o",
+        "two.png",
+    ]);
+    let output = run_in(BINARY, folder.path(), &chosen);
+    let out = String::from_utf8_lossy(&output.stdout);
+    assert_eq!(out.lines().count(), 1, "{out}");
+    assert!(out.contains("2 samples per pixel"), "{out}");
+}
+
+#[test]
 fn an_obj_file_is_found_beside_the_scene_file_whatever_the_folder() {
     let folder = tempfile::tempdir().expect("folder");
     let models = folder.path().join("scenes/models");

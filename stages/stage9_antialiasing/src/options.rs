@@ -61,10 +61,11 @@ pub struct Options {
 /// Chapter 8's options for the paths of a pixel, shared by chapters 9 to 12.
 #[derive(Args, Clone, Copy, Debug)]
 pub struct PathOptions {
-    /// Paths per pixel, averaged
-    #[arg(long, default_value_t = SAMPLES, value_name = "N", allow_negative_numbers = true,
+    /// Paths per pixel, averaged [default: 100; 4 in chapter 13, whose every ray
+    /// tests every triangle]
+    #[arg(long, value_name = "N", allow_negative_numbers = true,
           value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
-    pub samples: u32,
+    pub samples: Option<u32>,
 
     /// Seed of the random numbers: the same seed gives the same image, on any
     /// number of threads
@@ -83,10 +84,17 @@ pub struct PathOptions {
 }
 
 impl PathOptions {
-    /// The paths these options and the offset ask for.
+    /// The paths these options and the offset ask for, 100 per pixel unless
+    /// `--samples` says otherwise.
     pub fn paths(&self, offset: &Offset) -> Paths {
+        self.paths_by_default(offset, SAMPLES)
+    }
+
+    /// The paths these options and the offset ask for, `samples` per pixel unless
+    /// `--samples` says otherwise.
+    pub fn paths_by_default(&self, offset: &Offset, samples: u32) -> Paths {
         Paths {
-            samples: self.samples,
+            samples: self.samples.unwrap_or(samples),
             seed: self.seed,
             epsilon: offset.epsilon,
             roulette: self.roulette,
