@@ -9,6 +9,7 @@
 //! chapter 14's tree lives in its own crate, installed in a mesh as its
 //! [`mesh::Accelerator`].
 
+pub mod allocator;
 pub mod camera;
 pub mod encode;
 pub mod feature;

@@ -151,3 +151,26 @@ fn bad_invocations_fail_with_one_line_and_write_nothing() {
 fn the_described_scene_renders_the_same_image() {
     check_describe_round_trip(BINARY, &["--samples", "1"]);
 }
+
+#[cfg(target_os = "linux")]
+#[test]
+fn memory_that_runs_out_is_one_line_and_exit_code_1() {
+    // The teapot cut into a million triangles, in 100 MB of address space.
+    let folder = tempfile::tempdir().expect("folder");
+    let script = format!(
+        "ulimit -v 100000 && exec {BINARY} --model teapot --detail 128 --width 8 --height 8 --samples 1 -o big.png"
+    );
+    let output = std::process::Command::new("sh")
+        .args(["-c", &script])
+        .current_dir(folder.path())
+        .output()
+        .expect("sh runs");
+    let err = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("error: not enough memory (the system refused "),
+        "{err}"
+    );
+    assert!(!folder.path().join("big.png").exists());
+}
