@@ -17,6 +17,7 @@ pub const TEST_CARD_PNG: &[u8] = include_bytes!("../models/test-card.png");
 /// decoded (24 bytes each). The size a PNG file declares is checked before it is
 /// decoded: a small file can declare a huge picture.
 pub const MAX_TEXELS: u64 = 1 << 24;
+const _: () = assert!(MAX_TEXELS == 4096 * 4096, "the message below says 4096 x 4096");
 
 /// A grid of texels, row 0 at the top, each a linear colour from 0 to 1.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -41,8 +42,9 @@ impl Picture {
             |e: image::ImageError| format!("{name}: not a PNG picture: {e}");
         let (width, height) = reader().into_dimensions().map_err(not_png)?;
         if u64::from(width) * u64::from(height) > MAX_TEXELS {
+            let most = "the 16777216 (4096 x 4096) a picture may have";
             return Err(format!(
-                "{name}: {width} x {height} texels, more than the {MAX_TEXELS} (4096 x 4096) a picture may have"
+                "{name}: {width} x {height} texels, more than {most}"
             ));
         }
         let image = reader().decode().map_err(not_png)?.to_rgb8();

@@ -75,6 +75,13 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         .ok()
         .and_then(|text| serde_json::from_str(&text).ok());
     let threads = cores();
+    let here = figures::machine();
+    // Figures made again alone keep the others' times, and say where theirs were
+    // measured if it was elsewhere.
+    let machine = match (&previous, options.only.is_empty()) {
+        (Some(previous), false) => previous.machine.clone(),
+        _ => here.clone(),
+    };
     let mut entries = Vec::new();
     for figure in FIGURES {
         let wanted = options.only.is_empty()
@@ -113,10 +120,11 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
             pixels: rendered.hash,
             seconds: rendered.seconds,
             rays: rendered.rays,
+            machine: (here != machine).then(|| here.clone()),
         });
     }
     let manifest = Manifest {
-        machine: figures::machine(),
+        machine,
         figures: entries,
     };
     write_text(

@@ -38,6 +38,10 @@ pub struct Entry {
     pub seconds: f64,
     /// Rays traced.
     pub rays: u64,
+    /// Where its time was measured, when not where the manifest's others were (a
+    /// figure made again alone, with `--only`, on another machine).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub machine: Option<String>,
 }
 
 impl Manifest {
@@ -47,8 +51,12 @@ impl Manifest {
             "| report's figure | file | command | render time | rays | pixel hash |\n|---|---|---|---|---|---|\n",
         );
         for e in &self.figures {
+            let elsewhere = e
+                .machine
+                .as_ref()
+                .map_or_else(String::new, |machine| format!(" (on {machine})"));
             text.push_str(&format!(
-                "| {} | `{}` | `{}` | {:.3} s | {:.1} M | `{}` |\n",
+                "| {} | `{}` | `{}` | {:.3} s{elsewhere} | {:.1} M | `{}` |\n",
                 e.report.map_or_else(|| "-".to_string(), |n| n.to_string()),
                 e.file,
                 e.command,
@@ -57,7 +65,10 @@ impl Manifest {
                 e.pixels
             ));
         }
-        text.push_str(&format!("\nMeasured on {}.\n", self.machine));
+        text.push_str(&format!(
+            "\nMeasured on {}, but where a row says otherwise.\n",
+            self.machine
+        ));
         text
     }
 }

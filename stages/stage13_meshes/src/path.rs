@@ -30,10 +30,10 @@ pub fn radiance(
 /// The light one random path brings back along `ray`: chapter 12's loop, where
 /// meshes are hit like spheres (`scene.hit` meets both), shaded with their smooth
 /// normal, and every ray leaving a surface starts along its geometric normal
-/// ([`above`]); a ray the smooth normal sends through the triangle's plane carries
-/// no light ([`leaves`]). `seen` is what the loop makes of each hit (the chapter's mistakes
-/// change it; [`radiance`] leaves it alone). Without meshes, this is chapter 12's
-/// loop exactly: for a sphere both normals are the same.
+/// ([`above`]); a ray the smooth normal sends through the triangle's plane
+/// carries no light ([`leaves`]). `seen` is what the loop makes of each hit (the
+/// chapter's mistakes change it; [`radiance`] leaves it alone). Without meshes,
+/// this is chapter 12's loop exactly: for a sphere both normals are the same.
 pub fn path(
     scene: &Scene,
     ray: Ray,
