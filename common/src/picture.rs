@@ -17,7 +17,10 @@ pub const TEST_CARD_PNG: &[u8] = include_bytes!("../models/test-card.png");
 /// decoded (24 bytes each). The size a PNG file declares is checked before it is
 /// decoded: a small file can declare a huge picture.
 pub const MAX_TEXELS: u64 = 1 << 24;
-const _: () = assert!(MAX_TEXELS == 4096 * 4096, "the message below says 4096 x 4096");
+const _: () = assert!(
+    MAX_TEXELS == 4096 * 4096,
+    "the message below says 4096 x 4096"
+);
 
 /// A grid of texels, row 0 at the top, each a linear colour from 0 to 1.
 #[derive(Clone, Debug, Default, PartialEq)]
