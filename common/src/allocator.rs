@@ -2,16 +2,35 @@
 //! the system refuses ends the run with one line, `error: not enough memory ...`,
 //! and exit code 1, as every other failure of the system does, instead of Rust's
 //! default of printing its own words and aborting (exit 134, and a core dump where
-//! they are kept). A big allocation that can be foreseen (the image, a picture) is
-//! checked before it is made; this catches the others, such as a model file that
-//! holds more triangles than the memory.
+//! they are kept). A big allocation that can be foreseen (the image and its
+//! buffers) is tried first with `try_reserve`, within [`fallibly`], and its
+//! refusal told in the course's own words; this catches the others, such as a
+//! model file that holds more triangles than the memory.
 //!
 //! The one place of the stages' code where `unsafe` is allowed: `GlobalAlloc` is an
 //! unsafe trait, and each method only hands the system allocator's answer on.
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::io::Write;
+
+thread_local! {
+    /// Whether this thread is making an allocation that may fail ([`fallibly`]):
+    /// then a refusal is handed back, as `try_reserve` expects. A constant
+    /// initialiser and no destructor: reading it allocates nothing.
+    static FALLIBLE: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Runs `reserve` (a `try_reserve` of the caller's) with refusals handed back to
+/// it rather than ending the run: for the allocations the course checks itself,
+/// to say what could not be had.
+pub fn fallibly<T>(reserve: impl FnOnce() -> T) -> T {
+    let before = FALLIBLE.with(|fallible| fallible.replace(true));
+    let result = reserve();
+    FALLIBLE.with(|fallible| fallible.set(before));
+    result
+}
 
 /// The system allocator, with a refusal reported as a failure of the system.
 /// A stage's `main.rs` installs it:
@@ -48,9 +67,10 @@ unsafe impl GlobalAlloc for Reporting {
     }
 }
 
-/// `pointer`, unless it is null: then the run ends, saying how much was asked.
+/// `pointer`, unless it is null outside [`fallibly`]: then the run ends, saying how
+/// much was asked.
 fn checked(pointer: *mut u8, size: usize) -> *mut u8 {
-    if pointer.is_null() {
+    if pointer.is_null() && !FALLIBLE.with(Cell::get) {
         out_of_memory(size);
     }
     pointer

@@ -29,7 +29,8 @@ impl Image {
         let count = width as usize * height as usize;
         let bytes = count.saturating_mul(std::mem::size_of::<[f32; 3]>());
         let mut pixels = Vec::new();
-        pixels.try_reserve_exact(count).map_err(|_| bytes)?;
+        crate::allocator::fallibly(|| pixels.try_reserve_exact(count))
+            .map_err(|_| bytes)?;
         pixels.resize(count, [0.0; 3]);
         Ok(Image {
             width,
@@ -95,7 +96,8 @@ impl Image {
     pub fn rgb8_into(&self, bytes: &mut Vec<u8>, gamma: f64) -> Result<(), usize> {
         let count = self.pixels.len().saturating_mul(3);
         bytes.clear();
-        bytes.try_reserve_exact(count).map_err(|_| count)?;
+        crate::allocator::fallibly(|| bytes.try_reserve_exact(count))
+            .map_err(|_| count)?;
         bytes.extend(
             self.pixels
                 .iter()

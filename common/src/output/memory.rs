@@ -28,7 +28,7 @@ pub fn available(bytes: u64) -> bool {
         return false;
     };
     let mut probe: Vec<u8> = Vec::new();
-    probe.try_reserve_exact(bytes).is_ok()
+    crate::allocator::fallibly(|| probe.try_reserve_exact(bytes)).is_ok()
 }
 
 /// A number of bytes as people read it: "1.07 GB", "806 MB".

@@ -44,7 +44,8 @@ impl Reserved {
             let count = (width as usize)
                 .saturating_mul(height as usize)
                 .saturating_mul(3);
-            display.try_reserve_exact(count).map_err(|_| count)?;
+            crate::allocator::fallibly(|| display.try_reserve_exact(count))
+                .map_err(|_| count)?;
         }
         Ok(Reserved { format, display })
     }
@@ -95,8 +96,10 @@ impl Pixels {
             Format::Exr => {
                 let channels = image.pixels().as_flattened();
                 let mut copy = Vec::new();
-                copy.try_reserve_exact(channels.len())
-                    .map_err(|_| std::mem::size_of_val(channels))?;
+                crate::allocator::fallibly(|| {
+                    copy.try_reserve_exact(channels.len())
+                })
+                .map_err(|_| std::mem::size_of_val(channels))?;
                 copy.extend_from_slice(channels);
                 Data::Linear(copy)
             }

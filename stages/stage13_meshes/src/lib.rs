@@ -22,7 +22,7 @@ mod side;
 
 pub use glass::{below, glass};
 pub use light::{above, direct_at, direct_from_lamp, direct_light};
-pub use mistakes::Mistake;
+pub use mistakes::{Mistake, path_through_the_plane};
 pub use options::Options;
 pub use path::{Seen, path, radiance};
 pub use scene::{Centre, ICOSPHERE_SUBDIVISIONS, TEAPOT_STEPS, in_room, scene};
@@ -85,6 +85,13 @@ impl Stage for Stage13 {
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
         match self.mistake {
+            Some(Mistake::ThroughThePlane) => self.chapter12.chapter11.mean_of(
+                scene,
+                camera,
+                x,
+                y,
+                path_through_the_plane,
+            ),
             Some(mistake) => {
                 let seen = mistake.seen();
                 self.chapter12.chapter11.mean_of(

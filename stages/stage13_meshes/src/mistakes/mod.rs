@@ -1,6 +1,10 @@
 //! Chapter 13's classic mistakes, drawn on purpose with `--mistake` for the book's
 //! "What goes wrong": the chapter's loop ([`path`](crate::path)) with each hit made
-//! wrong before it is shaded.
+//! wrong before it is shaded, or a copy of it without the rule of sides.
+
+mod through;
+
+pub use through::path_through_the_plane;
 
 use clap::ValueEnum;
 use common::Hit;
@@ -17,6 +21,10 @@ pub enum Mistake {
     /// on spheres, not along the plane's: near a fold where the smooth normal leans
     /// over a neighbouring triangle, the ray can start below that triangle
     SmoothOffset,
+    /// A bounce or a reflection that the smooth normal sends through the
+    /// triangle's plane followed all the same: it meets the triangle it left at
+    /// once and scatters there twice, adding light along the mesh's edges
+    ThroughThePlane,
 }
 
 impl Mistake {
@@ -32,6 +40,8 @@ impl Mistake {
                 geometric_normal: hit.normal, // offset along the smooth normal
                 ..hit
             },
+            // Not a change to the hit: the loop is another (`path_through_the_plane`).
+            Mistake::ThroughThePlane => |_, hit| hit,
         }
     }
     // ANCHOR_END: seen
