@@ -665,3 +665,32 @@ fn the_fresnel_curves_are_the_code_s_and_mark_brewster_and_the_critical_angle() 
     let degrees = (top.x - PLOT_LEFT) / PLOT_WIDTH * 90.0;
     assert!((degrees - 50.28).abs() < 0.01, "{degrees}");
 }
+
+#[test]
+fn the_slab_test_s_entry_is_the_later_entry_and_the_second_ray_misses() {
+    use figures::diagrams::slab::{interval, setup};
+    let (bounds, [hit, miss]) = setup();
+    let inverse = |ray: &common::Ray| stage14_bvh::aabb::inverse(ray.direction);
+    let (x, y) = (interval(&bounds, &hit, 0), interval(&bounds, &hit, 1));
+    let entry = bounds
+        .entry(&hit, inverse(&hit), f64::INFINITY)
+        .expect("ray 1 meets the box");
+    assert_eq!(entry, x.0.max(y.0));
+    assert!(entry < x.1.min(y.1));
+    // The point of entry is on the box's outline.
+    let p = hit.at(entry);
+    let on_side =
+        |v: f64, a: f64, b: f64| (v - a).abs() < 1e-12 || (v - b).abs() < 1e-12;
+    assert!(
+        on_side(p.x, bounds.min.x, bounds.max.x)
+            || on_side(p.y, bounds.min.y, bounds.max.y)
+    );
+    let (x, y) = (interval(&bounds, &miss, 0), interval(&bounds, &miss, 1));
+    assert!(
+        y.1 < x.0,
+        "ray 2 leaves the y slab before it enters the x slab"
+    );
+    assert_eq!(bounds.entry(&miss, inverse(&miss), f64::INFINITY), None);
+    let svg = drawn("slab.svg");
+    assert!(svg.contains(r#"id="entry-0""#) && !svg.contains(r#"id="entry-1""#));
+}

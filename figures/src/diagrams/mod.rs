@@ -21,6 +21,7 @@ pub mod reflection;
 pub mod refraction;
 pub mod room;
 pub mod shadow_acne;
+pub mod slab;
 pub mod sphere_uv;
 pub mod style;
 pub mod svg;
@@ -45,12 +46,18 @@ pub struct Diagram {
 pub const FOLDER: &str = "diagrams";
 
 /// Every diagram, in the book's order.
-pub const DIAGRAMS: [Diagram; 19] = [
+pub const DIAGRAMS: [Diagram; 20] = [
     Diagram {
         file: "sphere-uv.svg",
         chapter: 15,
         caption: sphere_uv::CAPTION,
         draw: sphere_uv::draw,
+    },
+    Diagram {
+        file: "slab.svg",
+        chapter: 14,
+        caption: slab::CAPTION,
+        draw: slab::draw,
     },
     Diagram {
         file: "bvh.svg",
