@@ -105,7 +105,7 @@ pub fn draw() -> String {
             &RAY.width(2.2),
         );
         svg.text(
-            at(ray.origin) + DVec2::new(-14.0, 6.0),
+            at(ray.at(far)) + DVec2::new(-10.0, 8.0),
             &format!("{}", k + 1),
             &LABEL.bold().anchor(Anchor::End),
         );
