@@ -694,3 +694,30 @@ fn the_slab_test_s_entry_is_the_later_entry_and_the_second_ray_misses() {
     let svg = drawn("slab.svg");
     assert!(svg.contains(r#"id="entry-0""#) && !svg.contains(r#"id="entry-1""#));
 }
+
+#[test]
+fn the_lamp_is_met_by_the_bounce_and_by_the_mirror_s_reflection_and_the_camera_sees_p()
+ {
+    let s = figures::diagrams::lamp_once::setup();
+    // The camera sees P past the mirror; P's shadow ray and bounce reach the lamp.
+    let to_point = common::Ray::new(s.camera, (s.point - s.camera).normalize());
+    assert_eq!(s.mirror.intersect(&to_point), None, "the mirror hides P");
+    assert!(s.lamp.intersect(&s.bounce).is_some() && s.bounce.direction.y > 0.0);
+    let to_lamp = common::Ray::new(s.point, (s.aimed - s.point).normalize());
+    assert!(s.mirror.intersect(&to_lamp).is_none());
+    // The mirror's ray is the code's reflection of the camera's, and meets the lamp.
+    let t = s
+        .mirror
+        .intersect(&s.to_mirror)
+        .expect("the camera's ray meets the mirror");
+    let at = s.to_mirror.at(t);
+    assert_eq!(s.reflected.origin, at);
+    let reflected =
+        stage5_mirror::reflect(s.to_mirror.direction, s.mirror.normal(at));
+    assert_eq!(s.reflected.direction, reflected);
+    assert!(s.lamp.intersect(&s.reflected).is_some());
+    let svg = drawn("lamp-once.svg");
+    for id in ["lamp", "mirror", "shadow", "bounce", "reflected"] {
+        assert!(svg.contains(&format!(r#"id="{id}""#)), "{id}");
+    }
+}

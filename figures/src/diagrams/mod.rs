@@ -13,6 +13,7 @@ pub mod fresnel_curve;
 pub mod gamma;
 pub mod hemisphere;
 pub mod lamp_cone;
+pub mod lamp_once;
 pub mod normal;
 pub mod path;
 pub mod pixel_filter;
@@ -46,12 +47,18 @@ pub struct Diagram {
 pub const FOLDER: &str = "diagrams";
 
 /// Every diagram, in the book's order.
-pub const DIAGRAMS: [Diagram; 20] = [
+pub const DIAGRAMS: [Diagram; 21] = [
     Diagram {
         file: "sphere-uv.svg",
         chapter: 15,
         caption: sphere_uv::CAPTION,
         draw: sphere_uv::draw,
+    },
+    Diagram {
+        file: "lamp-once.svg",
+        chapter: 10,
+        caption: lamp_once::CAPTION,
+        draw: lamp_once::draw,
     },
     Diagram {
         file: "slab.svg",
