@@ -32,3 +32,4 @@ pub mod source;
 pub mod speckle;
 pub mod surfaces;
 pub mod variant;
+pub mod watch;

@@ -67,6 +67,18 @@ enum Command {
         #[arg(long, value_name = "SIZE")]
         size: Option<u32>,
     },
+    /// Check again each time a source file of your copy is saved: the screen cleared,
+    /// the verdict on top (Ctrl-C to stop)
+    Watch {
+        /// Your copy
+        folder: Option<PathBuf>,
+        /// Render at SIZE x SIZE pixels [default: 512; 128 for Monte Carlo]
+        #[arg(long, value_name = "SIZE")]
+        size: Option<u32>,
+        /// Stop after this many checks
+        #[arg(long, value_name = "N", hide = true)]
+        rounds: Option<u32>,
+    },
     /// Say what a function must do and where the book explains it
     Hint {
         /// The function: `light_visible`, `Sphere::intersect`, `stage4_shadows::radiance`
@@ -211,6 +223,19 @@ fn run(
         } => {
             let copy = LearnerCopy::find(folder.as_deref(), repository)?;
             check::run(repository, &copy, Request { chapter, size }, out)
+        }
+        Command::Watch {
+            folder,
+            size,
+            rounds,
+        } => {
+            let copy = LearnerCopy::find(folder.as_deref(), repository)?;
+            let request = Request {
+                chapter: None,
+                size,
+            };
+            learn::watch::watch(repository, &copy, request, rounds, out)?;
+            Ok(true)
         }
         Command::Hint {
             function,

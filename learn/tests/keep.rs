@@ -233,3 +233,62 @@ fn ctrl_c_ends_a_stuck_check_and_the_learners_stage_within_a_second() {
         took.as_secs_f64() * 1e3
     );
 }
+
+#[test]
+fn watch_checks_again_when_a_file_is_saved() {
+    let (root, copy) = new_copy("keep-watch", 1);
+    let chapter = &CHAPTERS[0];
+    for function in chapter.functions {
+        let name = unique_name(chapter, function);
+        let (code, text) = learn(&["solution", &name, "--apply", "--copy", &copy]);
+        assert_eq!(code, 0, "{text}");
+    }
+    let mut watch = Command::new(env!("CARGO_BIN_EXE_learn"))
+        .args(["watch", &copy, "--size", "16", "--rounds", "2"])
+        .current_dir(env!("CARGO_TARGET_TMPDIR"))
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("learn runs");
+    let mut stdout = watch.stdout.take().expect("piped");
+    let seen = std::sync::Arc::new(std::sync::Mutex::new(String::new()));
+    let reader = {
+        let seen = seen.clone();
+        std::thread::spawn(move || {
+            let mut chunk = [0u8; 4096];
+            while let Ok(n) = std::io::Read::read(&mut stdout, &mut chunk) {
+                if n == 0 {
+                    break;
+                }
+                let text = String::from_utf8_lossy(&chunk[..n]).into_owned();
+                seen.lock().expect("lock").push_str(&text);
+            }
+        })
+    };
+    let start = Instant::now();
+    while !seen.lock().expect("lock").contains("Watching") {
+        assert!(start.elapsed() < Duration::from_secs(600), "no first check");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert!(
+        seen.lock()
+            .expect("lock")
+            .contains("cargo learn watch: agrees.")
+    );
+    edit(
+        &root,
+        "stages/stage1_light/src/shading.rs",
+        "irradiance(&scene.light, hit.point, hit.normal) / PI",
+        "irradiance(&scene.light, hit.point, hit.normal) * 2.0 / PI",
+    );
+    let status = watch.wait().expect("learn ends after two checks");
+    reader.join().expect("reader");
+    assert!(status.success());
+    let text = seen.lock().expect("lock").clone();
+    let second = text.rsplit("\x1b[2J\x1b[H").next().unwrap_or("");
+    assert!(
+        second.starts_with("cargo learn watch: DIFFERS."),
+        "{second}"
+    );
+}
