@@ -493,14 +493,10 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_light_on_a_triangle_of_a_mesh_is_refused_and_one_beside_it_is_not() {
-        let folder = tempfile::tempdir().unwrap();
-        std::fs::write(
-            folder.path().join("tri.obj"),
-            "v -5 0 -5\nv 5 0 -5\nv 0 0 5\nf 1 2 3\n",
-        )
-        .unwrap();
+    /// The test scene with a mesh read from `obj.obj` in `folder` (written with
+    /// `text`), and the path its scene file is to have there.
+    fn with_obj(folder: &Path, text: &str) -> (Scene, std::path::PathBuf) {
+        std::fs::write(folder.join("obj.obj"), text).unwrap();
         let mut scene = scene();
         let mut mesh = crate::mesh::Mesh::new(
             "",
@@ -511,10 +507,17 @@ mod tests {
         )
         .unwrap();
         mesh.model = crate::mesh::Model::Obj {
-            file: "tri.obj".into(),
+            file: "obj.obj".into(),
         };
         scene.meshes.push(mesh);
-        let path = folder.path().join("scene.json");
+        (scene, folder.join("scene.json"))
+    }
+
+    #[test]
+    fn a_light_on_a_triangle_of_a_mesh_is_refused_and_one_beside_it_is_not() {
+        let folder = tempfile::tempdir().unwrap();
+        let (mut scene, path) =
+            with_obj(folder.path(), "v -5 0 -5\nv 5 0 -5\nv 0 0 5\nf 1 2 3\n");
         for (height, refused) in
             [(0.0, true), (1e-300, true), (1e-7, true), (1e-3, false)]
         {
@@ -593,21 +596,7 @@ mod tests {
     fn a_mesh_past_the_limit_says_by_how_much() {
         let folder = tempfile::tempdir().unwrap();
         let far = "v 1000000.5 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
-        std::fs::write(folder.path().join("far.obj"), far).unwrap();
-        let mut scene = scene();
-        let mut mesh = crate::mesh::Mesh::new(
-            "",
-            crate::mesh::Model::Bunny,
-            1.0,
-            DVec3::ZERO,
-            Material::Mirror,
-        )
-        .unwrap();
-        mesh.model = crate::mesh::Model::Obj {
-            file: "far.obj".into(),
-        };
-        scene.meshes.push(mesh);
-        let path = folder.path().join("scene.json");
+        let (scene, path) = with_obj(folder.path(), far);
         std::fs::write(&path, describe(&scene)).unwrap();
         let error = load(&path).unwrap_err().to_string();
         assert!(
