@@ -13,6 +13,12 @@ use crate::compare::{ALLOWED, LEVELS, difference};
 /// The least fraction of the clean figure's lit pixels that must be speckle: 1 %.
 pub const MIN_SPECKLE: f64 = 0.01;
 
+/// The most: 80 %. Rounding puts some points above their surface whatever the order
+/// of the arithmetic (the reference's speckle covers about a quarter of the lit
+/// pixels); an image black all over, or a light that never reaches a surface, is
+/// all "speckle" and no figure.
+pub const MAX_SPECKLE: f64 = 0.8;
+
 /// What a speckled figure holds, against the clean one.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Speckle {
@@ -33,6 +39,7 @@ impl Speckle {
     pub fn passes(&self) -> bool {
         self.other as f64 <= ALLOWED * self.pixels as f64
             && self.speckled as f64 >= MIN_SPECKLE * self.lit as f64
+            && self.speckled as f64 <= MAX_SPECKLE * self.lit as f64
     }
 
     /// The fraction of lit pixels that are speckle in yours, and in the reference.

@@ -237,6 +237,12 @@ fn figure_4_passes_with_other_speckle_and_fails_without() {
     assert!(moved.passes(), "{moved:?}");
     let none = speckle::check(&clean, &noisy, &clean);
     assert!(!none.passes() && none.speckled == 0);
+    // Black all over: every lit pixel "speckle", and no figure.
+    let black = image::RgbImage::new(SIZE, SIZE);
+    let dark = speckle::check(&clean, &noisy, &black);
+    assert!(!dark.passes() && dark.speckled == dark.lit, "{dark:?}");
+    let (share, reference_share) = dark.fractions();
+    assert!(share == 1.0 && reference_share < speckle::MAX_SPECKLE);
     let mut wrong = noisy.clone();
     for x in 0..SIZE {
         wrong.put_pixel(x, SIZE / 2, image::Rgb([255, 0, 0]));

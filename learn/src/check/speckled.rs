@@ -40,10 +40,11 @@ pub(super) fn check(
     let check = speckle::check(&reference_clean, &reference_noisy, &yours);
     let (your_share, reference_share) = check.fractions();
     let mut lines = vec![format!(
-        "speckle on {:.1} % of the lit pixels (the reference's: {:.1} %; at least {:.0} %), {} pixels neither {}'s colour nor speckle ({:.1} % may)",
+        "speckle on {:.1} % of the lit pixels (the reference's: {:.1} %; from {:.0} to {:.0} %), {} pixels neither {}'s colour nor speckle ({:.1} % may)",
         100.0 * your_share,
         100.0 * reference_share,
         100.0 * speckle::MIN_SPECKLE,
+        100.0 * speckle::MAX_SPECKLE,
         thousands(check.other),
         clean_figure.label(),
         100.0 * ALLOWED
@@ -55,6 +56,12 @@ pub(super) fn check(
             "likely cause: too little speckle: with {} the shadow ray must start at the hit point itself (P + epsilon N with epsilon 0), where rounding puts about half the points below their surface",
             noisy_figure.arguments
         ));
+    }
+    if !passed && (check.speckled as f64) > speckle::MAX_SPECKLE * check.lit as f64
+    {
+        lines.push(
+            "likely cause: black nearly everywhere the figure is lit: no light reaches the surfaces (is every shadow ray blocked, or the light's contribution never added?); rounding puts only some points below their surface".to_string(),
+        );
     }
     if !passed && check.other as f64 > ALLOWED * check.pixels as f64 {
         lines.push(format!(
