@@ -76,7 +76,15 @@ pub fn ratio(
 pub(super) fn factor(e: &Evidence) -> Option<String> {
     let linear = e.yours_linear?;
     let (median, consistent) = ratio(e.reference_linear, linear, |_| true)?;
-    if consistent < 0.9 || (median - 1.0).abs() < 0.02 || median <= 0.0 {
+    if consistent < 0.9 {
+        return None;
+    }
+    told(median)
+}
+
+/// What a constant ratio `median` of yours to the reference says, if it is not 1.
+fn told(median: f64) -> Option<String> {
+    if (median - 1.0).abs() < 0.02 || median <= 0.0 {
         return None;
     }
     let (brighter, size) = if median > 1.0 {
@@ -93,7 +101,33 @@ pub(super) fn factor(e: &Evidence) -> Option<String> {
             ));
         }
     }
-    Some(format!(
-        "your image is too {how} by a factor {size:.3} everywhere (a constant: the light's power, or a factor of the shading)"
-    ))
+    Some(if size < 1e3 {
+        format!(
+            "your image is too {how} by a factor {size:.3} everywhere (a constant: the light's power, or a factor of the shading)"
+        )
+    } else {
+        format!(
+            "your image is too {how} by a factor of {size:.2e} everywhere: far more than any constant of the shading; a value that overflows, or a division by a tiny number"
+        )
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_factor_is_named_and_a_huge_one_written_in_powers_of_ten() {
+        let pi = told(PI).expect("told");
+        assert!(pi.contains("too bright by a factor pi (3.142)"), "{pi}");
+        let dark = told(1.0 / 1.5).expect("told");
+        assert!(
+            dark.contains("too dark by a factor 1.500 everywhere"),
+            "{dark}"
+        );
+        let huge = told(5.690_201_339_632_628e33).expect("told");
+        assert!(huge.contains("by a factor of 5.69e33 everywhere"), "{huge}");
+        assert!(!huge.contains("000000"), "{huge}");
+        assert_eq!(told(1.01), None);
+    }
 }
