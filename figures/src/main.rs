@@ -13,7 +13,8 @@ use figures::manifest::{Entry, Manifest};
 use figures::{FIGURES, cores, render};
 
 /// Renders the figures of the book, their manifest, and the convergence plot of
-/// chapter 8: about three minutes. `--book` writes them into the book
+/// chapter 8: about half an hour on two cores (`--only FILE` for one figure).
+/// `--book` writes them into the book
 /// (book/src/figures/), `--out DIR` into another folder.
 #[derive(Parser)]
 #[command(name = "figures", version)]
