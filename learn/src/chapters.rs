@@ -62,6 +62,17 @@ pub enum Check {
         /// The stage's scene changed (`variant`): no bounce, for one.
         variant: Option<Variant>,
     },
+    /// Chapter 14's tree against testing every triangle, by the learner's own binary
+    /// (`--check-tree`): `rays` random rays through each mesh of the scene these
+    /// arguments make, every answer the same to the bit.
+    Tree {
+        /// What the check is called in the report.
+        name: &'static str,
+        /// Arguments for the stage (the model).
+        arguments: &'static str,
+        /// Rays through each mesh.
+        rays: u32,
+    },
     /// A Monte Carlo estimate with these stage arguments, compared block by block with a
     /// converged reference of the same scene (`montecarlo`).
     Converged {
@@ -812,6 +823,16 @@ pub const CHAPTERS: &[Chapter] = &[
             f("common/src/mesh.rs", "Mesh::any_closer", "Walking the tree"),
         ],
         checks: &[
+            Check::Tree {
+                name: "the bunny's tree against every triangle, 5000 random rays",
+                arguments: "",
+                rays: 5000,
+            },
+            Check::Tree {
+                name: "a fine teapot's tree against every triangle, 2000 random rays (--model teapot --detail 16)",
+                arguments: "--model teapot --detail 16",
+                rays: 2000,
+            },
             Check::Exact {
                 name: "the bunny through its tree, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre)",
                 arguments: "--lamp-radius 0 --aperture 0 --filter centre",

@@ -76,6 +76,11 @@ impl Running {
         }
     }
 
+    /// Its standard output, if piped, to be read (once).
+    pub fn take_stdout(&self) -> Option<std::process::ChildStdout> {
+        self.with(|child| Ok(child.stdout.take())).ok().flatten()
+    }
+
     /// Its exit status, if it has ended.
     pub fn try_wait(&self) -> io::Result<Option<ExitStatus>> {
         self.with(Child::try_wait)

@@ -94,6 +94,51 @@ pub fn run(
     })
 }
 
+/// Runs the learner's binary of `stage` with `arguments` for what it prints (a check the
+/// stage makes of itself, such as chapter 14's `--check-tree`): its exit code and its
+/// standard output, bounded as its error output is.
+pub fn run_printing(
+    copy: &LearnerCopy,
+    stage: &str,
+    arguments: &[String],
+) -> Result<Result<(i32, String), Stopped>, Failure> {
+    let program = binary(copy, stage);
+    let mut command = Command::new(&program);
+    command
+        .args(arguments)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    let (running, stderr) = interrupt::spawn(&mut command).map_err(|e| {
+        Failure::io(format!("cannot run {}: {e}", program.display()))
+    })?;
+    let stdout = running.take_stdout();
+    let errors = std::thread::spawn(move || match stderr {
+        Some(pipe) => bounded(pipe, KEPT_OUTPUT),
+        None => String::new(),
+    });
+    let printed = std::thread::spawn(move || match stdout {
+        Some(pipe) => bounded(pipe, KEPT_OUTPUT),
+        None => String::new(),
+    });
+    let status = running
+        .wait(Some(TIME_LIMIT))
+        .map_err(|e| Failure::io(format!("cannot wait for {stage}: {e}")))?;
+    drop(running);
+    let stderr = errors.join().unwrap_or_default();
+    let stdout = printed.join().unwrap_or_default();
+    Ok(match status {
+        None => Err(Stopped(format!(
+            "did not finish within {} s: an endless loop?",
+            TIME_LIMIT.as_secs()
+        ))),
+        Some(status) => match status.code() {
+            Some(code @ (0 | 1)) => Ok((code, stdout)),
+            code => Err(Stopped(why_stopped(&stderr, code))),
+        },
+    })
+}
+
 /// What `pipe` gives until it closes, read as text, with no more than `limit` bytes kept
 /// of its start (where a panic's message is) and `limit` of its end (where the last
 /// words are): the middle of a longer output is left out, and a line says so.

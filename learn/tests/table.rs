@@ -78,7 +78,11 @@ fn the_chapters_follow_the_stages_and_check_their_own_figures() {
             let files = match *check {
                 Check::Figure(file) => vec![file],
                 Check::Speckle { noisy, clean } => vec![noisy, clean],
-                Check::Exact { .. } | Check::Converged { .. } => vec![],
+                Check::Exact { .. }
+                | Check::Converged { .. }
+                | Check::Tree { .. } => {
+                    vec![]
+                }
             };
             for file in files {
                 let figure = FIGURES.iter().find(|f| f.file == file);
@@ -107,7 +111,9 @@ fn every_figure_of_a_chapter_is_checked() {
             Check::Figure(file) => file == figure.file,
             Check::Speckle { noisy, .. } => noisy == figure.file,
             // They render the stage's own scenes (its figures' at a smaller size).
-            Check::Exact { .. } | Check::Converged { .. } => true,
+            Check::Exact { .. } | Check::Converged { .. } | Check::Tree { .. } => {
+                true
+            }
         });
         assert!(
             checked,

@@ -411,13 +411,28 @@ const PLANTS: &[Plant] = &[
         picture: true,
     },
     Plant {
+        // A tree that stops at the first triangle it hits, not the nearest: the images of
+        // the check's small renders can hide it; the rays of the tree check cannot.
+        chapter: 14,
+        file: "stages/stage14_bvh/src/bvh.rs",
+        from: "                        closest = Some((index, hit));\n",
+        to: "                        return Some((index, hit));\n",
+        says: &[
+            "the bunny's tree against every triangle, 5000 random rays: DIFFERS",
+            "your tree's closest hit is",
+            "likely cause: the walk must visit every box",
+        ],
+        passes: false,
+        picture: false,
+    },
+    Plant {
         // A strict comparison against the box's entry: a limit of the check (a hit exactly
         // at a box's face, at the nearest distance so far, is rarer than a pixel).
         chapter: 14,
         file: "stages/stage14_bvh/src/aabb.rs",
         from: "(near <= far).then_some(near)",
         to: "(near < far).then_some(near)",
-        says: &["All 2 checks of chapter 14 agree"],
+        says: &["All 4 checks of chapter 14 agree"],
         passes: true,
         picture: false,
     },

@@ -5,6 +5,7 @@ mod converged;
 mod exact;
 mod figure;
 mod speckled;
+mod tree;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -153,6 +154,11 @@ pub fn run(
                 name.to_string(),
                 exact::check(&context, arguments, variant.as_ref())?,
             ),
+            Check::Tree {
+                name,
+                arguments,
+                rays,
+            } => (name.to_string(), tree::check(&context, arguments, rays)?),
             Check::Converged {
                 name,
                 arguments,

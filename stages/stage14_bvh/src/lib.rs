@@ -15,6 +15,7 @@ pub mod aabb;
 pub mod bvh;
 mod mistakes;
 mod options;
+pub mod tree_check;
 
 pub use aabb::Aabb;
 pub use bvh::Bvh;

@@ -5,5 +5,12 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    common::run::main::<stage14_bvh::Options>()
+    use common::Stage;
+    use common::cli::StageCommand;
+    let options: stage14_bvh::Options = common::cli::parse();
+    let stage = options.stage();
+    match options.check_tree {
+        Some(rays) => stage14_bvh::tree_check::main(&stage, &stage.scene(), rays),
+        None => common::run::run(options.common(), &stage),
+    }
 }

@@ -63,6 +63,13 @@ pub struct Options {
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
     pub mistake: Option<Mistake>,
+
+    /// Instead of rendering, ask N random rays through each mesh of the chapter's
+    /// scene of the tree and of every triangle, and print where they disagree
+    /// (`cargo learn check` uses it)
+    #[arg(long, value_name = "N", hide = true, conflicts_with = "scene",
+          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub check_tree: Option<u32>,
 }
 
 impl Options {
