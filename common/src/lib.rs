@@ -16,6 +16,7 @@ pub mod feature;
 pub mod files;
 pub mod filter;
 pub mod hash;
+pub mod histogram;
 pub mod hit;
 pub mod icosphere;
 pub mod image;

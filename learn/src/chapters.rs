@@ -62,6 +62,9 @@ pub enum Check {
         /// The stage's scene changed (`variant`): no bounce, for one.
         variant: Option<Variant>,
     },
+    /// A sampler of the chapter against the book's, by a chi-square test of the counts
+    /// the learner's binary prints (`--check-sampler`).
+    Sampler(Sampled),
     /// Chapter 14's tree against testing every triangle, by the learner's own binary
     /// (`--check-tree`): `rays` random rays through each mesh of the scene these
     /// arguments make, every answer the same to the bit.
@@ -87,6 +90,35 @@ pub enum Check {
         causes: &'static Causes,
     },
 }
+
+/// A sampler to check, and how to tell of it.
+#[derive(Clone, Copy, Debug)]
+pub struct Sampled {
+    /// What the check is called in the report.
+    pub name: &'static str,
+    /// The function that draws.
+    pub function: &'static str,
+    /// Draws about each axis.
+    pub draws: u32,
+    /// The reference's counts for as many draws (the stage's own `sampler_check`).
+    pub reference: fn(u32) -> Vec<u64>,
+    /// What the axes of its bins are ("the normal").
+    pub axis: &'static str,
+    /// The angles, from the axis, of each band of its bins.
+    pub angles: fn(usize) -> (f64, f64),
+    /// What the report suggests when it fails.
+    pub causes: &'static str,
+}
+
+/// Two checks of samplers are the same when they check the same function the same way.
+impl PartialEq for Sampled {
+    fn eq(&self, other: &Sampled) -> bool {
+        (self.name, self.function, self.draws)
+            == (other.name, other.function, other.draws)
+    }
+}
+
+impl Eq for Sampled {}
 
 /// A change to the stage's scene for a Monte Carlo check, rendered from a scene file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -408,6 +440,15 @@ pub const CHAPTERS: &[Chapter] = &[
             ),
         ],
         checks: &[
+            Check::Sampler(Sampled {
+                name: "cosine_direction against the book's, 100 000 directions about each of 3 normals",
+                function: "cosine_direction",
+                draws: 100_000,
+                reference: stage8_indirect::sampler_check::counts,
+                axis: "normal",
+                angles: crate::sampler::cosine_bands,
+                causes: "the density must be cos(theta) / pi: cos(theta) = sqrt(r2), the angle around the normal 2 pi r1, each from its own uniform number, turned to the normal by the tangent frame",
+            }),
             Check::Converged {
                 name: "Figures 9 to 12: the paths",
                 arguments: "",

@@ -44,7 +44,16 @@ fn kill_all() {
         let _ = child.kill();
         let _ = child.wait();
     }
-    children.clear();
+}
+
+/// Once a stop is asked for, the watcher ends the process: a thread that waited for a
+/// child waits for that instead of going on with what the killed child left.
+fn stopping() {
+    if stop::requested().is_some() {
+        loop {
+            std::thread::sleep(POLL);
+        }
+    }
 }
 
 /// A child started by [`spawn`]; dropped, it is killed if still running, and forgotten.
@@ -94,6 +103,7 @@ impl Running {
         let start = std::time::Instant::now();
         loop {
             if let Some(status) = self.try_wait()? {
+                stopping();
                 return Ok(Some(status));
             }
             if time_limit.is_some_and(|limit| start.elapsed() > limit) {

@@ -27,6 +27,7 @@ pub mod montecarlo;
 pub mod picture;
 pub mod reference;
 pub mod repository;
+pub mod sampler;
 pub mod shown;
 pub mod source;
 pub mod speckle;

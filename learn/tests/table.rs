@@ -80,9 +80,8 @@ fn the_chapters_follow_the_stages_and_check_their_own_figures() {
                 Check::Speckle { noisy, clean } => vec![noisy, clean],
                 Check::Exact { .. }
                 | Check::Converged { .. }
-                | Check::Tree { .. } => {
-                    vec![]
-                }
+                | Check::Tree { .. }
+                | Check::Sampler(_) => vec![],
             };
             for file in files {
                 let figure = FIGURES.iter().find(|f| f.file == file);
@@ -111,9 +110,10 @@ fn every_figure_of_a_chapter_is_checked() {
             Check::Figure(file) => file == figure.file,
             Check::Speckle { noisy, .. } => noisy == figure.file,
             // They render the stage's own scenes (its figures' at a smaller size).
-            Check::Exact { .. } | Check::Converged { .. } | Check::Tree { .. } => {
-                true
-            }
+            Check::Exact { .. }
+            | Check::Converged { .. }
+            | Check::Tree { .. }
+            | Check::Sampler(_) => true,
         });
         assert!(
             checked,

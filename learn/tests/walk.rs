@@ -205,7 +205,32 @@ const PLANTS: &[Plant] = &[
         file: "stages/stage8_indirect/src/sampling.rs",
         from: "let (r1, r2) = (rng.uniform(), rng.uniform());",
         to: "let (r2, r1) = (rng.uniform(), rng.uniform());",
-        says: &["All 2 checks of chapter 8 agree"],
+        says: &["All 3 checks of chapter 8 agree"],
+        passes: true,
+        picture: false,
+    },
+    Plant {
+        // Right support, wrong density: directions spread evenly over the hemisphere.
+        chapter: 8,
+        file: "stages/stage8_indirect/src/sampling.rs",
+        from: "    let across = (1.0 - r2).sqrt();\n    let (t1, t2) = tangent_frame(n);\n    (cos * across) * t1 + (sin * across) * t2 + r2.sqrt() * n",
+        to: "    let across = (1.0 - r2 * r2).sqrt();\n    let (t1, t2) = tangent_frame(n);\n    (cos * across) * t1 + (sin * across) * t2 + r2 * n",
+        says: &[
+            "cosine_direction against the book's, 100 000 directions about each of 3 normals: DIFFERS",
+            "times too often: the density must be cos(theta) / pi",
+        ],
+        passes: false,
+        picture: false,
+    },
+    Plant {
+        // Right, and written otherwise: r2 and 1 - r2 swapped, the same density.
+        chapter: 8,
+        file: "stages/stage8_indirect/src/sampling.rs",
+        from: "    let across = (1.0 - r2).sqrt();\n    let (t1, t2) = tangent_frame(n);\n    (cos * across) * t1 + (sin * across) * t2 + r2.sqrt() * n",
+        to: "    let across = r2.sqrt();\n    let (t1, t2) = tangent_frame(n);\n    (cos * across) * t1 + (sin * across) * t2 + (1.0 - r2).sqrt() * n",
+        says: &[
+            "cosine_direction against the book's, 100 000 directions about each of 3 normals: agrees",
+        ],
         passes: true,
         picture: false,
     },

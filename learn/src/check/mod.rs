@@ -4,6 +4,7 @@
 mod converged;
 mod exact;
 mod figure;
+mod sampled;
 mod speckled;
 mod tree;
 
@@ -159,6 +160,9 @@ pub fn run(
                 arguments,
                 rays,
             } => (name.to_string(), tree::check(&context, arguments, rays)?),
+            Check::Sampler(ref sampled) => {
+                (sampled.name.to_string(), sampled::check(&context, sampled)?)
+            }
             Check::Converged {
                 name,
                 arguments,

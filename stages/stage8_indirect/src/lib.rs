@@ -14,6 +14,7 @@ mod mistakes;
 mod options;
 mod path;
 mod roulette;
+pub mod sampler_check;
 mod sampling;
 mod scene;
 

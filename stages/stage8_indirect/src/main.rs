@@ -5,5 +5,10 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    common::run::main::<stage8_indirect::Options>()
+    use common::cli::StageCommand;
+    let options: stage8_indirect::Options = common::cli::parse();
+    match options.check_sampler {
+        Some(draws) => stage8_indirect::sampler_check::main(draws),
+        None => common::run::run(options.common(), &options.stage()),
+    }
 }
