@@ -102,10 +102,10 @@ pub struct Sampled {
     pub draws: u32,
     /// The reference's counts for as many draws (the stage's own `sampler_check`).
     pub reference: fn(u32) -> Vec<u64>,
-    /// What the axes of its bins are ("the normal").
+    /// What the axes of its bins are ("normal").
     pub axis: &'static str,
-    /// The angles, from the axis, of each band of its bins.
-    pub angles: fn(usize) -> (f64, f64),
+    /// Where each band of its bins lies, in words, about the axis named.
+    pub band: fn(usize, &str) -> String,
     /// What the report suggests when it fails.
     pub causes: &'static str,
 }
@@ -446,7 +446,7 @@ pub const CHAPTERS: &[Chapter] = &[
                 draws: 100_000,
                 reference: stage8_indirect::sampler_check::counts,
                 axis: "normal",
-                angles: crate::sampler::cosine_bands,
+                band: crate::sampler::cosine_band,
                 causes: "the density must be cos(theta) / pi: cos(theta) = sqrt(r2), the angle around the normal 2 pi r1, each from its own uniform number, turned to the normal by the tangent frame",
             }),
             Check::Converged {
@@ -600,6 +600,15 @@ pub const CHAPTERS: &[Chapter] = &[
             ),
         ],
         checks: &[
+            Check::Sampler(Sampled {
+                name: "Cone::sample against the book's, 100 000 directions from each of 3 points",
+                function: "Cone::sample",
+                draws: 100_000,
+                reference: stage10_area_light::sampler_check::counts,
+                axis: "cone",
+                band: crate::sampler::cone_band,
+                causes: "directions must spread evenly over the cone's solid angle: 1 - cos(theta) uniform between 0 and 1 - cos(theta_max), not theta itself, and the angle around the axis 2 pi u2",
+            }),
             Check::Converged {
                 name: "the chapter's figure: soft shadows, the lamp counted once",
                 arguments: "",

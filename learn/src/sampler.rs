@@ -65,23 +65,22 @@ pub fn compare(yours: &[u64], reference: &[u64]) -> Fit {
     }
 }
 
-/// Where bin `index` of a histogram of directions is, in words: which axis, and how far
-/// from it ("from 41 to 48 degrees from the normal"), or "below the surface".
+/// Where bin `index` of a histogram of directions is, in words: which axis, and where
+/// about it (`band` says it of the band), or on its wrong side.
 pub fn place(
     index: usize,
     axis_name: &str,
-    angles: impl Fn(usize) -> (f64, f64),
+    band: fn(usize, &str) -> String,
 ) -> String {
     let (axis, bin) = (index / BINS, index % BINS);
+    let axis_name = format!("{axis_name} {}", axis + 1);
     if bin == BINS - 1 {
-        return format!("on the wrong side of {axis_name} {}", axis + 1);
+        return format!("outside the cone or hemisphere of {axis_name}");
     }
-    let (band, sector) = (bin / SECTORS, bin % SECTORS);
-    let (from, to) = angles(band);
-    let _ = BANDS;
+    let (ring, sector) = (bin / SECTORS, bin % SECTORS);
     format!(
-        "from {from:.0} to {to:.0} degrees from {axis_name} {} (sector {} of {SECTORS} around it)",
-        axis + 1,
+        "{} (sector {} of {SECTORS} around it)",
+        band(ring, &axis_name),
         sector + 1
     )
 }
@@ -90,6 +89,21 @@ pub fn place(
 pub fn cosine_bands(band: usize) -> (f64, f64) {
     let edge = |b: usize| libm::asin((b as f64 / BANDS as f64).sqrt()).to_degrees();
     (edge(band), edge(band + 1))
+}
+
+/// A cosine-law band in words: "from 41 to 48 degrees from normal 2".
+pub fn cosine_band(band: usize, axis: &str) -> String {
+    let (from, to) = cosine_bands(band);
+    format!("from {from:.0} to {to:.0} degrees from {axis}")
+}
+
+/// A ring of a cone in words: "in ring 3 of 8 of equal solid angle, from the axis of
+/// cone 2 out".
+pub fn cone_band(band: usize, axis: &str) -> String {
+    format!(
+        "in ring {} of {BANDS} of equal solid angle, counted from the axis of {axis} out to its rim",
+        band + 1
+    )
 }
 
 #[cfg(test)]

@@ -324,6 +324,21 @@ const PLANTS: &[Plant] = &[
         picture: true,
     },
     Plant {
+        // Right cone, wrong density: directions crowd its axis. The images of the check
+        // do not show it (the lamp's light is still divided by the right density's
+        // solid angle, and the noise hides the rest); the sampler's counts do.
+        chapter: 10,
+        file: "stages/stage10_area_light/src/cone.rs",
+        from: "let one_minus_cos = u1 * self.one_minus_cos_max;",
+        to: "let one_minus_cos = u1 * u1 * self.one_minus_cos_max;",
+        says: &[
+            "Cone::sample against the book's, 100 000 directions from each of 3 points: DIFFERS",
+            "in ring 1 of 8 of equal solid angle",
+        ],
+        passes: false,
+        picture: false,
+    },
+    Plant {
         chapter: 11,
         file: "stages/stage11_depth_of_field/src/lens.rs",
         from: "+ lens.aperture_radius * (a * camera.right() + b * camera.up());",

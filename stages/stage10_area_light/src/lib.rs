@@ -18,6 +18,7 @@ mod lamp;
 mod mistakes;
 mod options;
 mod path;
+pub mod sampler_check;
 mod scene;
 
 pub use chance::radiance_by_chance;

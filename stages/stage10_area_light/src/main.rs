@@ -6,5 +6,10 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    common::run::main::<stage10_area_light::Options>()
+    use common::cli::StageCommand;
+    let options: stage10_area_light::Options = common::cli::parse();
+    match options.check_sampler {
+        Some(draws) => stage10_area_light::sampler_check::main(draws),
+        None => common::run::run(options.common(), &options.stage()),
+    }
 }
