@@ -41,6 +41,22 @@ pub fn bin(d: DVec3, axis: DVec3, cos_max: f64, by_cos: bool) -> usize {
     band * SECTORS + sector
 }
 
+/// Cells across a side of the grid of [`grid_bin`].
+pub const CELLS: usize = 12;
+
+/// The bin of a point `(x, y)` in a grid of `CELLS` x `CELLS` over the square from
+/// `-half` to `half` on each side, or the last bin (`CELLS^2`) if outside it.
+pub fn grid_bin((x, y): (f64, f64), half: f64) -> usize {
+    let cell = |v: f64| {
+        let at = (v + half) / (2.0 * half) * CELLS as f64;
+        (at >= 0.0 && at < CELLS as f64).then_some(at as usize)
+    };
+    match (cell(x), cell(y)) {
+        (Some(i), Some(j)) => j * CELLS + i,
+        _ => CELLS * CELLS,
+    }
+}
+
 /// The line a stage prints for the counts of one sampler: its name, then the counts.
 pub fn line(name: &str, counts: &[u64]) -> String {
     let numbers: Vec<String> = counts.iter().map(u64::to_string).collect();

@@ -102,10 +102,8 @@ pub struct Sampled {
     pub draws: u32,
     /// The reference's counts for as many draws (the stage's own `sampler_check`).
     pub reference: fn(u32) -> Vec<u64>,
-    /// What the axes of its bins are ("normal").
-    pub axis: &'static str,
-    /// Where each band of its bins lies, in words, about the axis named.
-    pub band: fn(usize, &str) -> String,
+    /// Where each of its bins lies, in words.
+    pub place: fn(usize) -> String,
     /// What the report suggests when it fails.
     pub causes: &'static str,
 }
@@ -445,8 +443,7 @@ pub const CHAPTERS: &[Chapter] = &[
                 function: "cosine_direction",
                 draws: 100_000,
                 reference: stage8_indirect::sampler_check::counts,
-                axis: "normal",
-                band: crate::sampler::cosine_band,
+                place: crate::sampler::cosine_place,
                 causes: "the density must be cos(theta) / pi: cos(theta) = sqrt(r2), the angle around the normal 2 pi r1, each from its own uniform number, turned to the normal by the tangent frame",
             }),
             Check::Converged {
@@ -511,6 +508,22 @@ pub const CHAPTERS: &[Chapter] = &[
             ),
         ],
         checks: &[
+            Check::Sampler(Sampled {
+                name: "box_offset against the book's, 100 000 offsets of a box 1.5 pixels wide",
+                function: "box_offset",
+                draws: 100_000,
+                reference: stage9_antialiasing::sampler_check::box_counts,
+                place: crate::sampler::grid_place,
+                causes: "a box filter's offsets spread evenly over the square of its width, centred on the pixel: (u - 0.5) times the width, each way",
+            }),
+            Check::Sampler(Sampled {
+                name: "gaussian_offset against the book's, 100 000 offsets of a Gaussian of sigma 0.8",
+                function: "gaussian_offset",
+                draws: 100_000,
+                reference: stage9_antialiasing::sampler_check::gaussian_counts,
+                place: crate::sampler::grid_place,
+                causes: "a Gaussian's offsets are sigma times a pair of standard normal numbers (Box-Muller: sqrt(-2 ln u1) times the cosine and sine of 2 pi u2)",
+            }),
             Check::Converged {
                 name: "the chapter's figure: paths through the Gaussian filter",
                 arguments: "",
@@ -605,8 +618,7 @@ pub const CHAPTERS: &[Chapter] = &[
                 function: "Cone::sample",
                 draws: 100_000,
                 reference: stage10_area_light::sampler_check::counts,
-                axis: "cone",
-                band: crate::sampler::cone_band,
+                place: crate::sampler::cone_place,
                 causes: "directions must spread evenly over the cone's solid angle: 1 - cos(theta) uniform between 0 and 1 - cos(theta_max), not theta itself, and the angle around the axis 2 pi u2",
             }),
             Check::Converged {
@@ -665,6 +677,14 @@ pub const CHAPTERS: &[Chapter] = &[
             ),
         ],
         checks: &[
+            Check::Sampler(Sampled {
+                name: "disc_point against the book's, 100 000 points of the lens",
+                function: "disc_point",
+                draws: 100_000,
+                reference: stage11_depth_of_field::sampler_check::counts,
+                place: crate::sampler::grid_place,
+                causes: "points must spread evenly over the disc: a distance of sqrt(u1) from the centre (the area within s grows as s^2) and a uniform angle",
+            }),
             Check::Converged {
                 name: "the chapter's figure: the lens",
                 arguments: "",

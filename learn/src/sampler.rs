@@ -91,6 +91,32 @@ pub fn cosine_bands(band: usize) -> (f64, f64) {
     (edge(band), edge(band + 1))
 }
 
+/// Where bin `index` of a cosine sampler's counts is.
+pub fn cosine_place(index: usize) -> String {
+    place(index, "normal", cosine_band)
+}
+
+/// Where bin `index` of a cone sampler's counts is.
+pub fn cone_place(index: usize) -> String {
+    place(index, "cone", cone_band)
+}
+
+/// Where bin `index` of a grid of points (`common::histogram::grid_bin`) is: its
+/// cell, counted from the bottom left, or outside the grid.
+pub fn grid_place(index: usize) -> String {
+    use common::histogram::CELLS;
+    if index >= CELLS * CELLS {
+        return "outside the square the check counts in".to_string();
+    }
+    let (column, row) = (index % CELLS, index / CELLS);
+    let middle = |v: usize| 2.0 * (v as f64 + 0.5) / CELLS as f64 - 1.0;
+    format!(
+        "near ({:.2}, {:.2}) of the square the check counts in (-1 to 1 each way)",
+        middle(column),
+        middle(row)
+    )
+}
+
 /// A cosine-law band in words: "from 41 to 48 degrees from normal 2".
 pub fn cosine_band(band: usize, axis: &str) -> String {
     let (from, to) = cosine_bands(band);

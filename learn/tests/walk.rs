@@ -280,8 +280,21 @@ const PLANTS: &[Plant] = &[
         file: "stages/stage9_antialiasing/src/filter.rs",
         from: "(distance * cos, distance * sin)",
         to: "(distance * sin, distance * cos)",
-        says: &["All 3 checks of chapter 9 agree"],
+        says: &["All 5 checks of chapter 9 agree"],
         passes: true,
+        picture: false,
+    },
+    Plant {
+        // The wrong spread: a Gaussian of sigma / sqrt(2).
+        chapter: 9,
+        file: "stages/stage9_antialiasing/src/filter.rs",
+        from: "(-2.0 * libm::log(1.0 - u1)).sqrt()",
+        to: "(-libm::log(1.0 - u1)).sqrt()",
+        says: &[
+            "gaussian_offset against the book's, 100 000 offsets of a Gaussian of sigma 0.8: DIFFERS",
+            "Box-Muller",
+        ],
+        passes: false,
         picture: false,
     },
     Plant {
@@ -363,6 +376,20 @@ const PLANTS: &[Plant] = &[
         ],
         passes: false,
         picture: true,
+    },
+    Plant {
+        // Right disc, wrong density: the distance u1, not its square root, crowds the
+        // centre.
+        chapter: 11,
+        file: "stages/stage11_depth_of_field/src/lens.rs",
+        from: "let s = u1.sqrt();",
+        to: "let s = u1;",
+        says: &[
+            "disc_point against the book's, 100 000 points of the lens: DIFFERS",
+            "sqrt(u1)",
+        ],
+        passes: false,
+        picture: false,
     },
     Plant {
         chapter: 12,

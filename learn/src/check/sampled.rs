@@ -66,7 +66,7 @@ pub(super) fn check(
         lines.push(format!(
             "likely cause: your {} draws directions {} {times:.2} times too {how}: {}",
             sampled.function,
-            sampler::place(bin, sampled.axis, sampled.band),
+            (sampled.place)(bin),
             sampled.causes
         ));
     }

@@ -13,6 +13,7 @@
 mod lens;
 mod mistakes;
 mod options;
+pub mod sampler_check;
 mod scene;
 
 pub use lens::{Lens, disc_point, through_lens};

@@ -6,5 +6,10 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    common::run::main::<stage11_depth_of_field::Options>()
+    use common::cli::StageCommand;
+    let options: stage11_depth_of_field::Options = common::cli::parse();
+    match options.check_sampler {
+        Some(draws) => stage11_depth_of_field::sampler_check::main(draws),
+        None => common::run::run(options.common(), &options.stage()),
+    }
 }

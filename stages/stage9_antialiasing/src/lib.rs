@@ -18,6 +18,7 @@ mod magnify;
 mod mistakes;
 mod options;
 mod pixel;
+pub mod sampler_check;
 mod scene;
 
 pub use filter::{box_offset, filter_offset, filter_weight, gaussian_offset};

@@ -6,5 +6,10 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    common::run::main::<stage9_antialiasing::Options>()
+    use common::cli::StageCommand;
+    let options: stage9_antialiasing::Options = common::cli::parse();
+    match options.check_sampler {
+        Some(draws) => stage9_antialiasing::sampler_check::main(draws),
+        None => common::run::run(options.common(), &options.stage()),
+    }
 }

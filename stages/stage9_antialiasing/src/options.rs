@@ -56,6 +56,12 @@ pub struct Options {
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
     pub mistake: Option<Mistake>,
+
+    /// Instead of rendering, draw N samples with the chapter's samplers and print how
+    /// many fall in each bin (`cargo learn check` uses it)
+    #[arg(long, value_name = "N", hide = true,
+          value_parser = clap::value_parser!(u32).range(1..=10_000_000))]
+    pub check_sampler: Option<u32>,
 }
 
 /// Chapter 8's options for the paths of a pixel, shared by chapters 9 to 12.
