@@ -63,45 +63,47 @@ pub fn run(
     arguments: &[String],
     output: &Path,
 ) -> Result<Result<(), Stopped>, Failure> {
-    let program = binary(copy, stage);
-    let mut command = Command::new(&program);
-    command
-        .args(arguments)
-        .arg("--output")
-        .arg(output)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped());
-    let (running, stderr) = interrupt::spawn(&mut command).map_err(|e| {
-        Failure::io(format!("cannot run {}: {e}", program.display()))
-    })?;
-    let reader = std::thread::spawn(move || match stderr {
-        Some(pipe) => bounded(pipe, KEPT_OUTPUT),
-        None => String::new(),
-    });
-    let status = running
-        .wait(Some(TIME_LIMIT))
-        .map_err(|e| Failure::io(format!("cannot wait for {stage}: {e}")))?;
-    drop(running);
-    let stderr = reader.join().unwrap_or_default();
-    Ok(match status {
-        None => Err(Stopped(format!(
-            "did not finish within {} s: an endless loop? (a path whose bounces never run out, a recursion that never ends)",
-            TIME_LIMIT.as_secs()
-        ))),
-        Some(status) if status.success() => Ok(()),
-        Some(status) => Err(Stopped(why_stopped(&stderr, status.code()))),
+    let mut all = arguments.to_vec();
+    all.extend(["--output".to_string(), output.display().to_string()]);
+    Ok(match finish(copy, stage, &all)? {
+        Err(stopped) => Err(stopped),
+        Ok(ended) if ended.code == Some(0) => Ok(()),
+        Ok(ended) => Err(Stopped(why_stopped(&ended.stderr, ended.code))),
     })
 }
 
 /// Runs the learner's binary of `stage` with `arguments` for what it prints (a check the
-/// stage makes of itself, such as chapter 14's `--check-tree`): its exit code and its
-/// standard output, bounded as its error output is.
+/// stage makes of itself, such as chapter 14's `--check-tree`): its exit code, 0 or 1, and
+/// its standard output, bounded as its error output is.
 pub fn run_printing(
     copy: &LearnerCopy,
     stage: &str,
     arguments: &[String],
 ) -> Result<Result<(i32, String), Stopped>, Failure> {
+    Ok(match finish(copy, stage, arguments)? {
+        Err(stopped) => Err(stopped),
+        Ok(Ended {
+            code: Some(code @ (0 | 1)),
+            stdout,
+            ..
+        }) => Ok((code, stdout)),
+        Ok(ended) => Err(Stopped(why_stopped(&ended.stderr, ended.code))),
+    })
+}
+
+/// How a run of the learner's binary ended, with what it printed (bounded).
+struct Ended {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+/// Runs the learner's binary of `stage` to its end, or stops it after [`TIME_LIMIT`].
+fn finish(
+    copy: &LearnerCopy,
+    stage: &str,
+    arguments: &[String],
+) -> Result<Result<Ended, Stopped>, Failure> {
     let program = binary(copy, stage);
     let mut command = Command::new(&program);
     command
@@ -112,30 +114,36 @@ pub fn run_printing(
     let (running, stderr) = interrupt::spawn(&mut command).map_err(|e| {
         Failure::io(format!("cannot run {}: {e}", program.display()))
     })?;
-    let stdout = running.take_stdout();
-    let errors = std::thread::spawn(move || match stderr {
-        Some(pipe) => bounded(pipe, KEPT_OUTPUT),
-        None => String::new(),
-    });
-    let printed = std::thread::spawn(move || match stdout {
-        Some(pipe) => bounded(pipe, KEPT_OUTPUT),
-        None => String::new(),
-    });
+    let read = |pipe: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || match pipe {
+            Some(pipe) => bounded(pipe, KEPT_OUTPUT),
+            None => String::new(),
+        })
+    };
+    let printed = read(
+        running
+            .take_stdout()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let errors = read(stderr.map(|p| Box::new(p) as Box<dyn Read + Send>));
     let status = running
         .wait(Some(TIME_LIMIT))
         .map_err(|e| Failure::io(format!("cannot wait for {stage}: {e}")))?;
     drop(running);
-    let stderr = errors.join().unwrap_or_default();
-    let stdout = printed.join().unwrap_or_default();
+    let (stdout, stderr) = (
+        printed.join().unwrap_or_default(),
+        errors.join().unwrap_or_default(),
+    );
     Ok(match status {
         None => Err(Stopped(format!(
-            "did not finish within {} s: an endless loop?",
+            "did not finish within {} s: an endless loop? (a path whose bounces never run out, a recursion that never ends)",
             TIME_LIMIT.as_secs()
         ))),
-        Some(status) => match status.code() {
-            Some(code @ (0 | 1)) => Ok((code, stdout)),
-            code => Err(Stopped(why_stopped(&stderr, code))),
-        },
+        Some(status) => Ok(Ended {
+            code: status.code(),
+            stdout,
+            stderr,
+        }),
     })
 }
 
