@@ -65,6 +65,9 @@ pub enum Check {
     /// A sampler of the chapter against the book's, by a chi-square test of the counts
     /// the learner's binary prints (`--check-sampler`).
     Sampler(Sampled),
+    /// A deterministic function of the chapter against the book's, case by case, on
+    /// what the learner's binary prints (`--check-functions`).
+    Functions(Called),
     /// Chapter 14's tree against testing every triangle, by the learner's own binary
     /// (`--check-tree`): `rays` random rays through each mesh of the scene these
     /// arguments make, every answer the same to the bit.
@@ -106,6 +109,45 @@ pub struct Sampled {
     pub place: fn(usize) -> String,
     /// What the report suggests when it fails.
     pub causes: &'static str,
+}
+
+/// A deterministic function to check, and how to tell of it.
+#[derive(Clone, Copy, Debug)]
+pub struct Called {
+    /// What the check is called in the report.
+    pub name: &'static str,
+    /// The function.
+    pub function: &'static str,
+    /// How many cases.
+    pub count: u32,
+    /// The book's answers, a line a case (the stage's own `function_check`).
+    pub reference: fn(u32) -> Vec<String>,
+    /// Case `k` of `count`'s inputs, in words.
+    pub inputs: fn(u32, usize) -> String,
+    /// What the report suggests when a case differs.
+    pub causes: &'static str,
+}
+
+impl PartialEq for Called {
+    fn eq(&self, other: &Called) -> bool {
+        (self.name, self.function, self.count)
+            == (other.name, other.function, other.count)
+    }
+}
+
+impl Eq for Called {}
+
+/// Case `k` of chapter 6's `refract` check, in words.
+fn refract_inputs(count: u32, k: usize) -> String {
+    let cases = stage6_refraction::function_check::cases(count);
+    match cases.get(k) {
+        Some((i, n, eta)) => format!(
+            "i = {:?}, n = {:?}, eta = {eta} (case {k})",
+            i.to_array(),
+            n.to_array()
+        ),
+        None => format!("case {k}"),
+    }
 }
 
 /// Two checks of samplers are the same when they check the same function the same way.
@@ -395,6 +437,14 @@ pub const CHAPTERS: &[Chapter] = &[
             ),
         ],
         checks: &[
+            Check::Functions(Called {
+                name: "refract against the book's, 3000 cases, 1125 of them past the critical angle",
+                function: "refract",
+                count: 3000,
+                reference: stage6_refraction::function_check::lines,
+                inputs: refract_inputs,
+                causes: "the refracted direction is eta (i - <i, n> n) - sqrt(1 - eta^2 (1 - <i, n>^2)) n, and there is none (total internal reflection) when the square root's argument is negative",
+            }),
             Check::Figure("fig07-refraction.png"),
             Check::Figure("ch6-bubble.png"),
         ],

@@ -22,6 +22,10 @@ pub const TIME_LIMIT: Duration = Duration::from_secs(300);
 /// stage that prints without end costs no more than twice this.
 pub const KEPT_OUTPUT: usize = 16 * 1024;
 
+/// The same for the report a stage prints of its own check (`--check-functions`): large
+/// enough for every case's line, still bounded.
+pub const KEPT_REPORT: usize = 8 * 1024 * 1024;
+
 /// Builds the learner's `stage` (dev profile, offline); cargo's messages go to the terminal.
 pub fn build(
     copy: &LearnerCopy,
@@ -65,7 +69,7 @@ pub fn run(
 ) -> Result<Result<(), Stopped>, Failure> {
     let mut all = arguments.to_vec();
     all.extend(["--output".to_string(), output.display().to_string()]);
-    Ok(match finish(copy, stage, &all)? {
+    Ok(match finish(copy, stage, &all, KEPT_OUTPUT)? {
         Err(stopped) => Err(stopped),
         Ok(ended) if ended.code == Some(0) => Ok(()),
         Ok(ended) => Err(Stopped(why_stopped(&ended.stderr, ended.code))),
@@ -80,7 +84,7 @@ pub fn run_printing(
     stage: &str,
     arguments: &[String],
 ) -> Result<Result<(i32, String), Stopped>, Failure> {
-    Ok(match finish(copy, stage, arguments)? {
+    Ok(match finish(copy, stage, arguments, KEPT_REPORT)? {
         Err(stopped) => Err(stopped),
         Ok(Ended {
             code: Some(code @ (0 | 1)),
@@ -103,6 +107,7 @@ fn finish(
     copy: &LearnerCopy,
     stage: &str,
     arguments: &[String],
+    kept: usize,
 ) -> Result<Result<Ended, Stopped>, Failure> {
     let program = binary(copy, stage);
     let mut command = Command::new(&program);
@@ -114,9 +119,9 @@ fn finish(
     let (running, stderr) = interrupt::spawn(&mut command).map_err(|e| {
         Failure::io(format!("cannot run {}: {e}", program.display()))
     })?;
-    let read = |pipe: Option<Box<dyn Read + Send>>| {
+    let read = |pipe: Option<Box<dyn Read + Send>>, limit: usize| {
         std::thread::spawn(move || match pipe {
-            Some(pipe) => bounded(pipe, KEPT_OUTPUT),
+            Some(pipe) => bounded(pipe, limit),
             None => String::new(),
         })
     };
@@ -124,8 +129,12 @@ fn finish(
         running
             .take_stdout()
             .map(|p| Box::new(p) as Box<dyn Read + Send>),
+        kept,
     );
-    let errors = read(stderr.map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let errors = read(
+        stderr.map(|p| Box::new(p) as Box<dyn Read + Send>),
+        KEPT_OUTPUT,
+    );
     let status = running
         .wait(Some(TIME_LIMIT))
         .map_err(|e| Failure::io(format!("cannot wait for {stage}: {e}")))?;

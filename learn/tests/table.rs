@@ -81,7 +81,8 @@ fn the_chapters_follow_the_stages_and_check_their_own_figures() {
                 Check::Exact { .. }
                 | Check::Converged { .. }
                 | Check::Tree { .. }
-                | Check::Sampler(_) => vec![],
+                | Check::Sampler(_)
+                | Check::Functions(_) => vec![],
             };
             for file in files {
                 let figure = FIGURES.iter().find(|f| f.file == file);
@@ -113,7 +114,8 @@ fn every_figure_of_a_chapter_is_checked() {
             Check::Exact { .. }
             | Check::Converged { .. }
             | Check::Tree { .. }
-            | Check::Sampler(_) => true,
+            | Check::Sampler(_)
+            | Check::Functions(_) => true,
         });
         assert!(
             checked,

@@ -156,6 +156,20 @@ const PLANTS: &[Plant] = &[
         picture: true,
     },
     Plant {
+        // No total internal reflection: Figure 7 cannot show it (no ray there meets the
+        // glass past the critical angle); the function's own cases do.
+        chapter: 6,
+        file: "stages/stage6_refraction/src/refract.rs",
+        from: "    if sin2_t > 1.0 {\n        // sin(theta2) would exceed 1: the light is reflected, not refracted.\n        return None;\n    }\n",
+        to: "",
+        says: &[
+            "refract against the book's, 3000 cases, 1125 of them past the critical angle: DIFFERS",
+            "the book's gives no direction (None)",
+        ],
+        passes: false,
+        picture: false,
+    },
+    Plant {
         chapter: 7,
         file: "common/src/encode.rs",
         from: "libm::pow(clamped, 1.0 / gamma)",

@@ -4,6 +4,7 @@
 mod converged;
 mod exact;
 mod figure;
+mod functions;
 mod sampled;
 mod speckled;
 mod tree;
@@ -160,6 +161,9 @@ pub fn run(
                 arguments,
                 rays,
             } => (name.to_string(), tree::check(&context, arguments, rays)?),
+            Check::Functions(ref called) => {
+                (called.name.to_string(), functions::check(&context, called)?)
+            }
             Check::Sampler(ref sampled) => {
                 (sampled.name.to_string(), sampled::check(&context, sampled)?)
             }

@@ -5,5 +5,10 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    common::run::main::<stage6_refraction::Options>()
+    use common::cli::StageCommand;
+    let options: stage6_refraction::Options = common::cli::parse();
+    match options.check_functions {
+        Some(count) => stage6_refraction::function_check::main(count),
+        None => common::run::run(options.common(), &options.stage()),
+    }
 }
