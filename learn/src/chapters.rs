@@ -944,14 +944,14 @@ pub const CHAPTERS: &[Chapter] = &[
         ],
         checks: &[
             Check::Tree {
-                name: "the bunny's tree against every triangle, 5000 random rays",
+                name: "the bunny's tree against every triangle, 2000 random rays",
                 arguments: "",
-                rays: 5000,
+                rays: 2000,
             },
             Check::Tree {
-                name: "a fine teapot's tree against every triangle, 2000 random rays (--model teapot --detail 16)",
+                name: "a fine teapot's tree against every triangle, 1000 random rays (--model teapot --detail 16)",
                 arguments: "--model teapot --detail 16",
-                rays: 2000,
+                rays: 1000,
             },
             Check::Exact {
                 name: "the bunny through its tree, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre)",

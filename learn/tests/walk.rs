@@ -499,7 +499,7 @@ const PLANTS: &[Plant] = &[
         from: "                        closest = Some((index, hit));\n",
         to: "                        return Some((index, hit));\n",
         says: &[
-            "the bunny's tree against every triangle, 5000 random rays: DIFFERS",
+            "the bunny's tree against every triangle, 2000 random rays: DIFFERS",
             "your tree's closest hit is",
             "likely cause: the walk must visit every box",
         ],
