@@ -31,6 +31,18 @@ fn new_copy(name: &str, chapter: u32) -> (PathBuf, String) {
     (root, arg)
 }
 
+/// A new copy for chapter 1 in a fresh folder named `name`, its functions the book's.
+fn solved_copy(name: &str) -> (PathBuf, String) {
+    let (root, copy) = new_copy(name, 1);
+    let chapter = &CHAPTERS[0];
+    for function in chapter.functions {
+        let name = unique_name(chapter, function);
+        let (code, text) = learn(&["solution", &name, "--apply", "--copy", &copy]);
+        assert_eq!(code, 0, "{text}");
+    }
+    (root, copy)
+}
+
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).expect("readable")
 }
@@ -166,13 +178,7 @@ fn running(program: &Path) -> Vec<u32> {
 #[cfg(target_os = "linux")]
 #[test]
 fn ctrl_c_ends_a_stuck_check_and_the_learners_stage_within_a_second() {
-    let (root, copy) = new_copy("keep-interrupt", 1);
-    let chapter = &CHAPTERS[0];
-    for function in chapter.functions {
-        let name = unique_name(chapter, function);
-        let (code, text) = learn(&["solution", &name, "--apply", "--copy", &copy]);
-        assert_eq!(code, 0, "{text}");
-    }
+    let (root, copy) = solved_copy("keep-interrupt");
     // A pixel that never ends.
     edit(
         &root,
@@ -236,13 +242,7 @@ fn ctrl_c_ends_a_stuck_check_and_the_learners_stage_within_a_second() {
 
 #[test]
 fn watch_checks_again_when_a_file_is_saved() {
-    let (root, copy) = new_copy("keep-watch", 1);
-    let chapter = &CHAPTERS[0];
-    for function in chapter.functions {
-        let name = unique_name(chapter, function);
-        let (code, text) = learn(&["solution", &name, "--apply", "--copy", &copy]);
-        assert_eq!(code, 0, "{text}");
-    }
+    let (root, copy) = solved_copy("keep-watch");
     let mut watch = Command::new(env!("CARGO_BIN_EXE_learn"))
         .args(["watch", &copy, "--size", "16", "--rounds", "2"])
         .current_dir(env!("CARGO_TARGET_TMPDIR"))

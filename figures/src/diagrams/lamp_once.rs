@@ -132,11 +132,11 @@ pub fn draw() -> String {
     svg.arrow(at(s.camera), at(s.point), &RAY.width(2.2));
     svg.id("shadow")
         .line(at(s.point), at(s.aimed), &TO_LIGHT.width(2.0).dashed());
-    let t = s
-        .lamp
-        .intersect(&s.bounce)
-        .expect("the bounce meets the lamp");
-    let met = s.bounce.at(t);
+    let on_lamp = |ray: &Ray| {
+        let t = s.lamp.intersect(ray).expect("the ray meets the lamp");
+        ray.at(t)
+    };
+    let met = on_lamp(&s.bounce);
     svg.id("bounce")
         .arrow(at(s.point), at(met), &Pen::solid(BLUE, 2.2));
     svg.circle(at(met), 8.0, Some(&Pen::solid(GREY, 2.0)), "white");
@@ -150,11 +150,7 @@ pub fn draw() -> String {
     // The path by way of the mirror.
     let on_mirror = s.reflected.origin;
     svg.arrow(at(s.camera), at(on_mirror), &RAY.width(2.2));
-    let t = s
-        .lamp
-        .intersect(&s.reflected)
-        .expect("the reflection meets the lamp");
-    let seen = s.reflected.at(t);
+    let seen = on_lamp(&s.reflected);
     svg.id("reflected")
         .arrow(at(on_mirror), at(seen), &RAY.width(2.2));
     svg.dot(at(seen), 7.0, ORANGE);
