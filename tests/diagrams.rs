@@ -721,3 +721,28 @@ fn the_lamp_is_met_by_the_bounce_and_by_the_mirror_s_reflection_and_the_camera_s
         assert!(svg.contains(&format!(r#"id="{id}""#)), "{id}");
     }
 }
+
+#[test]
+fn the_convergence_plot_is_drawn_from_its_measurements() {
+    let figures = folder().join("..");
+    let text = std::fs::read_to_string(figures.join("convergence.json"))
+        .expect("book/src/figures/convergence.json");
+    let measured: figures::convergence::Convergence =
+        serde_json::from_str(&text).expect("convergence.json");
+    let committed = std::fs::read_to_string(figures.join("convergence.svg"))
+        .expect("book/src/figures/convergence.svg");
+    assert_eq!(
+        committed,
+        figures::convergence::plot_svg(&measured),
+        "convergence.svg is not what its measurements draw: make it again with \
+         `cargo run -p figures -- --book --diagrams-only`"
+    );
+    // Every tick is labelled, on both axes, in text a reader can see.
+    for label in ["1", "10", "1000", "0.001", "0.01", "0.1"] {
+        assert!(
+            committed.contains(&format!(">{label}</text>")),
+            "no tick labelled {label}"
+        );
+    }
+    assert!(!committed.contains("font-size=\"9"), "text below 12 px");
+}

@@ -5,11 +5,14 @@
 use std::path::Path;
 use std::time::Instant;
 
+use common::glam::DVec2;
 use common::render::{Watch, render};
 use common::{Image, Stage};
-use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 use stage8_indirect::Stage8;
+
+use crate::diagrams::style::{BLUE, GREY, INK, LABEL, NOTE, WIDTH};
+use crate::diagrams::svg::{Anchor, Colour, Pen, Svg};
 
 /// Width and height of the images compared (smaller than the figures, so that the
 /// reference, with its many samples, takes under a minute).
@@ -127,67 +130,126 @@ pub fn measure(threads: usize, mut progress: impl FnMut(&str)) -> Convergence {
     }
 }
 
-/// Draws the measured errors on log-log axes, with the line `e1 / sqrt(n)` through
-/// the first.
+/// The plot's axes: samples per pixel from 1 to 1000, the error from 0.001 to 0.2,
+/// both on logarithmic scales.
+const X_RANGE: (f64, f64) = (1.0, 1000.0);
+const Y_RANGE: (f64, f64) = (0.001, 0.2);
+
+/// The labelled ticks: 1, 2 and 5 in every decade.
+const X_TICKS: [f64; 10] =
+    [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0];
+const Y_TICKS: [f64; 8] = [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2];
+
+/// The plot's area in the picture: its top-left corner and size.
+const CORNER: DVec2 = DVec2::new(96.0, 20.0);
+const AREA: DVec2 = DVec2::new(520.0, 340.0);
+
+/// The picture's point of (n, error), on the logarithmic axes.
+fn plot_point(n: f64, error: f64) -> DVec2 {
+    let along = |v: f64, (low, high): (f64, f64)| {
+        (libm::log10(v) - libm::log10(low)) / (libm::log10(high) - libm::log10(low))
+    };
+    DVec2::new(
+        CORNER.x + along(n, X_RANGE) * AREA.x,
+        CORNER.y + (1.0 - along(error, Y_RANGE)) * AREA.y,
+    )
+}
+
+/// A tick's label: `1`, `20`, `0.005`, as short as the number allows.
+fn tick_label(v: f64) -> String {
+    let text = format!("{v:.3}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    text.to_string()
+}
+
+/// The measured errors on log-log axes, with the line `e1 / sqrt(n)` through the
+/// first, as an SVG picture (the same bytes for the same measurements).
+pub fn plot_svg(convergence: &Convergence) -> String {
+    let mut svg = Svg::new(
+        WIDTH,
+        432.0,
+        "RMS error of chapter 8's image against the number of samples per pixel, on log-log axes, beside the line 1 / sqrt(n) through the first point",
+    );
+    let grid = Pen::solid(GREY, 0.5);
+    let axis = Pen::solid(INK, 1.6);
+    for x in X_TICKS {
+        svg.line(plot_point(x, Y_RANGE.0), plot_point(x, Y_RANGE.1), &grid);
+        svg.text(
+            plot_point(x, Y_RANGE.0) + DVec2::new(0.0, 24.0),
+            &tick_label(x),
+            &NOTE.anchor(Anchor::Middle),
+        );
+    }
+    for y in Y_TICKS {
+        svg.line(plot_point(X_RANGE.0, y), plot_point(X_RANGE.1, y), &grid);
+        svg.text(
+            plot_point(X_RANGE.0, y) + DVec2::new(-10.0, 6.0),
+            &tick_label(y),
+            &NOTE.anchor(Anchor::End),
+        );
+    }
+    svg.line(
+        plot_point(X_RANGE.0, Y_RANGE.0),
+        plot_point(X_RANGE.1, Y_RANGE.0),
+        &axis,
+    );
+    svg.line(
+        plot_point(X_RANGE.0, Y_RANGE.0),
+        plot_point(X_RANGE.0, Y_RANGE.1),
+        &axis,
+    );
+    svg.text(
+        DVec2::new(CORNER.x + AREA.x / 2.0, CORNER.y + AREA.y + 56.0),
+        "samples per pixel, n",
+        &LABEL.anchor(Anchor::Middle),
+    );
+    svg.text_turned(
+        DVec2::new(24.0, CORNER.y + AREA.y / 2.0),
+        std::f64::consts::FRAC_PI_2,
+        "RMS error",
+        &LABEL.anchor(Anchor::Middle),
+    );
+    if let Some(first) = convergence.points.first() {
+        // A wide pale band under the measured line, which follows it so closely
+        // that a thin one would be hidden.
+        let line: Vec<DVec2> = (0..=30)
+            .map(|i| libm::pow(10.0, f64::from(i) / 10.0))
+            .map(|n| plot_point(n, first.rms_error / libm::sqrt(n)))
+            .collect();
+        svg.polyline(&line, &Pen::solid(BAND, 9.0));
+    }
+    let measured: Vec<DVec2> = convergence
+        .points
+        .iter()
+        .map(|p| plot_point(f64::from(p.samples), p.rms_error))
+        .collect();
+    svg.polyline(&measured, &Pen::solid(BLUE, 2.4));
+    for &p in &measured {
+        svg.dot(p, 4.0, BLUE);
+    }
+    // The key, in the empty upper right.
+    let key = plot_point(60.0, 0.15);
+    svg.line(key, key + DVec2::new(36.0, 0.0), &Pen::solid(BAND, 9.0));
+    svg.text(
+        key + DVec2::new(46.0, 6.0),
+        "1 / sqrt(n)",
+        &NOTE.colour(INK),
+    );
+    let key = key + DVec2::new(0.0, 30.0);
+    svg.line(key, key + DVec2::new(36.0, 0.0), &Pen::solid(BLUE, 2.4));
+    svg.dot(key + DVec2::new(18.0, 0.0), 4.0, BLUE);
+    svg.text(key + DVec2::new(46.0, 6.0), "measured", &NOTE.colour(INK));
+    svg.finish()
+}
+
+/// The pale red of the `1 / sqrt(n)` band.
+const BAND: Colour = Colour::hex(0xf4a3a3);
+
+/// Writes [`plot_svg`] to `path`, whole or not at all.
 pub fn plot(
     convergence: &Convergence,
     path: &Path,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    let points: Vec<(f64, f64)> = convergence
-        .points
-        .iter()
-        .map(|p| (f64::from(p.samples), p.rms_error))
-        .collect();
-    let first = points.first().ok_or("no points")?.1;
-    let last = points.last().ok_or("no points")?;
-    let (y_low, y_high) = (last.1 / 2.0, first * 2.0);
-    let mut svg = String::new();
-    let root = SVGBackend::with_string(&mut svg, (640, 440)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Error against a 16384-sample reference (128 x 128)",
-            ("sans-serif", 18),
-        )
-        .margin(16)
-        .x_label_area_size(44)
-        .y_label_area_size(64)
-        .build_cartesian_2d(
-            (1f64..1000f64).log_scale(),
-            (y_low..y_high).log_scale(),
-        )?;
-    chart
-        .configure_mesh()
-        .x_desc("samples per pixel, n")
-        .y_desc("RMS error (linear radiance)")
-        .draw()?;
-    let line: Vec<(f64, f64)> = (0..=30)
-        .map(|i| libm::pow(10.0, f64::from(i) / 10.0))
-        .map(|n| (n, first / n.sqrt()))
-        .collect();
-    // A wide pale band under the measured line, which follows it so closely that a
-    // thin one would be hidden.
-    let band = RGBColor(255, 150, 150).stroke_width(8);
-    chart
-        .draw_series(LineSeries::new(line, band))?
-        .label("1 / sqrt(n), through n = 1")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], band));
-    chart
-        .draw_series(LineSeries::new(points.clone(), BLUE.stroke_width(2)))?
-        .label("measured")
-        .legend(|(x, y)| {
-            PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2))
-        });
-    chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))?;
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE)
-        .border_style(BLACK)
-        .draw()?;
-    root.present()?;
-    drop(chart);
-    drop(root);
-    crate::write::atomically(path, svg.as_bytes())?;
+    crate::write::atomically(path, plot_svg(convergence).as_bytes())?;
     Ok(())
 }

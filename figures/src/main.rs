@@ -68,6 +68,12 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
     for file in figures::diagrams::write_all(out)? {
         println!("{}/{file} written", figures::diagrams::FOLDER);
     }
+    // The convergence plot is drawn again from the measurements kept beside it.
+    if let Ok(text) = std::fs::read_to_string(out.join("convergence.json")) {
+        let kept: convergence::Convergence = serde_json::from_str(&text)?;
+        convergence::plot(&kept, &out.join("convergence.svg"))?;
+        println!("convergence.svg written");
+    }
     if options.diagrams_only {
         return Ok(());
     }
