@@ -746,3 +746,82 @@ fn the_convergence_plot_is_drawn_from_its_measurements() {
     }
     assert!(!committed.contains("font-size=\"9"), "text below 12 px");
 }
+
+#[test]
+fn the_penumbra_is_where_chapter_10s_shadow_rays_are_partly_stopped() {
+    use common::{Material, PointLight, Ray, Sphere};
+    use figures::diagrams::penumbra::{BALL, LAMP, ends, hidden, point_edges};
+    use stage10_area_light::{Cone, Lamp};
+    let svg = drawn("penumbra.svg");
+    let (lamp_centre, lamp_radius) = circle(&svg, "lamp");
+    let (ball_centre, ball_radius) = circle(&svg, "ball");
+    // Each drawn edge touches both circles.
+    for k in 0..4 {
+        let edge = line(&svg, &format!("edge-{k}"));
+        for (centre, radius, what) in [
+            (lamp_centre, lamp_radius, "lamp"),
+            (ball_centre, ball_radius, "ball"),
+        ] {
+            let distance = off_line(centre, edge);
+            assert!(
+                (distance - radius).abs() < 0.05,
+                "edge-{k} passes {distance} from the {what}'s centre, radius {radius}"
+            );
+        }
+    }
+    let [a, b, c, d] = ends();
+    assert!(a < b && b < c && c < d, "{a} {b} {c} {d}");
+    // The point light's hard edges lie inside the penumbras, one on each side.
+    let [p, q] = point_edges();
+    let (p, q) = (p.min(q), p.max(q));
+    assert!(a < p && p < b, "{p} not in the first penumbra ({a}, {b})");
+    assert!(c < q && q < d, "{q} not in the second penumbra ({c}, {d})");
+    // The chapter's own sampler, in 3-D: from the floor's points in the drawing's
+    // plane, the share of shadow rays the ball stops is what the drawing says.
+    let light = PointLight {
+        position: DVec3::new(LAMP.0.x, LAMP.0.y, 0.0),
+        power: 1.0,
+        radius: LAMP.1,
+    };
+    let lamp = Lamp::of(&light).expect("a lamp");
+    let grey = Material::Diffuse {
+        albedo: DVec3::splat(0.5),
+    };
+    let ball =
+        Sphere::new("ball", DVec3::new(BALL.0.x, BALL.0.y, 0.0), BALL.1, grey);
+    let stopped = |x: f64| {
+        let p = DVec3::new(x, 0.0, 0.0);
+        let cone = Cone::towards(&lamp, p).expect("outside the lamp");
+        let mut rng = PixelRng::new(0, 0, 0, 0);
+        let draws = 4000;
+        let blocked = (0..draws)
+            .filter(|_| {
+                let (direction, distance) = cone.sample(&mut rng);
+                matches!(ball.intersect(&Ray::new(p, direction)), Some(t) if t < distance)
+            })
+            .count();
+        blocked as f64 / f64::from(draws)
+    };
+    for (x, region) in [
+        (0.5 * (b + c), "umbra"),
+        (0.5 * (a + b), "first penumbra"),
+        (0.5 * (c + d), "second penumbra"),
+        (d + 5.0, "lit floor"),
+        (a - 5.0, "lit floor under the ball"),
+    ] {
+        let share = stopped(x);
+        let drawn = hidden(x);
+        match region {
+            "umbra" => {
+                assert!(share == 1.0 && drawn == 1.0, "{region}: {share} {drawn}")
+            }
+            r if r.starts_with("lit") => {
+                assert!(share == 0.0 && drawn == 0.0, "{region}: {share} {drawn}")
+            }
+            _ => assert!(
+                share > 0.02 && share < 0.98 && drawn > 0.0 && drawn < 1.0,
+                "{region}: {share} of the shadow rays stopped, {drawn} drawn hidden"
+            ),
+        }
+    }
+}

@@ -127,9 +127,8 @@ fn render_with<C: StageCommand>(
         C::try_parse_from(args).map_err(|e| FigureError(e.to_string()))?;
     let (stage, common) = (command.stage(), command.common());
     let scene = match &common.scene {
-        Some(path) => {
-            scene_file::load(path).map_err(|e| FigureError(e.to_string()))?
-        }
+        Some(path) => scene_file::load(&from_the_root(path))
+            .map_err(|e| FigureError(e.to_string()))?,
         None => stage.scene(),
     };
     check_scene(&stage, &scene).map_err(FigureError)?;
@@ -156,4 +155,17 @@ fn render_with<C: StageCommand>(
         seconds,
         rays: rendered.rays,
     })
+}
+
+/// A scene file named in a figure's arguments, which are a command run at the
+/// repository's root: a relative path is taken from there, wherever the figures'
+/// code runs (the tests run in their own crate's folder).
+fn from_the_root(path: &std::path::Path) -> std::path::PathBuf {
+    if path.is_relative() {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("..")
+            .join(path)
+    } else {
+        path.to_path_buf()
+    }
 }

@@ -16,6 +16,7 @@ pub mod lamp_cone;
 pub mod lamp_once;
 pub mod normal;
 pub mod path;
+pub mod penumbra;
 pub mod pixel_filter;
 pub mod ray_sphere;
 pub mod reflection;
@@ -47,7 +48,7 @@ pub struct Diagram {
 pub const FOLDER: &str = "diagrams";
 
 /// Every diagram, in the book's order.
-pub const DIAGRAMS: [Diagram; 21] = [
+pub const DIAGRAMS: [Diagram; 22] = [
     Diagram {
         file: "sphere-uv.svg",
         chapter: 15,
@@ -89,6 +90,12 @@ pub const DIAGRAMS: [Diagram; 21] = [
         chapter: 11,
         caption: thin_lens::CAPTION,
         draw: thin_lens::draw,
+    },
+    Diagram {
+        file: "penumbra.svg",
+        chapter: 10,
+        caption: penumbra::CAPTION,
+        draw: penumbra::draw,
     },
     Diagram {
         file: "lamp-cone.svg",

@@ -10,7 +10,7 @@ use crate::{Mistake, Stage10};
 
 /// Chapter 10, a spherical lamp: soft shadows by next-event estimation.
 ///
-/// Run with no options to render the chapter's figure (a lamp of radius 5, 100
+/// Run with no options to render the chapter's figure (a lamp of radius 8, 100
 /// paths per pixel) to renders/stage10_area_light.png; --lamp-radius 0 gives
 /// chapter 9's figure, bit for bit. This chapter runs its own code (no fast
 /// engine).
