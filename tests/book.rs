@@ -406,3 +406,57 @@ fn the_part_two_listings_show_the_plain_code() {
         }
     }
 }
+
+/// Whether `word` (between backticks) is a test's name: four or more words joined by
+/// underscores, as the course names its tests.
+fn is_test_name(word: &str) -> bool {
+    word.split('_').count() >= 4
+        && word
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+}
+
+#[test]
+fn every_chapter_ends_with_how_we_know_and_keeps_test_names_there() {
+    let mut wrong = Vec::new();
+    for (path, text) in chapters() {
+        let name = path
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .to_string();
+        if !name.starts_with("chapter") {
+            continue;
+        }
+        let Some(box_start) = text.find("\n## How we know\n") else {
+            wrong.push(format!("{name}: no section \"How we know\""));
+            continue;
+        };
+        if text[box_start + 1..].contains("\n## ") {
+            wrong.push(format!("{name}: \"How we know\" is not its last section"));
+        }
+        let inside = &text[box_start..];
+        if !inside.contains("<div class=\"how-we-know\">")
+            || !inside.contains("cargo test")
+        {
+            wrong.push(format!("{name}: \"How we know\" names no test to run"));
+        }
+        // Before the box, test names and `cargo test` belong only to the exercises,
+        // which may ask the reader to run a test.
+        let before = &text[..box_start];
+        let exercises = before.find("\n## Exercises\n").unwrap_or(before.len());
+        let prose = &before[..exercises];
+        for (k, word) in prose.split('`').enumerate() {
+            if k % 2 == 1 && (is_test_name(word) || word.starts_with("cargo test"))
+            {
+                wrong.push(format!("{name}: `{word}` in the running text"));
+            }
+        }
+        for (k, word) in before[exercises..].split('`').enumerate() {
+            if k % 2 == 1 && is_test_name(word) {
+                wrong.push(format!("{name}: `{word}` in the exercises"));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
