@@ -312,7 +312,7 @@ fn chapter_12_s_furnace_figures() {
         let text = n.to_string();
         let mut out = String::new();
         for (k, c) in text.chars().enumerate() {
-            if k > 0 && (text.len() - k) % 3 == 0 {
+            if k > 0 && (text.len() - k).is_multiple_of(3) {
                 out.push(' ');
             }
             out.push(c);
@@ -352,7 +352,7 @@ fn chapter_8_s_wrong_density_and_chapter_9_s_fourth_moment() {
     assert!((integral - 4.0 / 3.0).abs() < 1e-9, "{integral}");
     // A uniform distribution on [-w, w]: variance w^2 / 3, fourth moment w^4 / 5, so
     // the fourth moment is 9/5 of the variance squared.
-    let ratio = (1.0f64 / 5.0) / (1.0 / 3.0f64).powi(2);
+    let ratio = (1.0f64 / 5.0) / ((1.0 / 3.0) * (1.0 / 3.0));
     on_their_pages(&[
         (
             "chapter8-indirect.md",
