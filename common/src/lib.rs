@@ -11,6 +11,7 @@
 
 pub mod allocator;
 pub mod camera;
+pub mod cases;
 pub mod encode;
 pub mod feature;
 pub mod files;

@@ -93,7 +93,7 @@ impl Picture {
 
     /// Texel (column x, row y), the columns wrapping around and the rows stopping
     /// at the edges.
-    fn texel(&self, x: i64, y: i64) -> DVec3 {
+    pub fn texel(&self, x: i64, y: i64) -> DVec3 {
         let x = x.rem_euclid(self.width as i64) as usize;
         let y = y.clamp(0, self.height as i64 - 1) as usize;
         self.texels[y * self.width + x]

@@ -32,7 +32,16 @@ use stop::Signal;
 /// its stage.
 pub fn main<C: StageCommand>() -> ExitCode {
     let command: C = crate::cli::parse();
-    run_noting(command.common(), &command.stage(), command.note())
+    run_command(&command)
+}
+
+/// Runs a parsed command line: the chapter's function checks with
+/// `--check-functions N` ([`StageCommand::cases`]), else the render ([`run`]).
+pub fn run_command<C: StageCommand>(command: &C) -> ExitCode {
+    match command.common().check_functions {
+        Some(count) => crate::cases::main(|| C::cases(count)),
+        None => run_noting(command.common(), &command.stage(), command.note()),
+    }
 }
 
 /// Runs a stage as a command-line tool: reads or builds the scene, renders it and

@@ -61,7 +61,7 @@ fn bernstein(t: f64) -> ([f64; 4], [f64; 4]) {
 // ANCHOR: patch_point
 /// The point of the patch at `(u, v)` and the two derivatives there, `dP/du` and
 /// `dP/dv`.
-fn patch_point(patch: &[DVec3; 16], u: f64, v: f64) -> (DVec3, DVec3, DVec3) {
+pub fn patch_point(patch: &[DVec3; 16], u: f64, v: f64) -> (DVec3, DVec3, DVec3) {
     let (bu, du) = bernstein(u);
     let (bv, dv) = bernstein(v);
     let (mut point, mut along_u, mut along_v) =

@@ -18,6 +18,14 @@ pub struct Chapter {
     pub page: &'static str,
     /// The functions the learner writes.
     pub functions: &'static [Function],
+    /// The functions whose right answers differ from the book's case by case, and so
+    /// are checked by what they do, not by their cases: those that draw random
+    /// numbers (the paths, the loops that follow them, the pixel's mean), checked by
+    /// the chapter's converged and exact images, and chapter 14's tree, whose shape
+    /// is the learner's own, checked by the tree check (same hits as every triangle).
+    /// Every other function has its cases in a [`Check::Functions`] or a
+    /// [`Check::Sampler`].
+    pub by_what_they_do: &'static [&'static str],
     /// How the chapter's figures are checked.
     pub checks: &'static [Check],
 }
@@ -111,44 +119,28 @@ pub struct Sampled {
     pub causes: &'static str,
 }
 
-/// A deterministic function to check, and how to tell of it.
+/// The deterministic functions of a chapter to check, and how to tell of them.
 #[derive(Clone, Copy, Debug)]
 pub struct Called {
     /// What the check is called in the report.
     pub name: &'static str,
-    /// The function.
-    pub function: &'static str,
-    /// How many cases.
+    /// The functions, as in the chapter's list, each with what the report suggests
+    /// when one of its cases differs.
+    pub functions: &'static [(&'static str, &'static str)],
+    /// How many cases of each.
     pub count: u32,
-    /// The book's answers, a line a case (the stage's own `function_check`).
-    pub reference: fn(u32) -> Vec<String>,
-    /// Case `k` of `count`'s inputs, in words.
-    pub inputs: fn(u32, usize) -> String,
-    /// What the report suggests when a case differs.
-    pub causes: &'static str,
+    /// The book's cases: inputs and answers (the stage's own `function_check`).
+    pub reference: fn(u32) -> Vec<common::cases::Case>,
 }
 
 impl PartialEq for Called {
     fn eq(&self, other: &Called) -> bool {
-        (self.name, self.function, self.count)
-            == (other.name, other.function, other.count)
+        (self.name, self.functions, self.count)
+            == (other.name, other.functions, other.count)
     }
 }
 
 impl Eq for Called {}
-
-/// Case `k` of chapter 6's `refract` check, in words.
-fn refract_inputs(count: u32, k: usize) -> String {
-    let cases = stage6_refraction::function_check::cases(count);
-    match cases.get(k) {
-        Some((i, n, eta)) => format!(
-            "i = {:?}, n = {:?}, eta = {eta} (case {k})",
-            i.to_array(),
-            n.to_array()
-        ),
-        None => format!("case {k}"),
-    }
-}
 
 /// Two checks of samplers are the same when they check the same function the same way.
 impl PartialEq for Sampled {
@@ -312,7 +304,47 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Light from a point",
             ),
         ],
+        by_what_they_do: &[],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's functions against the book's, 2000 cases each",
+                functions: &[
+                    (
+                        "CameraRays::through_pixel",
+                        "the ray through the pixel's centre: through(x + 0.5, y + 0.5)",
+                    ),
+                    (
+                        "CameraRays::through",
+                        "the ray from the camera's position through (u, v) of the image plane: the direction (u - w/2) right + (h/2 - v) up + depth forward, made unit (rows go down)",
+                    ),
+                    (
+                        "Sphere::intersect",
+                        "t = -b -+ sqrt(b^2 - k) with b = <d, O - C>, k = |O - C|^2 - r^2: the nearer root if it is ahead (t > 0), else the farther (from inside), else none",
+                    ),
+                    (
+                        "Sphere::normal",
+                        "the unit normal (P - C) / r, pointing away from the centre",
+                    ),
+                    (
+                        "Hit::on_sphere",
+                        "the hit at ray.at(t), its normal the sphere's turned to face the ray, outside when the ray goes against the outward normal",
+                    ),
+                    (
+                        "flat",
+                        "white where the ray meets something (scene.hit), black elsewhere",
+                    ),
+                    (
+                        "irradiance",
+                        "I / (4 pi d^2) times max(0, <l, N>), l the unit vector to the light",
+                    ),
+                    (
+                        "radiance",
+                        "the irradiance at the hit divided by pi, the same in every channel; black where nothing is hit",
+                    ),
+                ],
+                count: 2000,
+                reference: stage1_light::function_check::cases,
+            }),
             Check::Figure("fig00-flat.png"),
             Check::Figure("fig01-light.png"),
         ],
@@ -339,7 +371,29 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Chapter 2: Several spheres",
             ),
         ],
-        checks: &[Check::Figure("fig02-spheres.png")],
+        by_what_they_do: &[],
+        checks: &[
+            Check::Functions(Called {
+                name: "the chapter's functions against the book's, 2000 rays",
+                functions: &[
+                    (
+                        "Scene::closest_hit",
+                        "of all the spheres a ray meets (intersect gives Some(t)), the smallest t wins, the first in the list on a tie; its hit is Hit::on_sphere",
+                    ),
+                    (
+                        "room",
+                        "six white walls, spheres of radius 940 (990 for the floor) whose centres lie 1000 from the middle of the room",
+                    ),
+                    (
+                        "scene",
+                        "chapter 1's sphere and light, the room around them, the light's power POWER",
+                    ),
+                ],
+                count: 2000,
+                reference: stage2_spheres::function_check::cases,
+            }),
+            Check::Figure("fig02-spheres.png"),
+        ],
     },
     Chapter {
         number: 3,
@@ -363,7 +417,29 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Chapter 3: Colours",
             ),
         ],
-        checks: &[Check::Figure("fig03-colors.png")],
+        by_what_they_do: &[],
+        checks: &[
+            Check::Functions(Called {
+                name: "the chapter's functions against the book's, 2000 rays",
+                functions: &[
+                    (
+                        "radiance",
+                        "the surface's albedo / pi times the irradiance, channel by channel; black where nothing is hit",
+                    ),
+                    (
+                        "albedo_of",
+                        "each wall's colour by its name, and light grey (0.8) for any other name",
+                    ),
+                    (
+                        "scene",
+                        "chapter 2's scene with every sphere's material diffuse of albedo_of(its name), the light's power POWER",
+                    ),
+                ],
+                count: 2000,
+                reference: stage3_colors::function_check::cases,
+            }),
+            Check::Figure("fig03-colors.png"),
+        ],
     },
     Chapter {
         number: 4,
@@ -387,7 +463,27 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Chapter 4: Shadows",
             ),
         ],
+        by_what_they_do: &[],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's functions against the book's, 2000 rays",
+                functions: &[
+                    (
+                        "radiance",
+                        "a diffuse surface's direct_light with the scene's epsilon; black where nothing is hit",
+                    ),
+                    (
+                        "light_visible",
+                        "a shadow ray from P + epsilon N towards the light, unit; the light is in sight unless what it meets lies before the light (blocker.t < distance)",
+                    ),
+                    (
+                        "direct_light",
+                        "albedo / pi times I / (4 pi d^2) <l, N>, black when the light is behind the surface or not in sight",
+                    ),
+                ],
+                count: 2000,
+                reference: stage4_shadows::function_check::cases,
+            }),
             Check::Figure("fig05-shadows.png"),
             Check::Speckle {
                 noisy: "fig04-shadow-acne.png",
@@ -412,7 +508,22 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Chapter 5: A mirror",
             ),
         ],
-        checks: &[Check::Figure("fig06-mirror.png")],
+        by_what_they_do: &[],
+        checks: &[
+            Check::Functions(Called {
+                name: "the chapter's functions against the book's, 2000 cases each",
+                functions: &[
+                    ("reflect", "r = i - 2 <i, N> N"),
+                    (
+                        "radiance",
+                        "a mirror sends on what its reflected ray (from P + epsilon N) brings, while bounces are left, black after; a diffuse surface is lit directly",
+                    ),
+                ],
+                count: 2000,
+                reference: stage5_mirror::function_check::cases,
+            }),
+            Check::Figure("fig06-mirror.png"),
+        ],
     },
     Chapter {
         number: 6,
@@ -436,14 +547,26 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Total internal reflection",
             ),
         ],
+        by_what_they_do: &[],
         checks: &[
             Check::Functions(Called {
-                name: "refract against the book's, 3000 cases, 1125 of them past the critical angle",
-                function: "refract",
+                name: "refract, through_glass and radiance against the book's, 3000 cases each",
+                functions: &[
+                    (
+                        "refract",
+                        "the refracted direction is eta (i - <i, n> n) - sqrt(1 - eta^2 (1 - <i, n>^2)) n, and there is none (total internal reflection) when the square root's argument is negative",
+                    ),
+                    (
+                        "through_glass",
+                        "the ray that leaves the glass's surface: refracted with eta = 1 / ior from outside and ior from inside, starting epsilon below the surface (P - epsilon N), or reflected, from P + epsilon N, past the critical angle",
+                    ),
+                    (
+                        "radiance",
+                        "glass follows the ray through_glass gives while bounces are left; a mirror reflects as in chapter 5; a diffuse surface is lit directly, with shadows",
+                    ),
+                ],
                 count: 3000,
-                reference: stage6_refraction::function_check::lines,
-                inputs: refract_inputs,
-                causes: "the refracted direction is eta (i - <i, n> n) - sqrt(1 - eta^2 (1 - <i, n>^2)) n, and there is none (total internal reflection) when the square root's argument is negative",
+                reference: stage6_refraction::function_check::cases,
             }),
             Check::Figure("fig07-refraction.png"),
             Check::Figure("ch6-bubble.png"),
@@ -455,7 +578,17 @@ pub const CHAPTERS: &[Chapter] = &[
         stage: "stage7_gamma",
         page: "chapter7-gamma.md",
         functions: &[f("common/src/encode.rs", "channel", "Chapter 7: Gamma")],
+        by_what_they_do: &[],
         checks: &[
+            Check::Functions(Called {
+                name: "channel against the book's, 2000 values and the ends, with and without gamma",
+                functions: &[(
+                    "channel",
+                    "clamp to [0, 1] (NaN to 0), raise to 1 / gamma, times 255, rounded to the nearest",
+                )],
+                count: 2000,
+                reference: stage7_gamma::function_check::cases,
+            }),
             Check::Figure("ch7-gamma-alone.png"),
             Check::Figure("fig08-gamma.png"),
         ],
@@ -487,6 +620,7 @@ pub const CHAPTERS: &[Chapter] = &[
                 "A path of light",
             ),
         ],
+        by_what_they_do: &["radiance", "Stage8::mean_radiance", "survives"],
         checks: &[
             Check::Sampler(Sampled {
                 name: "cosine_direction against the book's, 100 000 directions about each of 3 normals",
@@ -557,7 +691,28 @@ pub const CHAPTERS: &[Chapter] = &[
                 "A pixel",
             ),
         ],
+        by_what_they_do: &[
+            "filter_offset",
+            "Paths::mean",
+            "pixel_point",
+            "Stage9::mean_radiance",
+        ],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's deterministic functions against the book's, 2000 cases",
+                functions: &[
+                    (
+                        "PixelRng::camera",
+                        "the camera's stream is another stream than the path's: the path's seed mixed with the CAMERA constant, PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(path ^ CAMERA)))",
+                    ),
+                    (
+                        "scene",
+                        "chapter 8's scene with the Gaussian filter of sigma 0.5",
+                    ),
+                ],
+                count: 2000,
+                reference: stage9_antialiasing::function_check::cases,
+            }),
             Check::Sampler(Sampled {
                 name: "box_offset against the book's, 100 000 offsets of a box 1.5 pixels wide",
                 function: "box_offset",
@@ -662,7 +817,38 @@ pub const CHAPTERS: &[Chapter] = &[
                 "The figures",
             ),
         ],
+        by_what_they_do: &[
+            "direct_from_lamp",
+            "radiance",
+            "Stage10::mean_radiance",
+            "Stage10::mean_of",
+            "radiance_by_chance",
+        ],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's deterministic functions against the book's, 2000 lamps and points",
+                functions: &[
+                    (
+                        "Lamp::of",
+                        "None for a point light (radius 0); else a black ball at the light's position and radius, its radiance P / (4 pi^2 r^2)",
+                    ),
+                    (
+                        "Lamp::met_first",
+                        "whether the ray meets the lamp's ball (intersect) before the surface at `surface`, or at all when there is none",
+                    ),
+                    (
+                        "Cone::towards",
+                        "None from inside the lamp; else the unit axis to its centre, the distance, the radius and 1 - cos theta_max computed as sin^2 / (1 + cos), sin^2 = r^2 / d^2",
+                    ),
+                    ("Cone::solid_angle", "2 pi (1 - cos theta_max)"),
+                    (
+                        "scene",
+                        "chapter 9's scene with the light a lamp of radius LAMP_RADIUS",
+                    ),
+                ],
+                count: 2000,
+                reference: stage10_area_light::function_check::cases,
+            }),
             Check::Sampler(Sampled {
                 name: "Cone::sample against the book's, 100 000 directions from each of 3 points",
                 function: "Cone::sample",
@@ -726,7 +912,21 @@ pub const CHAPTERS: &[Chapter] = &[
                 "A pixel",
             ),
         ],
+        by_what_they_do: &[
+            "through_lens",
+            "Stage11::mean_radiance",
+            "Stage11::mean_of",
+        ],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's scene against the book's",
+                functions: &[(
+                    "scene",
+                    "chapter 10's scene through a lens: the camera's aperture_radius APERTURE_RADIUS and focus_distance FOCUS_DISTANCE",
+                )],
+                count: 2000,
+                reference: stage11_depth_of_field::function_check::cases,
+            }),
             Check::Sampler(Sampled {
                 name: "disc_point against the book's, 100 000 points of the lens",
                 function: "disc_point",
@@ -789,7 +989,24 @@ pub const CHAPTERS: &[Chapter] = &[
                 "The furnace",
             ),
         ],
+        by_what_they_do: &["fresnel_glass", "radiance", "Stage12::mean_radiance"],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's deterministic functions against the book's, 2000 cases",
+                functions: &[
+                    (
+                        "fresnel",
+                        "r_s = (eta cos_i - cos_t) / (eta cos_i + cos_t), r_p = (cos_i - eta cos_t) / (cos_i + eta cos_t), squared, cos_t from Snell; both 1 past the critical angle",
+                    ),
+                    ("unit", "the direction divided by its length"),
+                    (
+                        "furnace",
+                        "a glass ball inside a lamp of radius FURNACE_RADIUS whose surface has the radiance FURNACE_RADIANCE, the camera inside too",
+                    ),
+                ],
+                count: 2000,
+                reference: stage12_fresnel::function_check::cases,
+            }),
             Check::Converged {
                 name: "the chapter's figure: Fresnel glass",
                 arguments: "",
@@ -868,7 +1085,59 @@ pub const CHAPTERS: &[Chapter] = &[
                 "A ray through the plane carries no light",
             ),
         ],
+        by_what_they_do: &["path"],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's deterministic functions against the book's, 2000 cases",
+                functions: &[
+                    (
+                        "read",
+                        "each face a fan of triangles from its first corner, indices from 1 (negative ones from the end), normals made unit, an error for a bad line",
+                    ),
+                    (
+                        "intersect",
+                        "Moller-Trumbore: b1 and b2 by Cramer's rule, the point inside when b1 >= 0, b2 >= 0, b1 + b2 <= 1, and t > 0",
+                    ),
+                    (
+                        "TriangleMesh::closest",
+                        "every triangle tested, the nearest closer than t_max kept, the first on a tie",
+                    ),
+                    (
+                        "Scene::closer_mesh_hit",
+                        "a triangle of a mesh if one is strictly closer than the spheres' hit, that hit otherwise",
+                    ),
+                    (
+                        "TriangleMesh::normal_at",
+                        "(1 - b1 - b2) n0 + b1 n1 + b2 n2, made unit",
+                    ),
+                    (
+                        "patch_point",
+                        "the Bernstein polynomials of u and v weigh the 16 control points, their derivatives give dP/du and dP/dv",
+                    ),
+                    (
+                        "tessellate",
+                        "each patch cut into steps x steps squares of two triangles, its vertices at patch_point, their normals dP/du x dP/dv made unit",
+                    ),
+                    (
+                        "smooth_normals",
+                        "each vertex gets the sum of its triangles' area normals (e1 x e2), made unit",
+                    ),
+                    (
+                        "Hit::on_triangle",
+                        "the smooth normal from normal_at and the plane's, both turned to face the ray, outside on the side the vertices' normals face",
+                    ),
+                    (
+                        "above",
+                        "P + epsilon times the geometric normal (the plane's), not the smooth one",
+                    ),
+                    (
+                        "leaves",
+                        "a bounce leaves to the side the ray came from (<d, geometric normal> > 0), a refraction to the other",
+                    ),
+                ],
+                count: 2000,
+                reference: stage13_meshes::function_check::cases,
+            }),
             Check::Exact {
                 name: "the teapot, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre)",
                 arguments: "--lamp-radius 0 --aperture 0 --filter centre",
@@ -942,7 +1211,32 @@ pub const CHAPTERS: &[Chapter] = &[
             f("common/src/mesh.rs", "Mesh::closest", "Walking the tree"),
             f("common/src/mesh.rs", "Mesh::any_closer", "Walking the tree"),
         ],
+        by_what_they_do: &[
+            "split",
+            "Bvh::build_with",
+            "Bvh::grow",
+            "Stage14::with_bvhs",
+            "Bvh::closest",
+            "Bvh::any_closer",
+            "Mesh::closest",
+            "Mesh::any_closer",
+        ],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's box functions against the book's, 2000 cases",
+                functions: &[
+                    (
+                        "inverse",
+                        "1 / d on each axis, clamped to +-f64::MAX so that a zero component gives a huge number, not an infinity",
+                    ),
+                    (
+                        "Aabb::entry",
+                        "the slab test: t0 = (min - o) / d, t1 = (max - o) / d, near = the largest of the smaller ones and 0, far = the smallest of the larger ones and t_max; a hit when near <= far",
+                    ),
+                ],
+                count: 2000,
+                reference: stage14_bvh::function_check::cases,
+            }),
             Check::Tree {
                 name: "the bunny's tree against every triangle, 2000 random rays",
                 arguments: "",
@@ -996,7 +1290,35 @@ pub const CHAPTERS: &[Chapter] = &[
                 "The textured surface",
             ),
         ],
+        by_what_they_do: &["path"],
         checks: &[
+            Check::Functions(Called {
+                name: "the chapter's deterministic functions against the book's, 2000 cases",
+                functions: &[
+                    (
+                        "Sphere::uv",
+                        "u = 0.5 + atan2(n.x, n.z) / (2 pi), v = 1 - acos(n.y) / pi, n the unit normal",
+                    ),
+                    (
+                        "uv",
+                        "a sphere's hit: Sphere::uv of its point; a triangle's: its corners' uvs blended by (1 - b1 - b2, b1, b2)",
+                    ),
+                    (
+                        "Texture::albedo",
+                        "a checker: even where floor(u squares_u) + floor(v squares_v) is even; a picture: bilinear at (u width, (1 - v) height)",
+                    ),
+                    (
+                        "Picture::bilinear",
+                        "the four texels around (x - 0.5, y - 0.5) blended by how far past their centres, columns wrapping, rows stopping at the edges",
+                    ),
+                    (
+                        "Picture::decode",
+                        "the PNG's 8-bit channels c as (c / 255)^2.2, rows from the top; an error for what is not a PNG",
+                    ),
+                ],
+                count: 2000,
+                reference: stage15_textures::function_check::cases,
+            }),
             Check::Exact {
                 name: "the test card on the centre sphere, lit by a point light through a pinhole, no bounce (--lamp-radius 0 --aperture 0 --filter centre)",
                 arguments: "--lamp-radius 0 --aperture 0 --filter centre",

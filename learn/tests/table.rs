@@ -168,3 +168,91 @@ fn an_exact_check_renders_a_scene_that_draws_no_random_number() {
         }
     }
 }
+
+#[test]
+fn every_function_a_learner_writes_has_a_check_of_its_own() {
+    let mut unchecked = Vec::new();
+    for chapter in CHAPTERS {
+        let cased: Vec<&str> = chapter
+            .checks
+            .iter()
+            .flat_map(|check| match check {
+                Check::Functions(called) => {
+                    called.functions.iter().map(|f| f.0).collect()
+                }
+                Check::Sampler(sampled) => vec![sampled.function],
+                _ => Vec::new(),
+            })
+            .collect();
+        let by_images = chapter.checks.iter().any(|check| {
+            matches!(
+                check,
+                Check::Converged { .. } | Check::Exact { .. } | Check::Tree { .. }
+            )
+        });
+        for function in chapter.functions {
+            let by_cases = cased.contains(&function.name);
+            let by_what_it_does = chapter.by_what_they_do.contains(&function.name);
+            if by_cases == by_what_it_does || (by_what_it_does && !by_images) {
+                unchecked.push(format!(
+                    "chapter {}: {} (cases: {by_cases}, by what it does: {by_what_it_does})",
+                    chapter.number, function.name
+                ));
+            }
+        }
+        // Every function a check names is one the chapter has the learner write.
+        for name in cased.iter().chain(chapter.by_what_they_do) {
+            assert!(
+                chapter.functions.iter().any(|f| f.name == *name),
+                "chapter {}: {name} is checked but not in its list",
+                chapter.number
+            );
+        }
+    }
+    assert!(unchecked.is_empty(), "{}", unchecked.join("\n"));
+}
+
+#[test]
+fn the_books_cases_name_only_the_functions_their_check_lists() {
+    // And each function a check lists has cases: the book's own code answers them,
+    // and none of its answers is a panic.
+    for chapter in CHAPTERS {
+        for check in chapter.checks {
+            let Check::Functions(called) = check else {
+                continue;
+            };
+            let cases = (called.reference)(20);
+            for case in &cases {
+                assert!(
+                    called.functions.iter().any(|f| f.0 == case.function),
+                    "chapter {}: a case of {} is not in the check's list",
+                    chapter.number,
+                    case.function
+                );
+                // Numbers stand alone, so that each is compared within rounding.
+                assert!(
+                    !case.answer.contains(','),
+                    "chapter {}: the answer of {} joins numbers with commas: {}",
+                    chapter.number,
+                    case.function,
+                    case.answer
+                );
+                assert!(
+                    !case.answer.starts_with("panicked"),
+                    "chapter {}: the book's {} panicked for {}: {}",
+                    chapter.number,
+                    case.function,
+                    case.inputs,
+                    case.answer
+                );
+            }
+            for (function, _) in called.functions {
+                assert!(
+                    cases.iter().any(|c| c.function == *function),
+                    "chapter {}: no case of {function}",
+                    chapter.number
+                );
+            }
+        }
+    }
+}

@@ -52,7 +52,7 @@ const PLANTS: &[Plant] = &[
         file: "common/src/sphere.rs",
         from: "        let oc = ray.origin - self.center;\n        let b = ray.direction.dot(oc);\n        let k = oc.length_squared() - self.radius * self.radius;\n        let discriminant = b * b - k;\n        if discriminant < 0.0 {\n            return None; // the line passes beside the sphere\n        }\n        let root = discriminant.sqrt();\n        let near = -b - root;\n        if near > 0.0 {\n            return Some(near); // the ray arrives from outside\n        }\n        let far = -b + root;\n        (far > 0.0).then_some(far) // inside the sphere, or the sphere is behind the ray",
         to: "        // The textbook quadratic a t^2 + b t + c = 0, another order of the same sums.\n        let oc = ray.origin - self.center;\n        let a = ray.direction.dot(ray.direction);\n        let b = 2.0 * oc.dot(ray.direction);\n        let c = oc.dot(oc) - self.radius * self.radius;\n        let discriminant = b * b - 4.0 * a * c;\n        if discriminant < 0.0 {\n            return None;\n        }\n        let roots = [(-b - discriminant.sqrt()) / (2.0 * a), (-b + discriminant.sqrt()) / (2.0 * a)];\n        roots.into_iter().find(|&t| t > 0.0)",
-        says: &["All 2 checks of chapter 1 agree"],
+        says: &["All 3 checks of chapter 1 agree"],
         passes: true,
         picture: false,
     },
@@ -163,8 +163,9 @@ const PLANTS: &[Plant] = &[
         from: "    if sin2_t > 1.0 {\n        // sin(theta2) would exceed 1: the light is reflected, not refracted.\n        return None;\n    }\n",
         to: "",
         says: &[
-            "refract against the book's, 3000 cases, 1125 of them past the critical angle: DIFFERS",
-            "the book's gives no direction (None)",
+            "refract, through_glass and radiance against the book's, 3000 cases each: DIFFERS",
+            "refract: 1125 of 3000 cases differ",
+            "the book's gives nothing (None)",
         ],
         passes: false,
         picture: false,
@@ -294,7 +295,7 @@ const PLANTS: &[Plant] = &[
         file: "stages/stage9_antialiasing/src/filter.rs",
         from: "(distance * cos, distance * sin)",
         to: "(distance * sin, distance * cos)",
-        says: &["All 5 checks of chapter 9 agree"],
+        says: &["All 6 checks of chapter 9 agree"],
         passes: true,
         picture: false,
     },
@@ -406,6 +407,22 @@ const PLANTS: &[Plant] = &[
         picture: false,
     },
     Plant {
+        // A `unit` that returns its direction as it is: the images cannot show it
+        // (reflect and refract give directions within rounding of unit length); the
+        // function's cases, stretched by a thousandth, do.
+        chapter: 12,
+        file: "stages/stage12_fresnel/src/glass.rs",
+        from: "    direction.normalize()\n",
+        to: "    direction\n",
+        says: &[
+            "unit: ",
+            "likely cause: your unit returned",
+            "divided by its length",
+        ],
+        passes: false,
+        picture: false,
+    },
+    Plant {
         chapter: 12,
         file: "stages/stage12_fresnel/src/glass.rs",
         from: "fresnel(cos_i, eta)",
@@ -457,14 +474,20 @@ const PLANTS: &[Plant] = &[
         picture: true,
     },
     Plant {
-        // Along the smooth normal: a limit of the check (the book's Exercise 2 of chapter 13
-        // finds 24 pixels of 262 144 that change, at 512 x 512).
+        // Along the smooth normal: the images hardly show it (the book's Exercise 2 of
+        // chapter 13 finds 24 pixels of 262 144 that change, at 512 x 512); the
+        // function's own cases do.
         chapter: 13,
         file: "stages/stage13_meshes/src/light.rs",
         from: "hit.point + epsilon * hit.geometric_normal",
         to: "hit.point + epsilon * hit.normal",
-        says: &["All 3 checks of chapter 13 agree"],
-        passes: true,
+        says: &[
+            "above: ",
+            "cases differ from the book's",
+            "likely cause: your above returned",
+            "geometric normal",
+        ],
+        passes: false,
         picture: false,
     },
     Plant {
@@ -507,14 +530,19 @@ const PLANTS: &[Plant] = &[
         picture: false,
     },
     Plant {
-        // A strict comparison against the box's entry: a limit of the check (a hit exactly
-        // at a box's face, at the nearest distance so far, is rarer than a pixel).
+        // A strict comparison against the box's entry: the images cannot show it (a hit
+        // exactly at a box's face, at the nearest distance so far, is rarer than a
+        // pixel); the slab test's own cases, with flat boxes, do.
         chapter: 14,
         file: "stages/stage14_bvh/src/aabb.rs",
         from: "(near <= far).then_some(near)",
         to: "(near < far).then_some(near)",
-        says: &["All 4 checks of chapter 14 agree"],
-        passes: true,
+        says: &[
+            "Aabb::entry: ",
+            "likely cause: your Aabb::entry returned nothing (None)",
+            "a hit when near <= far",
+        ],
+        passes: false,
         picture: false,
     },
     Plant {

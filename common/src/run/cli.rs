@@ -50,6 +50,12 @@ pub struct CommonArgs {
     /// Worker threads [default: one per core]. The image is the same for any number
     #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = clap::value_parser!(u16).range(1..=1024))]
     pub threads: Option<u16>,
+
+    /// Instead of rendering, call the chapter's functions on N seeded cases each and
+    /// print what they return (`cargo learn check` uses it; `common::cases`)
+    #[arg(long, value_name = "N", hide = true,
+          value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub check_functions: Option<u32>,
 }
 
 /// The help of `--output` for stage `name`: where it writes by default, with an
@@ -81,6 +87,14 @@ pub trait StageCommand: Parser {
     /// chapter's figure, when a bare run renders less of it.
     fn note(&self) -> Option<String> {
         None
+    }
+
+    /// The chapter's function checks, `count` cases of each function a learner
+    /// writes that draws no random number (`--check-functions`, `common::cases`);
+    /// none unless the stage has them.
+    fn cases(count: u32) -> Vec<crate::cases::Case> {
+        let _ = count;
+        Vec::new()
     }
 }
 

@@ -42,37 +42,51 @@ pub(super) fn check(
     };
     let books = (called.reference)(called.count);
     let yours: Vec<&str> = printed.lines().collect();
-    let wrong: Vec<usize> = (0..books.len())
-        .filter(|&k| yours.get(k).is_none_or(|line| !agree(line, &books[k])))
-        .collect();
-    let mut lines = vec![format!(
-        "{} of {} cases of {} differ from the book's (to a relative {TOLERANCE:e})",
-        wrong.len(),
-        books.len(),
-        called.function
-    )];
-    if let Some(&k) = wrong.first() {
+    let mut lines = Vec::new();
+    let mut passed = true;
+    for &(function, causes) in called.functions {
+        let of_it: Vec<usize> = (0..books.len())
+            .filter(|&k| books[k].function == function)
+            .collect();
+        let wrong: Vec<usize> = of_it
+            .iter()
+            .copied()
+            .filter(|&k| {
+                yours
+                    .get(k)
+                    .is_none_or(|line| !agree(line, &books[k].line(k)))
+            })
+            .collect();
+        let Some(&k) = wrong.first() else {
+            lines.push(format!("{function}: all {} cases agree", of_it.len()));
+            continue;
+        };
+        passed = false;
         let answer = |line: &str| {
             let words: Vec<&str> = line.split_whitespace().skip(2).collect();
             match words.as_slice() {
-                ["none"] => "no direction (None)".to_string(),
-                [] => "nothing".to_string(),
+                ["none"] => "nothing (None)".to_string(),
+                [] => "no answer".to_string(),
                 numbers => format!("({})", numbers.join(", ")),
             }
         };
         lines.push(format!(
-            "likely cause: your {} returned {} for {}; the book's gives {}: {}",
-            called.function,
-            answer(yours.get(k).copied().unwrap_or("")),
-            (called.inputs)(called.count, k),
-            answer(&books[k]),
-            called.causes
+            "{function}: {} of {} cases differ from the book's (to a relative {TOLERANCE:e})",
+            wrong.len(),
+            of_it.len()
+        ));
+        let yours = yours.get(k).copied().unwrap_or("");
+        let did = match yours.split_once(" panicked: ") {
+            Some((_, message)) => format!("panicked ({message})"),
+            None => format!("returned {}", answer(yours)),
+        };
+        lines.push(format!(
+            "likely cause: your {function} {did} for {}; the book's gives {}: {causes}",
+            books[k].inputs,
+            answer(&books[k].line(k)),
         ));
     }
-    Ok(Verdict {
-        passed: wrong.is_empty(),
-        lines,
-    })
+    Ok(Verdict { passed, lines })
 }
 
 #[cfg(test)]

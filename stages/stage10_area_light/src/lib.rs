@@ -14,6 +14,7 @@
 mod chance;
 mod cone;
 mod direct;
+pub mod function_check;
 mod lamp;
 mod mistakes;
 mod options;

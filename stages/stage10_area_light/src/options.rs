@@ -73,6 +73,10 @@ impl StageCommand for Options {
             mistake: self.mistake,
         }
     }
+
+    fn cases(count: u32) -> Vec<common::cases::Case> {
+        crate::function_check::cases(count)
+    }
 }
 
 /// The size of the chapter's lamp, chosen on the command line: an option of

@@ -74,6 +74,10 @@ impl StageCommand for Options {
             mistake: self.mistake,
         }
     }
+
+    fn cases(count: u32) -> Vec<common::cases::Case> {
+        crate::function_check::cases(count)
+    }
 }
 
 /// The lens of the chapter's scene, chosen on the command line: options of chapters

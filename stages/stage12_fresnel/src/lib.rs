@@ -11,6 +11,7 @@
 //! equations is in [`schlick`], for the book's comparison.
 
 mod fresnel;
+pub mod function_check;
 mod glass;
 mod mistakes;
 mod options;

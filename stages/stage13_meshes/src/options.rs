@@ -108,6 +108,10 @@ impl StageCommand for Options {
             )
         })
     }
+
+    fn cases(count: u32) -> Vec<common::cases::Case> {
+        crate::function_check::cases(count)
+    }
 }
 
 /// Paths per pixel of a run without `--samples`: brute force is slow.

@@ -11,6 +11,6 @@ fn main() -> std::process::ExitCode {
     let stage = options.stage();
     match options.check_tree {
         Some(rays) => stage14_bvh::tree_check::main(&stage, &stage.scene(), rays),
-        None => common::run::run(options.common(), &stage),
+        None => common::run::run_command(&options),
     }
 }

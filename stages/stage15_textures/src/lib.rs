@@ -10,6 +10,7 @@
 //! gamma, and blended between their centres (bilinear). Without textures the stage
 //! renders chapter 14's pixels, bit for bit.
 
+pub mod function_check;
 mod mistakes;
 mod options;
 mod path;

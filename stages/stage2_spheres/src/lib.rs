@@ -6,6 +6,7 @@
 //! the one it meets first is the one seen (the closest hit, `Scene::closest_hit` in
 //! `common`). Shading is still chapter 1's (Figure 2).
 
+pub mod function_check;
 mod mistakes;
 mod options;
 mod scene;

@@ -34,4 +34,8 @@ impl StageCommand for Options {
             mistake: self.mistake,
         }
     }
+
+    fn cases(count: u32) -> Vec<common::cases::Case> {
+        crate::function_check::cases(count)
+    }
 }

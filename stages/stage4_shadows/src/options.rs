@@ -44,6 +44,10 @@ impl StageCommand for Options {
             mistake: self.mistake,
         }
     }
+
+    fn cases(count: u32) -> Vec<common::cases::Case> {
+        crate::function_check::cases(count)
+    }
 }
 
 /// The offset of the rays that leave a surface: an option of chapters 4 to 8.

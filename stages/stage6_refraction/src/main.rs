@@ -5,10 +5,5 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    use common::cli::StageCommand;
-    let options: stage6_refraction::Options = common::cli::parse();
-    match options.check_functions {
-        Some(count) => stage6_refraction::function_check::main(count),
-        None => common::run::run(options.common(), &options.stage()),
-    }
+    common::run::main::<stage6_refraction::Options>()
 }

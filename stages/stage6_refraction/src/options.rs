@@ -34,12 +34,6 @@ pub struct Options {
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
     pub mistake: Option<Mistake>,
-
-    /// Instead of rendering, call the chapter's functions on N seeded cases and print
-    /// what they return (`cargo learn check` uses it)
-    #[arg(long, value_name = "N", hide = true,
-          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
-    pub check_functions: Option<u32>,
 }
 
 impl StageCommand for Options {
@@ -55,5 +49,9 @@ impl StageCommand for Options {
             bubble: self.bubble,
             mistake: self.mistake,
         }
+    }
+
+    fn cases(count: u32) -> Vec<common::cases::Case> {
+        crate::function_check::cases(count)
     }
 }

@@ -13,6 +13,7 @@
 //! so the light can be dimmed until nothing burns out, and the image is brighter
 //! and less contrasted (Figure 8). The shading is chapter 6's, unchanged.
 
+pub mod function_check;
 mod mistakes;
 mod options;
 mod scene;

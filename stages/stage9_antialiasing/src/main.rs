@@ -6,10 +6,9 @@
 static ALLOCATOR: common::allocator::Reporting = common::allocator::Reporting;
 
 fn main() -> std::process::ExitCode {
-    use common::cli::StageCommand;
     let options: stage9_antialiasing::Options = common::cli::parse();
     match options.check_sampler {
         Some(draws) => stage9_antialiasing::sampler_check::main(draws),
-        None => common::run::run(options.common(), &options.stage()),
+        None => common::run::run_command(&options),
     }
 }

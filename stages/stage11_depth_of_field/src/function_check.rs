@@ -1,0 +1,28 @@
+//! `stage11_depth_of_field --check-functions N`: the course's check of the chapter's
+//! deterministic function, its scene, run by the stage's own binary (so that `cargo
+//! learn check` calls the learner's), line by line. The lens's sampler has its own
+//! check (`sampler_check`), the rays through the lens the chapter's images. Not part
+//! of the listings: the tool's.
+
+use common::cases::{self, Case};
+
+use crate::scene;
+
+/// The chapter's cases.
+pub fn cases(count: u32) -> Vec<Case> {
+    let _ = count;
+    (0..12)
+        .map(|k| {
+            Case::of(
+                "scene",
+                format!("line {k} of scene(), as common::cases::scene writes it"),
+                move || {
+                    cases::scene(&scene())
+                        .get(k)
+                        .cloned()
+                        .unwrap_or_else(|| "none".to_string())
+                },
+            )
+        })
+        .collect()
+}
