@@ -188,7 +188,7 @@ pub fn point(rng: &mut PixelRng, centre: DVec3, half: f64) -> DVec3 {
 /// inside the room, towards a point of its front half, made unit.
 pub fn room_ray(check: u32, k: u32) -> crate::Ray {
     let mut rng = stream(check, k);
-    let origin = if k % 2 == 0 {
+    let origin = if k.is_multiple_of(2) {
         DVec3::new(0.0, 0.0, 55.0)
     } else {
         point(&mut rng, DVec3::new(0.0, 20.0, 0.0), 30.0)

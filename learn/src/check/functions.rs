@@ -62,6 +62,18 @@ pub(super) fn check(
             continue;
         };
         passed = false;
+        let unwritten = |k: &usize| {
+            yours
+                .get(*k)
+                .is_some_and(|line| line.contains(" panicked: not yet implemented"))
+        };
+        if wrong.len() == of_it.len() && wrong.iter().all(unwritten) {
+            lines.push(format!(
+                "{function}: still todo!() (all {} cases)",
+                of_it.len()
+            ));
+            continue;
+        }
         let answer = |line: &str| {
             let words: Vec<&str> = line.split_whitespace().skip(2).collect();
             match words.as_slice() {

@@ -15,7 +15,7 @@ use crate::{Cone, Lamp, scene};
 fn light(k: u32) -> PointLight {
     let mut rng = stream(1001, k);
     let position = point(&mut rng, DVec3::ZERO, 50.0);
-    let radius = if k % 8 == 0 {
+    let radius = if k.is_multiple_of(8) {
         0.0
     } else {
         libm::pow(10.0, -7.0 + 8.3 * rng.uniform())
@@ -109,7 +109,7 @@ pub fn cases(count: u32) -> Vec<Case> {
         }
         // A ray from the point, towards the lamp or anywhere, and a surface before
         // or beyond it, or none.
-        let target = if k % 2 == 0 {
+        let target = if k.is_multiple_of(2) {
             light.position + unit(&mut rng) * light.radius * 1.2 * rng.uniform()
         } else {
             point(&mut rng, DVec3::ZERO, 60.0)

@@ -23,7 +23,7 @@ pub fn cases(count: u32) -> Vec<Case> {
             _ => rng.uniform().max(1e-12),
         };
         let ior = [1.3, 1.5, 2.4, 1.0][(k / 2) as usize % 4];
-        let eta = if k % 2 == 0 { 1.0 / ior } else { ior };
+        let eta = if k.is_multiple_of(2) { 1.0 / ior } else { ior };
         all.push(Case::of(
             "fresnel",
             format!("cos_i = {cos_i:?}, eta = {eta:?}"),

@@ -135,14 +135,14 @@ pub fn cases(count: u32) -> Vec<Case> {
     scene.meshes = vec![ball.clone()];
     for k in 0..count {
         let mut rng = stream(1302, k);
-        let origin = if k % 4 == 0 {
+        let origin = if k.is_multiple_of(4) {
             unit(&mut rng) * 9.0 * rng.uniform() // inside the ball
         } else {
             unit(&mut rng) * (12.0 + 30.0 * rng.uniform())
         };
         let target = unit(&mut rng) * 12.0 * rng.uniform();
         let ray = Ray::new(origin, (target - origin).normalize());
-        let t_max = if k % 3 == 0 { 15.0 } else { f64::INFINITY };
+        let t_max = if k.is_multiple_of(3) { 15.0 } else { f64::INFINITY };
         let inputs = format!(
             "{} and an icosphere of 320 triangles, radius 10",
             cases::ray_inputs(&ray)
@@ -167,7 +167,7 @@ pub fn cases(count: u32) -> Vec<Case> {
                 },
             );
         // A sphere's hit before or beyond the mesh, or none.
-        let before = if k % 2 == 0 {
+        let before = if k.is_multiple_of(2) {
             None
         } else {
             Some(20.0 * rng.uniform())
@@ -186,7 +186,7 @@ pub fn cases(count: u32) -> Vec<Case> {
             "Scene::closer_mesh_hit",
             format!("{inputs}, a sphere's hit at {before:?}"),
             || {
-                optional(scene.closer_mesh_hit(&ray, sphere_hit.clone()), |hit| {
+                optional(scene.closer_mesh_hit(&ray, sphere_hit), |hit| {
                     cases::hit(&hit)
                 })
             },

@@ -17,7 +17,7 @@ use crate::aabb::{self, Aabb};
 fn direction(k: u32) -> DVec3 {
     let mut rng = stream(1401, k);
     let mut d = unit(&mut rng);
-    if k % 4 == 0 {
+    if k.is_multiple_of(4) {
         d[(k as usize / 4) % 3] = 0.0;
         d = d.normalize();
     }
@@ -40,7 +40,7 @@ pub fn cases(count: u32) -> Vec<Case> {
         let centre = point(&mut rng, DVec3::ZERO, 10.0);
         let mut half =
             DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 5.0;
-        if k % 5 == 0 {
+        if k.is_multiple_of(5) {
             half[(k as usize / 5) % 3] = 0.0; // a flat box
         }
         let (min, max) = (centre - half, centre + half);
@@ -68,7 +68,7 @@ pub fn cases(count: u32) -> Vec<Case> {
             d
         };
         let ray = Ray::new(origin, d);
-        let t_max = if k % 7 == 0 {
+        let t_max = if k.is_multiple_of(7) {
             5.0 * rng.uniform()
         } else {
             f64::INFINITY

@@ -66,7 +66,7 @@ pub fn cases(count: u32) -> Vec<Case> {
     scene.meshes = vec![teapot.clone()];
     for k in 0..count {
         let mut rng = stream(1503, k);
-        let (surface, at, words) = if k % 2 == 0 {
+        let (surface, at, words) = if k.is_multiple_of(2) {
             let p = ball.center + unit(&mut rng) * ball.radius;
             (
                 Surface::Sphere { index: 0 },
@@ -124,7 +124,7 @@ pub fn cases(count: u32) -> Vec<Case> {
     for k in 0..count {
         let mut rng = stream(1504, k);
         let at = DVec2::new(rng.uniform() * 1.2 - 0.1, rng.uniform());
-        let (texture, name) = if k % 2 == 0 {
+        let (texture, name) = if k.is_multiple_of(2) {
             (&checker, "a checker of 8 x 5 squares")
         } else {
             (&image, "a picture of 5 x 3 texels")

@@ -13,7 +13,7 @@ use crate::{flat, irradiance, radiance, scene};
 /// A camera: the course's for the first cases, then turned and widened at random.
 fn camera(k: u32) -> Camera {
     let mut rng = stream(101, k);
-    if k % 4 == 0 {
+    if k.is_multiple_of(4) {
         return Camera::course();
     }
     let position = point(&mut rng, DVec3::ZERO, 60.0);
@@ -79,7 +79,7 @@ pub fn sphere_and_ray(k: u32) -> (Sphere, Ray) {
 /// radii of its centre, so that about half of them hit it.
 pub fn scene_ray(k: u32, centre: DVec3, radius: f64) -> Ray {
     let mut rng = stream(103, k);
-    let origin = if k % 2 == 0 {
+    let origin = if k.is_multiple_of(2) {
         Camera::course().position
     } else {
         point(&mut rng, DVec3::new(0.0, 20.0, 40.0), 30.0)

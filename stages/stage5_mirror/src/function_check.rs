@@ -30,7 +30,7 @@ pub fn cases(count: u32) -> Vec<Case> {
     for k in 0..count {
         let mut rng = stream(502, k);
         let mut ray = cases::room_ray(503, k);
-        if k % 2 == 0 {
+        if k.is_multiple_of(2) {
             // Towards the mirror, half of the time.
             let target =
                 mirror.center + unit(&mut rng) * mirror.radius * rng.uniform();

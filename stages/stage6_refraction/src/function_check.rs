@@ -76,7 +76,7 @@ pub fn cases(count: u32) -> Vec<Case> {
     let room = scene();
     for k in 0..count {
         let mut rng = stream(602, k);
-        let origin = if k % 2 == 0 {
+        let origin = if k.is_multiple_of(2) {
             room.camera.position
         } else {
             point(&mut rng, DVec3::new(0.0, 20.0, 0.0), 30.0)
