@@ -142,7 +142,11 @@ pub fn cases(count: u32) -> Vec<Case> {
         };
         let target = unit(&mut rng) * 12.0 * rng.uniform();
         let ray = Ray::new(origin, (target - origin).normalize());
-        let t_max = if k.is_multiple_of(3) { 15.0 } else { f64::INFINITY };
+        let t_max = if k.is_multiple_of(3) {
+            15.0
+        } else {
+            f64::INFINITY
+        };
         let inputs = format!(
             "{} and an icosphere of 320 triangles, radius 10",
             cases::ray_inputs(&ray)
