@@ -57,6 +57,21 @@ const PLANTS: &[Plant] = &[
         picture: false,
     },
     Plant {
+        // A ray through the pixel's corner, not its centre: the figures move by half a
+        // pixel, within their tolerance in places; the camera's cases name it.
+        chapter: 1,
+        file: "common/src/camera.rs",
+        from: "self.through(f64::from(x) + 0.5, f64::from(y) + 0.5)",
+        to: "self.through(f64::from(x), f64::from(y))",
+        says: &[
+            "CameraRays::through_pixel: 2000 of 2000 cases differ",
+            "likely cause: your CameraRays::through_pixel returned",
+            "through(x + 0.5, y + 0.5)",
+        ],
+        passes: false,
+        picture: true,
+    },
+    Plant {
         chapter: 2,
         file: "common/src/scene.rs",
         from: "t < nearest",
@@ -80,6 +95,21 @@ const PLANTS: &[Plant] = &[
         from: "albedo / PI * irradiance",
         to: "DVec3::ONE / PI * irradiance",
         says: &["times as bright"],
+        passes: false,
+        picture: true,
+    },
+    Plant {
+        // The albedo applied twice: a factor the image shows only as a darker colour;
+        // the cases of radiance name the function.
+        chapter: 3,
+        file: "stages/stage3_colors/src/shading.rs",
+        from: "albedo / PI * irradiance",
+        to: "albedo * albedo / PI * irradiance",
+        says: &[
+            "radiance: ",
+            "likely cause: your radiance returned",
+            "the surface's albedo / pi times the irradiance",
+        ],
         passes: false,
         picture: true,
     },
