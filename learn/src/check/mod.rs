@@ -38,7 +38,7 @@ pub const MONTE_CARLO_SIZE: u32 = 128;
 pub const SAMPLES: u32 = 64;
 
 /// Paths per pixel of the converged reference.
-pub const CONVERGED_SAMPLES: u32 = 1024;
+pub const CONVERGED_SAMPLES: u32 = 512;
 
 /// What the check is asked to do.
 #[derive(Clone, Copy, Debug, Default)]
