@@ -364,3 +364,47 @@ fn chapter_8_s_wrong_density_and_chapter_9_s_fourth_moment() {
         ),
     ]);
 }
+
+#[test]
+fn chapter_6_s_rays_totally_reflected() {
+    use stage6_refraction::{count_reflections, scene_with_bubble};
+    let epsilon = stage4_shadows::EPSILON;
+    let with_bubble = count_reflections(&scene_with_bubble(), 512, 512, epsilon);
+    let mut larger = scene_with_bubble();
+    let mut spheres = larger.spheres.to_vec();
+    for sphere in spheres.iter_mut().filter(|s| s.name == "bubble") {
+        sphere.radius = 9.0;
+    }
+    larger.spheres = spheres.into();
+    let with_larger = count_reflections(&larger, 512, 512, epsilon);
+    let spaced = |n: u64| {
+        let text = n.to_string();
+        match text.len() {
+            0..=4 => text,
+            len => format!("{} {}", &text[..len - 3], &text[len - 3..]),
+        }
+    };
+    on_their_pages(&[
+        (
+            "chapter6-refraction.md",
+            format!(
+                "\"{} camera rays reach glass, {} of them totally reflected inside it\"",
+                with_bubble.into_glass, with_bubble.totally_reflected
+            ),
+        ),
+        (
+            "chapter6-refraction.md",
+            format!(
+                "of the {} camera rays that reach the glass",
+                spaced(with_bubble.into_glass)
+            ),
+        ),
+        (
+            "chapter6-refraction.md",
+            format!(
+                "Fewer: {} instead of {}",
+                with_larger.totally_reflected, with_bubble.totally_reflected
+            ),
+        ),
+    ]);
+}
