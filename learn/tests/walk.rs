@@ -505,7 +505,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         // Along the smooth normal: the images hardly show it (the book's Exercise 2 of
-        // chapter 13 finds 24 pixels of 262 144 that change, at 512 x 512); the
+        // chapter 13 finds 1523 pixels of 262 144 that change, at 512 x 512); the
         // function's own cases do.
         chapter: 13,
         file: "stages/stage13_meshes/src/light.rs",

@@ -13,10 +13,17 @@ use std::process::ExitCode;
 use figures::{cores, stages};
 
 /// Renders `stage` with `arguments` and returns its 8-bit pixels and linear mean.
-fn render(stage: &str, arguments: &str) -> Result<(Vec<u8>, common::glam::DVec3), String> {
+fn render(
+    stage: &str,
+    arguments: &str,
+) -> Result<(Vec<u8>, common::glam::DVec3), String> {
     let arguments: Vec<&str> = arguments.split_whitespace().collect();
-    let rendered = stages::render(stage, &arguments, cores()).map_err(|e| e.to_string())?;
-    Ok((rendered.image.to_rgb8(rendered.gamma), rendered.image.mean()))
+    let rendered =
+        stages::render(stage, &arguments, cores()).map_err(|e| e.to_string())?;
+    Ok((
+        rendered.image.to_rgb8(rendered.gamma),
+        rendered.image.mean(),
+    ))
 }
 
 /// How two 8-bit images differ: the pixels that differ in any channel, their mean
@@ -33,7 +40,11 @@ fn change(a: &[u8], b: &[u8]) -> (usize, f64, u8) {
             }
         }
     }
-    let ratio = if sum_a == 0 { 1.0 } else { sum_b as f64 / sum_a as f64 };
+    let ratio = if sum_a == 0 {
+        1.0
+    } else {
+        sum_b as f64 / sum_a as f64
+    };
     (pixels, ratio, largest)
 }
 
@@ -54,27 +65,36 @@ fn spaced(n: usize) -> String {
 }
 
 fn on_page(page: &str, text: &str) -> bool {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../book/src").join(page);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../book/src")
+        .join(page);
     std::fs::read_to_string(path)
-        .map(|t| t.split_whitespace().collect::<Vec<_>>().join(" ").contains(text))
+        .map(|t| {
+            t.split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" ")
+                .contains(text)
+        })
         .unwrap_or(false)
 }
 
 fn main() -> ExitCode {
     let mut numbers: Vec<(&str, String)> = Vec::new();
     let mut failed = false;
-    let mut run = |what: &str, f: &dyn Fn() -> Result<(&'static str, String), String>| {
-        eprintln!("{what}...");
-        match f() {
-            Ok(number) => numbers.push(number),
-            Err(why) => {
-                eprintln!("error: {what}: {why}");
-                failed = true;
+    let mut run =
+        |what: &str, f: &dyn Fn() -> Result<(&'static str, String), String>| {
+            eprintln!("{what}...");
+            match f() {
+                Ok(number) => numbers.push(number),
+                Err(why) => {
+                    eprintln!("error: {what}: {why}");
+                    failed = true;
+                }
             }
-        }
-    };
+        };
     run("chapter 13, a ray through the plane", &|| {
-        let base = "--lamp-radius 0 --aperture 0 --samples 8 --width 256 --height 256";
+        let base =
+            "--lamp-radius 0 --aperture 0 --samples 8 --width 256 --height 256";
         let (right, _) = render("stage13_meshes", base)?;
         let (wrong, _) = render(
             "stage13_meshes",
@@ -91,19 +111,24 @@ fn main() -> ExitCode {
             ),
         ))
     });
-    run("chapter 13, Exercise 2: the offset along the smooth normal", &|| {
-        let (right, _) = render("stage13_meshes", "--samples 4")?;
-        let (wrong, _) = render("stage13_meshes", "--samples 4 --mistake smooth-offset")?;
-        let (pixels, _, largest) = change(&right, &wrong);
-        Ok((
-            "chapter13-meshes.md",
-            format!(
-                "{} of the {} pixels differ, none by more than {largest} of 255",
-                spaced(pixels),
-                spaced(right.len() / 3)
-            ),
-        ))
-    });
+    run(
+        "chapter 13, Exercise 2: the offset along the smooth normal",
+        &|| {
+            let (right, _) = render("stage13_meshes", "--samples 4")?;
+            let (wrong, _) =
+                render("stage13_meshes", "--samples 4 --mistake smooth-offset")?;
+            let (pixels, _, largest) = change(&right, &wrong);
+            Ok((
+                "chapter13-meshes.md",
+                format!(
+                    "{} of the {} pixels differ ({:.1} %), none by more than {largest} of 255",
+                    spaced(pixels),
+                    spaced(right.len() / 3),
+                    100.0 * pixels as f64 / (right.len() / 3) as f64
+                ),
+            ))
+        },
+    );
     run("chapter 8, 30 bounces instead of 5", &|| {
         let folder = std::env::temp_dir().join("course-numbers");
         std::fs::create_dir_all(&folder).map_err(|e| e.to_string())?;
@@ -127,7 +152,9 @@ fn main() -> ExitCode {
         );
         Ok((
             "chapter8-indirect.md",
-            format!("the image's mean radiance is {low:.1} % to {high:.1} % higher"),
+            format!(
+                "the image's mean radiance is {low:.1} % to {high:.1} % higher"
+            ),
         ))
     });
     let mut missing = 0;
