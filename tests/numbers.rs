@@ -408,3 +408,46 @@ fn chapter_6_s_rays_totally_reflected() {
         ),
     ]);
 }
+
+#[test]
+fn chapter_6_s_swapped_indices_reflect_off_the_outside() {
+    // Exercise 3: with `ior` entering and `1 / ior` leaving, a camera ray's first meeting
+    // with the glass, from outside, is past the critical angle of that inverted law when
+    // ior^2 (1 - cos^2) > 1. Followed as the chapter follows it: by way of the mirror.
+    use common::{Material, Ray};
+    let scene = stage6_refraction::scene();
+    let epsilon = stage4_shadows::EPSILON;
+    let camera = scene.camera.rays(512, 512);
+    let (mut reach, mut reflected) = (0u32, 0u32);
+    for y in 0..512 {
+        for x in 0..512 {
+            let mut ray = camera.through_pixel(x, y);
+            for _ in 0..scene.bounces {
+                let Some(hit) = scene.hit(&ray) else { break };
+                match *hit.material {
+                    Material::Mirror => {
+                        ray = Ray::new(
+                            hit.point + epsilon * hit.normal,
+                            stage5_mirror::reflect(ray.direction, hit.normal),
+                        );
+                    }
+                    Material::Glass { ior } => {
+                        reach += 1;
+                        let cos = -ray.direction.dot(hit.normal);
+                        reflected += u32::from(ior * ior * (1.0 - cos * cos) > 1.0);
+                        break;
+                    }
+                    _ => break,
+                }
+            }
+        }
+    }
+    let spaced = |n: u32| format!("{} {:03}", n / 1000, n % 1000);
+    on_their_pages(&[(
+        "chapter6-refraction.md",
+        format!(
+            "{reflected} of the {} camera rays that reach the sphere",
+            spaced(reach)
+        ),
+    )]);
+}

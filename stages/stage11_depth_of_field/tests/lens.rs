@@ -148,6 +148,7 @@ fn a_small_lamp_out_of_focus_is_drawn_as_the_circle_of_confusion() {
         "in focus: spread {sharp_spread}, the lamp's disc alone {}",
         rho * rho / 2.0
     );
+    let mut measured = Vec::new();
     for focus in [10.0, 25.0, 80.0] {
         let lens = Lens {
             aperture_radius: aperture,
@@ -165,7 +166,22 @@ fn a_small_lamp_out_of_focus_is_drawn_as_the_circle_of_confusion() {
             (total / disc - 1.0).abs() < 0.05,
             "focus {focus}: total light {total} against the disc's {disc}"
         );
+        measured.push((c, spread, expected));
     }
+    // The chapter's "How we know" quotes these measurements: they must be these.
+    let page = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../book/src/chapter11-depth-of-field.md"),
+    )
+    .expect("chapter 11's page");
+    let page = page.split_whitespace().collect::<Vec<_>>().join(" ");
+    let [(c, s10, e10), (_, s25, e25), (_, s80, e80)] = measured[..] else {
+        panic!("three focus distances");
+    };
+    let quoted = format!(
+        "(radius $\\rho = {rho:.2}$ pixels) spread over the circle of confusion: its light-weighted mean squared distance from its centre is $\\rho^2/2 + c^2/2$, and its total light is the lamp disc's area. For the lens focused at 10 ($c = {c:.1}$ pixels) that spread is measured as {s10:.1} pixels squared against {e10:.1} predicted; at 25, {s25:.2} against {e25:.2}; at 80, {s80:.2} against {e80:.2}."
+    );
+    assert!(page.contains(&quoted), "chapter 11 should say: {quoted}");
 }
 
 #[test]
