@@ -10,6 +10,7 @@
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
+use figures::spaced;
 use stage12_fresnel::{fresnel, schlick};
 
 fn book() -> PathBuf {
@@ -308,17 +309,6 @@ fn chapter_12_s_furnace_figures() {
         .pixels()
         .filter(|p| p.0 == [255, 255, 255])
         .count();
-    let spaced = |n: u64| {
-        let text = n.to_string();
-        let mut out = String::new();
-        for (k, c) in text.chars().enumerate() {
-            if k > 0 && (text.len() - k).is_multiple_of(3) {
-                out.push(' ');
-            }
-            out.push(c);
-        }
-        out
-    };
     on_their_pages(&[
         (
             "chapter12-fresnel.md",
@@ -377,13 +367,6 @@ fn chapter_6_s_rays_totally_reflected() {
     }
     larger.spheres = spheres.into();
     let with_larger = count_reflections(&larger, 512, 512, epsilon);
-    let spaced = |n: u64| {
-        let text = n.to_string();
-        match text.len() {
-            0..=4 => text,
-            len => format!("{} {}", &text[..len - 3], &text[len - 3..]),
-        }
-    };
     on_their_pages(&[
         (
             "chapter6-refraction.md",
@@ -442,12 +425,11 @@ fn chapter_6_s_swapped_indices_reflect_off_the_outside() {
             }
         }
     }
-    let spaced = |n: u32| format!("{} {:03}", n / 1000, n % 1000);
     on_their_pages(&[(
         "chapter6-refraction.md",
         format!(
             "{reflected} of the {} camera rays that reach the sphere",
-            spaced(reach)
+            spaced(u64::from(reach))
         ),
     )]);
 }

@@ -280,3 +280,47 @@ pub fn painted_room() -> Scene {
 pub fn shown(v: DVec3) -> String {
     format!("({:?}, {:?}, {:?})", v.x, v.y, v.z)
 }
+
+/// The cases of a function that builds a scene: its first `lines` lines as
+/// [`scene`] writes them, one case each (`none` past its end), the function called
+/// anew for each, so that a panic is one case's answer.
+pub fn scene_cases(
+    function: &'static str,
+    lines: usize,
+    make: fn() -> Scene,
+) -> Vec<Case> {
+    (0..lines)
+        .map(|k| {
+            Case::of(
+                function,
+                format!(
+                    "line {k} of {function}(), as common::cases::scene writes it"
+                ),
+                move || {
+                    scene(&make())
+                        .get(k)
+                        .cloned()
+                        .unwrap_or_else(|| "none".to_string())
+                },
+            )
+        })
+        .collect()
+}
+
+/// The distance along `ray` to the sphere of centre `centre` and radius `radius`, by
+/// the book's formula, for the checks that need a hit without the learner's
+/// `intersect`.
+pub fn sphere_distance(
+    centre: DVec3,
+    radius: f64,
+    ray: &crate::Ray,
+) -> Option<f64> {
+    let oc = ray.origin - centre;
+    let b = ray.direction.dot(oc);
+    let discriminant = b * b - (oc.length_squared() - radius * radius);
+    if discriminant < 0.0 {
+        return None;
+    }
+    let root = discriminant.sqrt();
+    [-b - root, -b + root].into_iter().find(|&t| t > 0.0)
+}

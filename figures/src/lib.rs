@@ -269,6 +269,23 @@ pub fn machine() -> String {
     format!("{model}, {} threads, release build", cores())
 }
 
+/// A count as the book writes it: digits in groups of three, a space between, from
+/// five digits on (`4176`, `16 702`, `262 144`).
+pub fn spaced(n: u64) -> String {
+    let text = n.to_string();
+    if text.len() < 5 {
+        return text;
+    }
+    let mut out = String::new();
+    for (k, c) in text.chars().enumerate() {
+        if k > 0 && (text.len() - k).is_multiple_of(3) {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
 /// The number of cores, the figures' number of threads.
 pub fn cores() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())

@@ -10,7 +10,7 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use figures::{cores, stages};
+use figures::{cores, spaced, stages};
 
 /// Renders `stage` with `arguments` and returns its 8-bit pixels and linear mean.
 fn render(
@@ -46,22 +46,6 @@ fn change(a: &[u8], b: &[u8]) -> (usize, f64, u8) {
         sum_b as f64 / sum_a as f64
     };
     (pixels, ratio, largest)
-}
-
-/// A count as the book writes it: groups of three digits apart from five digits on.
-fn spaced(n: usize) -> String {
-    let text = n.to_string();
-    if text.len() < 5 {
-        return text;
-    }
-    let mut out = String::new();
-    for (k, c) in text.chars().enumerate() {
-        if k > 0 && (text.len() - k).is_multiple_of(3) {
-            out.push(' ');
-        }
-        out.push(c);
-    }
-    out
 }
 
 fn on_page(page: &str, text: &str) -> bool {
@@ -105,8 +89,8 @@ fn main() -> ExitCode {
             "chapter13-meshes.md",
             format!(
                 "{} of the {} pixels differ, {:.1} % brighter where they do, by at most {largest}",
-                spaced(pixels),
-                spaced(right.len() / 3),
+                spaced(pixels as u64),
+                spaced((right.len() / 3) as u64),
                 100.0 * (ratio - 1.0)
             ),
         ))
@@ -122,8 +106,8 @@ fn main() -> ExitCode {
                 "chapter13-meshes.md",
                 format!(
                     "{} of the {} pixels differ ({:.1} %), none by more than {largest} of 255",
-                    spaced(pixels),
-                    spaced(right.len() / 3),
+                    spaced(pixels as u64),
+                    spaced((right.len() / 3) as u64),
                     100.0 * pixels as f64 / (right.len() / 3) as f64
                 ),
             ))

@@ -131,18 +131,7 @@ pub fn cases(count: u32) -> Vec<Case> {
             || lamp.met_first(&ray, surface).to_string(),
         ));
     }
-    for k in 0..12 {
-        all.push(Case::of(
-            "scene",
-            format!("line {k} of scene(), as common::cases::scene writes it"),
-            || {
-                cases::scene(&scene())
-                    .get(k)
-                    .cloned()
-                    .unwrap_or_else(|| "none".to_string())
-            },
-        ));
-    }
+    all.extend(cases::scene_cases("scene", 12, scene));
     all
 }
 

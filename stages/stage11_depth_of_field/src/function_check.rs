@@ -11,18 +11,5 @@ use crate::scene;
 /// The chapter's cases.
 pub fn cases(count: u32) -> Vec<Case> {
     let _ = count;
-    (0..12)
-        .map(|k| {
-            Case::of(
-                "scene",
-                format!("line {k} of scene(), as common::cases::scene writes it"),
-                move || {
-                    cases::scene(&scene())
-                        .get(k)
-                        .cloned()
-                        .unwrap_or_else(|| "none".to_string())
-                },
-            )
-        })
-        .collect()
+    cases::scene_cases("scene", 12, scene)
 }

@@ -40,17 +40,6 @@ pub fn cases(count: u32) -> Vec<Case> {
             || vector(unit(direction)),
         ));
     }
-    for k in 0..6 {
-        all.push(Case::of(
-            "furnace",
-            format!("line {k} of furnace(), as common::cases::scene writes it"),
-            || {
-                cases::scene(&furnace())
-                    .get(k)
-                    .cloned()
-                    .unwrap_or_else(|| "none".to_string())
-            },
-        ));
-    }
+    all.extend(cases::scene_cases("furnace", 6, furnace));
     all
 }

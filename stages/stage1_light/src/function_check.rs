@@ -149,7 +149,8 @@ pub fn cases(count: u32) -> Vec<Case> {
         ));
         // Where the ray meets the sphere's surface (or, when it misses, at distance
         // 10): the hit the book's `Hit::on_sphere` makes of it.
-        let t = sphere_hit_distance(&sphere, &ray).unwrap_or(10.0);
+        let t = cases::sphere_distance(sphere.center, sphere.radius, &ray)
+            .unwrap_or(10.0);
         all.push(Case::of(
             "Hit::on_sphere",
             format!("{inputs}, at t = {t}"),
@@ -190,18 +191,4 @@ pub fn cases(count: u32) -> Vec<Case> {
         ));
     }
     all
-}
-
-/// The sphere's hit along the ray by the book's formula, independent of the
-/// learner's `intersect` (so that `Hit::on_sphere` is checked on its own).
-fn sphere_hit_distance(sphere: &Sphere, ray: &Ray) -> Option<f64> {
-    let oc = ray.origin - sphere.center;
-    let b = ray.direction.dot(oc);
-    let k = oc.length_squared() - sphere.radius * sphere.radius;
-    let discriminant = b * b - k;
-    if discriminant < 0.0 {
-        return None;
-    }
-    let root = discriminant.sqrt();
-    [-b - root, -b + root].into_iter().find(|&t| t > 0.0)
 }

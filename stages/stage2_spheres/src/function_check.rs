@@ -33,17 +33,6 @@ pub fn cases(count: u32) -> Vec<Case> {
         ));
     }
     // Chapter 2's scene has a camera, a light, 7 spheres and a last line.
-    for k in 0..10 {
-        all.push(Case::of(
-            "scene",
-            format!("line {k} of scene(), as common::cases::scene writes it"),
-            || {
-                cases::scene(&scene())
-                    .get(k)
-                    .cloned()
-                    .unwrap_or_else(|| "none".to_string())
-            },
-        ));
-    }
+    all.extend(cases::scene_cases("scene", 10, scene));
     all
 }

@@ -34,17 +34,6 @@ pub fn cases(count: u32) -> Vec<Case> {
             vector(albedo_of(name))
         }));
     }
-    for k in 0..10 {
-        all.push(Case::of(
-            "scene",
-            format!("line {k} of scene(), as common::cases::scene writes it"),
-            || {
-                cases::scene(&scene())
-                    .get(k)
-                    .cloned()
-                    .unwrap_or_else(|| "none".to_string())
-            },
-        ));
-    }
+    all.extend(cases::scene_cases("scene", 10, scene));
     all
 }

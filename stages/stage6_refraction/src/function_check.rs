@@ -4,7 +4,7 @@
 //! tell a `refract` without total internal reflection from a right one; these cases
 //! can. Not part of the listings: the tool's.
 
-use common::cases::{Case, point, shown, stream, unit, vector};
+use common::cases::{self, Case, point, shown, stream, unit, vector};
 use common::{DVec3, Hit, Ray};
 use stage4_shadows::EPSILON;
 
@@ -57,7 +57,8 @@ pub fn cases(count: u32) -> Vec<Case> {
         };
         let target = glass.center + unit(&mut rng) * glass.radius * rng.uniform();
         let ray = Ray::new(origin, (target - origin).normalize());
-        let Some(t) = hit_distance(&glass.center, glass.radius, &ray) else {
+        let Some(t) = cases::sphere_distance(glass.center, glass.radius, &ray)
+        else {
             continue;
         };
         let hit = Hit::on_sphere(&ray, t, 2, &glass);
@@ -100,16 +101,4 @@ pub fn cases(count: u32) -> Vec<Case> {
         ));
     }
     all
-}
-
-/// The book's distance to a sphere, independent of the learner's code.
-fn hit_distance(centre: &DVec3, radius: f64, ray: &Ray) -> Option<f64> {
-    let oc = ray.origin - *centre;
-    let b = ray.direction.dot(oc);
-    let discriminant = b * b - (oc.length_squared() - radius * radius);
-    if discriminant < 0.0 {
-        return None;
-    }
-    let root = discriminant.sqrt();
-    [-b - root, -b + root].into_iter().find(|&t| t > 0.0)
 }

@@ -29,17 +29,6 @@ pub fn cases(count: u32) -> Vec<Case> {
             },
         ));
     }
-    for k in 0..10 {
-        all.push(Case::of(
-            "scene",
-            format!("line {k} of scene(), as common::cases::scene writes it"),
-            || {
-                cases::scene(&scene())
-                    .get(k)
-                    .cloned()
-                    .unwrap_or_else(|| "none".to_string())
-            },
-        ));
-    }
+    all.extend(cases::scene_cases("scene", 10, scene));
     all
 }
