@@ -1116,7 +1116,7 @@ pub const CHAPTERS: &[Chapter] = &[
                     ),
                     (
                         "tessellate",
-                        "each patch cut into steps x steps squares of two triangles, its vertices at patch_point, their normals dP/du x dP/dv made unit",
+                        "each patch cut into steps x steps squares of two triangles facing outwards, triangles of no area left out, its vertices at patch_point with their (u, v), their normals dP/du x dP/dv made unit",
                     ),
                     (
                         "smooth_normals",

@@ -278,29 +278,37 @@ pub fn cases(count: u32) -> Vec<Case> {
             },
         ));
     }
-    for steps in [1, 2, 3] {
-        let vertices = 32 * (steps + 1) * (steps + 1);
-        for vertex in (0..vertices).step_by(3) {
-            all.push(Case::of(
-                "tessellate",
-                format!("vertex {vertex} of the teapot cut into {steps} x {steps} squares per patch"),
-                || {
-                    let mesh = tessellate(steps);
-                    let at = vertex as usize;
-                    match (mesh.positions.get(at), mesh.normals.get(at), mesh.uvs.get(at)) {
-                        (Some(&p), Some(&n), Some(&t)) => format!(
-                            "{} of {} triangles {} {} {}",
-                            mesh.positions.len(),
-                            mesh.triangles.len(),
-                            vector(p),
-                            vector(n),
-                            pair(t)
-                        ),
-                        _ => format!("{} vertices", mesh.positions.len()),
-                    }
-                },
-            ));
-        }
+    // The teapot's mesh by what does not depend on the order its vertices and
+    // triangles are made in: their counts, the vertices' centroid and mean normal
+    // and texture coordinates, the surface's area, and the volume its triangles'
+    // winding encloses (negative if they face inwards).
+    for steps in [1, 2, 3, 4, 6] {
+        all.push(Case::of(
+            "tessellate",
+            format!("the teapot cut into {steps} x {steps} squares per patch: counts, centroid, mean normal, mean uv, area, signed volume"),
+            move || {
+                let mesh = tessellate(steps);
+                let count = mesh.positions.len().max(1) as f64;
+                let sum = |values: &[DVec3]| values.iter().fold(DVec3::ZERO, |a, &b| a + b);
+                let uv = mesh.uvs.iter().fold(common::glam::DVec2::ZERO, |a, &b| a + b);
+                let (mut area, mut volume) = (0.0, 0.0);
+                for index in 0..mesh.triangles.len() {
+                    let [p0, p1, p2] = mesh.corners(index);
+                    area += 0.5 * (p1 - p0).cross(p2 - p0).length();
+                    volume += p0.dot(p1.cross(p2)) / 6.0;
+                }
+                format!(
+                    "vertices {} triangles {} centroid {} normal {} uv {} area {} volume {}",
+                    mesh.positions.len(),
+                    mesh.triangles.len(),
+                    vector(sum(&mesh.positions) / count),
+                    vector(sum(&mesh.normals) / count),
+                    pair(uv / count),
+                    number(area),
+                    number(volume)
+                )
+            },
+        ));
     }
     // Smooth normals of the icosphere's corners, and of a random small mesh.
     for k in 0..count.min(200) {
