@@ -4,12 +4,12 @@
 //! figures go through the same check as the binaries.
 
 use common::scene_file::describe;
-use common::{Filter, Scene};
+use common::{Filter, SceneFile};
 use figures::stages::{self, STAGES};
 
 /// A scene for each feature, with the field its refusal names and the stage it
 /// arrives in.
-fn featured() -> Vec<(Scene, &'static str, &'static str)> {
+fn featured() -> Vec<(SceneFile, &'static str, &'static str)> {
     // Chapter 4's scene, whose spheres are all diffuse, which every stage shades.
     let plain = stages::find("stage4_shadows")
         .expect("stage")

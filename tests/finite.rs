@@ -5,7 +5,7 @@
 //! its distance.
 
 use common::scene_file::describe;
-use common::{DVec3, Image, Material, Scene, Sphere};
+use common::{DVec3, Image, Material, SceneFile, Sphere};
 use figures::{FIGURES, stages};
 
 fn count_not_finite(image: &Image) -> usize {
@@ -66,7 +66,7 @@ fn without_samples(arguments: &str) -> Vec<&str> {
     kept
 }
 
-fn render_scene(stage: &str, scene: &Scene, samples: &str) -> Image {
+fn render_scene(stage: &str, scene: &SceneFile, samples: &str) -> Image {
     let folder = tempfile::tempdir().expect("folder");
     let path = folder.path().join("scene.json");
     std::fs::write(&path, describe(scene)).expect("scene file");
@@ -85,7 +85,7 @@ fn render_scene(stage: &str, scene: &Scene, samples: &str) -> Image {
 }
 
 /// Chapter 12's scene through a pinhole, which chapter 10 can render too.
-fn chapter12() -> Scene {
+fn chapter12() -> SceneFile {
     let mut scene = stages::find("stage12_fresnel")
         .expect("stage")
         .scene()

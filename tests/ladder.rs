@@ -5,7 +5,7 @@
 //! bounces draw the numbers chapter 8 drew.
 
 use common::scene_file::describe;
-use common::{Image, Scene};
+use common::{Image, SceneFile};
 use figures::stages;
 
 /// The image of `stage` with `arguments`, at 48 x 40.
@@ -79,24 +79,24 @@ fn chapter_11_with_a_pinhole_is_chapter_10() {
 }
 
 /// Writes `scene` to a file in `folder` and returns its path.
-fn scene_file(folder: &tempfile::TempDir, name: &str, scene: &Scene) -> String {
+fn scene_file(folder: &tempfile::TempDir, name: &str, scene: &SceneFile) -> String {
     let path = folder.path().join(name);
     std::fs::write(&path, describe(scene)).expect("scene file");
     path.to_str().expect("UTF-8 path").to_string()
 }
 
-fn without_glass(scene: Scene) -> Scene {
+fn without_glass(scene: SceneFile) -> SceneFile {
     let spheres = Vec::from(scene.spheres)
         .into_iter()
         .filter(|sphere| sphere.name != "glass")
         .collect::<Vec<_>>();
-    Scene {
+    SceneFile {
         spheres: spheres.into(),
         ..scene
     }
 }
 
-fn scene_of(stage: &str) -> Scene {
+fn scene_of(stage: &str) -> SceneFile {
     stages::find(stage).expect("stage").scene().expect("scene")
 }
 

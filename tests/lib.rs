@@ -8,7 +8,7 @@ use std::fmt::Write;
 
 use common::hash::pixel_hash;
 use common::render::{self, Watch};
-use common::{Image, Scene, Stage};
+use common::{CourseScene, Image, SceneFile, Stage};
 
 /// Renders the stage's own scene at `width` x `height` on `threads` threads.
 pub fn render<S: Stage>(
@@ -23,7 +23,7 @@ pub fn render<S: Stage>(
 /// Renders `scene` with the stage's shading.
 pub fn render_scene<S: Stage>(
     stage: &S,
-    scene: &Scene,
+    scene: &S::Scene,
     width: u32,
     height: u32,
     threads: usize,
@@ -31,6 +31,18 @@ pub fn render_scene<S: Stage>(
     render::render(stage, scene, width, height, threads, &Watch::default())
         .expect("render")
         .image
+}
+
+/// Renders the scene a scene file holds, as the stage's scene type keeps it (for
+/// chapter 14 and later: without trees, every triangle tested, the same pixels).
+pub fn render_file<S: Stage>(
+    stage: &S,
+    file: SceneFile,
+    width: u32,
+    height: u32,
+    threads: usize,
+) -> Image {
+    render_scene(stage, &S::Scene::from_file(file), width, height, threads)
 }
 
 /// What a snapshot holds: the stage, its options, the size, the hash of the 8-bit

@@ -5,7 +5,7 @@
 //! cut finer.
 
 use common::scene_file::describe;
-use common::{DVec3, Image, Material, Mesh, Model, Scene, Texture};
+use common::{DVec3, Image, Material, Mesh, Model, SceneFile, Texture};
 use figures::stages::{self, STAGES};
 
 /// The image of `stage` with `arguments`, at `size`.
@@ -18,12 +18,12 @@ fn image(stage: &str, arguments: &[&str], size: (u32, u32)) -> Image {
         .image
 }
 
-fn scene_of(stage: &str) -> Scene {
+fn scene_of(stage: &str) -> SceneFile {
     stages::find(stage).expect("stage").scene().expect("scene")
 }
 
 /// Writes `scene` to a file in `folder` and returns its path.
-fn scene_file(folder: &tempfile::TempDir, name: &str, scene: &Scene) -> String {
+fn scene_file(folder: &tempfile::TempDir, name: &str, scene: &SceneFile) -> String {
     let path = folder.path().join(name);
     std::fs::write(&path, describe(scene)).expect("scene file");
     path.to_str().expect("UTF-8 path").to_string()
@@ -92,7 +92,7 @@ fn chapter_15_without_textures_is_chapter_14() {
 
 /// A scene of chapter 4 (its spheres are diffuse, which every stage shades) with
 /// `edit` made to it.
-fn chapter4(edit: impl FnOnce(&mut Scene)) -> Scene {
+fn chapter4(edit: impl FnOnce(&mut SceneFile)) -> SceneFile {
     let mut scene = scene_of("stage4_shadows");
     edit(&mut scene);
     scene

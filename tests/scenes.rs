@@ -6,7 +6,7 @@
 
 use common::output::{self, Format};
 use common::render::{self, Watch};
-use common::{Scene, Stage, scene_file};
+use common::{CourseScene, Scene, SceneFile, Stage, scene_file};
 use proptest::prelude::*;
 use serde_json::{Value, json};
 
@@ -223,7 +223,9 @@ fn apply(json: &mut Value, mutation: &Mutation) {
 /// The scene the JSON says, if the loader takes it as it is: the camera of a scene
 /// it refuses may have no rays to aim at.
 fn accepted(json: &Value) -> Option<Scene> {
-    scene_file::parse(&json.to_string()).ok()
+    scene_file::parse(&json.to_string())
+        .ok()
+        .map(Scene::from_file)
 }
 
 /// Puts the light exactly where the ray of pixel (x, y) of an 8 x 8 image meets a
@@ -237,9 +239,7 @@ fn light_on_pixel(json: &mut Value, x: u32, y: u32, offset: f64) {
     let Some(hit) = scene.hit(&ray) else {
         return;
     };
-    let common::Surface::Sphere { index } = hit.surface else {
-        return; // the scenes mutated here have no meshes
-    };
+    let index = hit.index; // the scenes mutated here have no meshes
     let point = hit.point + offset * scene.spheres[index].radius * hit.normal;
     set_vector(json, "/light/position", point.to_array());
 }
@@ -334,8 +334,9 @@ fn json_number(value: f64) -> Option<Value> {
 
 /// Renders the scene with the stage, if it shades every material of it, and checks
 /// that every pixel is finite, in the image and in each file format.
-fn renders_finite<S: Stage>(stage: &S, scene: &Scene, folder: &std::path::Path) {
-    if !scene.spheres.iter().all(|s| stage.shades(&s.material)) {
+fn renders_finite<S: Stage>(stage: &S, file: &SceneFile, folder: &std::path::Path) {
+    let scene = &S::Scene::from_file(file.clone());
+    if !file.spheres.iter().all(|s| stage.shades(&s.material)) {
         return;
     }
     let image = render::render(stage, scene, 8, 8, 1, &Watch::default())
@@ -346,7 +347,7 @@ fn renders_finite<S: Stage>(stage: &S, scene: &Scene, folder: &std::path::Path) 
             pixel.iter().all(|c| c.is_finite()),
             "{}: pixel {index} is {pixel:?} for {}",
             S::NAME,
-            scene_file::describe(scene)
+            scene_file::describe(file)
         );
     }
     for (name, format) in [
@@ -355,7 +356,7 @@ fn renders_finite<S: Stage>(stage: &S, scene: &Scene, folder: &std::path::Path) 
         ("s.exr", Format::Exr),
     ] {
         let path = folder.join(name);
-        output::write(&path, &image, format, scene.gamma).expect("write");
+        output::write(&path, &image, format, file.gamma).expect("write");
         let read = image::open(&path).expect("read back");
         if format == Format::Exr {
             let linear = read.to_rgb32f();
@@ -382,7 +383,8 @@ fn bases() -> Vec<Value> {
     scenes
         .iter()
         .map(|scene| {
-            serde_json::from_str(&scene_file::describe(scene)).expect("JSON")
+            serde_json::from_str(&scene_file::describe(&scene.to_file()))
+                .expect("JSON")
         })
         .collect()
 }
@@ -455,27 +457,27 @@ fn every_accepted_epsilon_renders_finite() {
             epsilon,
             ..Default::default()
         };
-        renders_finite(&shadows, &shadows.scene(), at);
+        renders_finite(&shadows, &shadows.scene().to_file(), at);
         let mirror = stage5_mirror::Stage5 {
             epsilon,
             ..Default::default()
         };
-        renders_finite(&mirror, &mirror.scene(), at);
+        renders_finite(&mirror, &mirror.scene().to_file(), at);
         let glass = stage6_refraction::Stage6 {
             epsilon,
             ..Default::default()
         };
-        renders_finite(&glass, &glass.scene(), at);
+        renders_finite(&glass, &glass.scene().to_file(), at);
         let gamma = stage7_gamma::Stage7 {
             epsilon,
             ..Default::default()
         };
-        renders_finite(&gamma, &gamma.scene(), at);
+        renders_finite(&gamma, &gamma.scene().to_file(), at);
         let indirect = stage8_indirect::Stage8 {
             epsilon,
             samples: 4,
             ..stage8_indirect::Stage8::default()
         };
-        renders_finite(&indirect, &indirect.scene(), at);
+        renders_finite(&indirect, &indirect.scene().to_file(), at);
     }
 }

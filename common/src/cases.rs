@@ -11,8 +11,10 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use glam::{DVec2, DVec3};
 
+use crate::course_scene::CourseScene;
 use crate::random::PixelRng;
 use crate::scene::Scene;
+use crate::scene_file::SceneFile;
 use crate::sphere::Sphere;
 
 /// One call of a function and what it returned.
@@ -129,7 +131,7 @@ pub fn filter(filter: &crate::filter::Filter) -> String {
 
 /// A scene as lines: the camera, the light, each sphere (by name), the bounces, the
 /// gamma and the filter (meshes and textures are checked by their own functions).
-pub fn scene(scene: &Scene) -> Vec<String> {
+pub fn scene(scene: &SceneFile) -> Vec<String> {
     let camera = &scene.camera;
     let mut lines = vec![
         format!(
@@ -284,10 +286,10 @@ pub fn shown(v: DVec3) -> String {
 /// The cases of a function that builds a scene: its first `lines` lines as
 /// [`scene`] writes them, one case each (`none` past its end), the function called
 /// anew for each, so that a panic is one case's answer.
-pub fn scene_cases(
+pub fn scene_cases<S: CourseScene + 'static>(
     function: &'static str,
     lines: usize,
-    make: fn() -> Scene,
+    make: fn() -> S,
 ) -> Vec<Case> {
     (0..lines)
         .map(|k| {
@@ -297,7 +299,7 @@ pub fn scene_cases(
                     "line {k} of {function}(), as common::cases::scene writes it"
                 ),
                 move || {
-                    scene(&make())
+                    scene(&make().to_file())
                         .get(k)
                         .cloned()
                         .unwrap_or_else(|| "none".to_string())

@@ -2,7 +2,7 @@
 //! with a size, a lens. A stage that cannot render one of them refuses the scene,
 //! as it refuses a material it cannot shade, rather than drawing it wrong.
 
-use crate::scene::Scene;
+use crate::scene_file::SceneFile;
 
 /// A feature of a scene that only later chapters render.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,7 +41,7 @@ impl Feature {
     }
 }
 
-impl Scene {
+impl SceneFile {
     /// The features the scene uses, each with the field that asks for it as a scene
     /// file would show it (`light.radius is 5`).
     pub fn features(&self) -> Vec<(Feature, String)> {

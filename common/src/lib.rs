@@ -1,10 +1,13 @@
 //! What no chapter of the course is about, written once for every stage.
 //!
-//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, the
-//! scene's closest hit, the course camera, the linear-RGB image and its output, the
-//! parallel render loop, the command line every stage shares, and a stable pixel
-//! hash. The shading, which is what each chapter teaches, lives in the stage
-//! crates. The geometry of Part II is here too, since every later stage shares it:
+//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, Part
+//! I's scene of spheres and its closest hit, the course camera, the linear-RGB
+//! image and its output, the parallel render loop, the command line every stage
+//! shares, scene files ([`SceneFile`], read into a chapter's scene through
+//! [`CourseScene`]), and a stable pixel hash. The shading, which is what each
+//! chapter teaches, lives in the stage crates, and so do the scenes of Part II:
+//! chapter 9's adds a pixel filter, chapter 13's meshes (with its hit on a
+//! triangle), chapter 15's textures. Some geometry of Part II is still here:
 //! triangles and meshes with their models (chapter 13) and textures (chapter 15);
 //! chapter 14's tree lives in its own crate, installed in a mesh as its
 //! [`mesh::Accelerator`].
@@ -12,6 +15,7 @@
 pub mod allocator;
 pub mod camera;
 pub mod cases;
+pub mod course_scene;
 pub mod encode;
 pub mod feature;
 pub mod files;
@@ -48,9 +52,10 @@ pub use glam;
 pub use glam::DVec3;
 
 pub use camera::{Camera, CameraRays};
+pub use course_scene::CourseScene;
 pub use feature::Feature;
 pub use filter::Filter;
-pub use hit::{Hit, Surface};
+pub use hit::Hit;
 pub use image::Image;
 pub use light::PointLight;
 pub use material::Material;
@@ -58,6 +63,7 @@ pub use mesh::{Mesh, Model};
 pub use ray::Ray;
 pub use run::{cli, run};
 pub use scene::Scene;
+pub use scene_file::SceneFile;
 pub use sphere::Sphere;
 pub use spheres::Spheres;
 pub use stage::Stage;

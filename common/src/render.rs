@@ -12,9 +12,9 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 
+use crate::course_scene::CourseScene;
 use crate::image::{Image, to_f32};
 use crate::rays;
-use crate::scene::Scene;
 use crate::stage::Stage;
 
 /// Who watches a render: a flag that stops it (set by Ctrl-C) and a bar that shows
@@ -77,15 +77,13 @@ pub struct Rendered {
 /// threads.
 pub fn render<S: Stage>(
     stage: &S,
-    scene: &Scene,
+    scene: &S::Scene,
     width: u32,
     height: u32,
     threads: usize,
     watch: &Watch<'_>,
 ) -> Result<Rendered, RenderError> {
-    let prepared = stage.prepare(scene); // chapter 14: each mesh's BVH
-    let scene = &*prepared;
-    let camera = scene.camera.rays(width, height);
+    let camera = scene.spheres_scene().camera.rays(width, height);
     let mut image = Image::try_new(width, height)
         .map_err(|bytes| RenderError::OutOfMemory { bytes })?;
     let pool = rayon::ThreadPoolBuilder::new()

@@ -19,10 +19,11 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::cli::{CommonArgs, MAX_PIXELS, StageCommand};
+use crate::course_scene::CourseScene;
+use crate::feature::Feature;
 use crate::output::{self, WriteError, memory, target};
 use crate::render::{self, RenderError, Watch};
-use crate::scene::Scene;
-use crate::scene_file::{self, LoadError};
+use crate::scene_file::{self, LoadError, SceneFile};
 use crate::stage::Stage;
 
 use failure::Failure;
@@ -40,7 +41,12 @@ pub fn main<C: StageCommand>() -> ExitCode {
 pub fn run_command<C: StageCommand>(command: &C) -> ExitCode {
     match command.common().check_functions {
         Some(count) => crate::cases::main(|| C::cases(count)),
-        None => run_noting(command.common(), &command.stage(), command.note()),
+        None => run_noting(
+            command.common(),
+            &command.stage(),
+            |file| command.scene_from(file),
+            command.note(),
+        ),
     }
 }
 
@@ -50,17 +56,19 @@ pub fn run_command<C: StageCommand>(command: &C) -> ExitCode {
 /// when the system fails (a file cannot be read or written, memory runs out), 128 +
 /// the signal's number when stopped by one.
 pub fn run<S: Stage>(args: &CommonArgs, stage: &S) -> ExitCode {
-    run_noting(args, stage, None)
+    run_noting(args, stage, S::Scene::from_file, None)
 }
 
-/// [`run`], then `note`, if any, on a line of its own after the image is written.
+/// [`run`], with the scene of a file made by `scene_from`, then `note`, if any, on
+/// a line of its own after the image is written.
 fn run_noting<S: Stage>(
     args: &CommonArgs,
     stage: &S,
+    scene_from: impl FnOnce(SceneFile) -> S::Scene,
     note: Option<String>,
 ) -> ExitCode {
     let default = default_output::default_output(S::NAME, std::env::args_os());
-    match execute(args, stage, &default, note) {
+    match execute(args, stage, scene_from, &default, note) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
             if let Some(message) = failure.message() {
@@ -74,18 +82,26 @@ fn run_noting<S: Stage>(
 fn execute<S: Stage>(
     args: &CommonArgs,
     stage: &S,
+    scene_from: impl FnOnce(SceneFile) -> S::Scene,
     default: &Path,
     note: Option<String>,
 ) -> Result<(), Failure> {
-    let scene = match &args.scene {
-        Some(path) => scene_file::load(path).map_err(|e| match e {
-            LoadError::Unreadable(why) => Failure::Environment(why),
-            LoadError::Invalid(why) => Failure::Usage(why),
-        })?,
-        None => stage.scene(),
+    // The scene as a file holds it, and the stage's own scene when it is that.
+    let (file, built) = match &args.scene {
+        Some(path) => {
+            let file = scene_file::load(path).map_err(|e| match e {
+                LoadError::Unreadable(why) => Failure::Environment(why),
+                LoadError::Invalid(why) => Failure::Usage(why),
+            })?;
+            (file, None)
+        }
+        None => {
+            let scene = stage.scene();
+            (scene.to_file(), Some(scene))
+        }
     };
     if args.describe {
-        return streams::print(&scene_file::describe(&scene), "--describe");
+        return streams::print(&scene_file::describe(&file), "--describe");
     }
     // From here on a signal no longer ends the process at once (which could leave
     // the probe file of the output's folder behind): the run stops at the next
@@ -95,8 +111,13 @@ fn execute<S: Stage>(
     stop::watch().map_err(|e| {
         Failure::Environment(format!("cannot watch for Ctrl-C: {e}"))
     })?;
-    check_scene(stage, &scene).map_err(Failure::Usage)?;
+    check_scene(stage, &file).map_err(Failure::Usage)?;
     check_size(args.width, args.height)?;
+    let gamma = file.gamma;
+    let scene = match built {
+        Some(scene) => scene,
+        None => scene_from(file),
+    };
     let path = match &args.output {
         Some(path) => path.clone(),
         None => {
@@ -152,20 +173,14 @@ fn execute<S: Stage>(
     })?;
     let rays = rendered.rays;
 
-    output::write_until(
-        &path,
-        rendered.image,
-        reserved,
-        scene.gamma,
-        stop_requested,
-    )
-    .map_err(|e| match e {
-        WriteError::Stopped => Failure::Stopped(stopped_by()),
-        other => Failure::Environment(format!(
-            "cannot write {}: {other}",
-            path.display()
-        )),
-    })?;
+    output::write_until(&path, rendered.image, reserved, gamma, stop_requested)
+        .map_err(|e| match e {
+            WriteError::Stopped => Failure::Stopped(stopped_by()),
+            other => Failure::Environment(format!(
+                "cannot write {}: {other}",
+                path.display()
+            )),
+        })?;
     let seconds = elapsed.as_secs_f64();
     let line = format!(
         "wrote {}: {} x {} pixels, rendered in {seconds:.3} s{}, {:.1} Mrays/s",
@@ -192,9 +207,9 @@ fn stopped_by() -> Signal {
 }
 
 /// Whether the stage can render the scene: every material one it shades, every
-/// feature (a pixel filter, a lamp, a lens) one it renders. If not, the one-line
-/// reason, naming the stage where what it lacks arrives.
-pub fn check_scene<S: Stage>(stage: &S, scene: &Scene) -> Result<(), String> {
+/// feature (a pixel filter, a lamp, a lens, a mesh) one it renders. If not, the
+/// one-line reason, naming the stage where what it lacks arrives.
+pub fn check_scene<S: Stage>(stage: &S, scene: &SceneFile) -> Result<(), String> {
     for (index, sphere) in scene.spheres.iter().enumerate() {
         let material = &sphere.material;
         if !stage.shades(material) {
@@ -220,7 +235,7 @@ pub fn check_scene<S: Stage>(stage: &S, scene: &Scene) -> Result<(), String> {
         }
     }
     for (feature, field) in scene.features() {
-        if !stage.renders(feature) {
+        if !renders::<S>(feature) {
             return Err(format!(
                 "{field}, which {} cannot render ({} arrive in {})",
                 S::NAME,
@@ -230,6 +245,21 @@ pub fn check_scene<S: Stage>(stage: &S, scene: &Scene) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// Whether the stage renders the feature: a feature arrives with a chapter, and
+/// every later chapter keeps it, so a stage renders those of its chapter and the
+/// ones before.
+fn renders<S: Stage>(feature: Feature) -> bool {
+    chapter(S::NAME) >= chapter(feature.first_stage())
+}
+
+/// The chapter of a stage's name: 10 for `stage10_area_light` (0 for a name that
+/// is not a stage's).
+fn chapter(name: &str) -> u32 {
+    let digits = name.trim_start_matches("stage");
+    let end = digits.find(|c: char| !c.is_ascii_digit());
+    digits[..end.unwrap_or(digits.len())].parse().unwrap_or(0)
 }
 
 fn check_size(width: u32, height: u32) -> Result<(), Failure> {

@@ -1,6 +1,7 @@
 //! Scenes as data: reading a scene from JSON (`--scene`), checking it, and printing
 //! one (`--describe`).
 
+mod form;
 mod json;
 pub mod limits;
 
@@ -10,7 +11,7 @@ use std::path::Path;
 use glam::DVec3;
 
 use crate::material::Material;
-use crate::scene::Scene;
+pub use form::SceneFile;
 
 use crate::files as read;
 pub use crate::files::{LoadError, MAX_MODEL_BYTES, MAX_SCENE_BYTES};
@@ -36,7 +37,7 @@ impl std::error::Error for SceneError {}
 /// Reads and checks the scene in a JSON file of at most [`MAX_SCENE_BYTES`]. The
 /// files it names (OBJ models, PNG pictures) are found relative to the scene file's
 /// folder.
-pub fn load(path: &Path) -> Result<Scene, LoadError> {
+pub fn load(path: &Path) -> Result<SceneFile, LoadError> {
     let text = read::text(path)?;
     let folder = match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
@@ -55,7 +56,7 @@ pub fn load(path: &Path) -> Result<Scene, LoadError> {
 
 /// Reads and checks a scene from JSON text, with the files it names relative to
 /// the current folder.
-pub fn parse(text: &str) -> Result<Scene, SceneError> {
+pub fn parse(text: &str) -> Result<SceneFile, SceneError> {
     let mut scene = parse_numbers(text)?;
     load_files(&mut scene, Path::new("."))
         .map_err(|error| SceneError(error.to_string()))?;
@@ -66,7 +67,7 @@ pub fn parse(text: &str) -> Result<Scene, SceneError> {
 /// relative to `folder`; then checks that each textured mesh has texture
 /// coordinates, and that every mesh stays within the scene's coordinates. Each
 /// error is one line, naming the mesh or texture and the file.
-pub fn load_files(scene: &mut Scene, folder: &Path) -> Result<(), LoadError> {
+pub fn load_files(scene: &mut SceneFile, folder: &Path) -> Result<(), LoadError> {
     for (index, mesh) in scene.meshes.iter_mut().enumerate() {
         let named = |why: String| format!("meshes[{index}]: {why}");
         mesh.load(folder).map_err(|error| match error {
@@ -153,9 +154,9 @@ fn distance_to_triangle(p: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
 
 /// Reads a scene from JSON text and checks its numbers, without reading the files
 /// it names.
-fn parse_numbers(text: &str) -> Result<Scene, SceneError> {
+fn parse_numbers(text: &str) -> Result<SceneFile, SceneError> {
     let mut json = serde_json::Deserializer::from_str(text);
-    let scene: Scene =
+    let scene: SceneFile =
         serde_path_to_error::deserialize(&mut json).map_err(|e| {
             let path = e.path().to_string();
             SceneError(json::message(&path, &e.into_inner()))
@@ -166,7 +167,7 @@ fn parse_numbers(text: &str) -> Result<Scene, SceneError> {
 }
 
 /// The scene as pretty JSON, with each vector on one line.
-pub fn describe(scene: &Scene) -> String {
+pub fn describe(scene: &SceneFile) -> String {
     let pretty = serde_json::to_string_pretty(scene)
         .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
     json::inline_number_arrays(&pretty)
@@ -180,8 +181,8 @@ mod tests {
     use crate::material::Material;
     use crate::sphere::Sphere;
 
-    fn scene() -> Scene {
-        Scene {
+    fn scene() -> SceneFile {
+        SceneFile {
             camera: Camera::course(),
             light: PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e5),
             spheres: vec![
@@ -367,7 +368,7 @@ mod tests {
         assert!(parse(&text).is_err());
     }
 
-    fn with_meshes() -> Scene {
+    fn with_meshes() -> SceneFile {
         let mut scene = scene();
         let model = crate::mesh::Model::Icosphere { subdivisions: 1 };
         let material = Material::Textured { texture: 0 };
@@ -495,7 +496,7 @@ mod tests {
 
     /// The test scene with a mesh read from `obj.obj` in `folder` (written with
     /// `text`), and the path its scene file is to have there.
-    fn with_obj(folder: &Path, text: &str) -> (Scene, std::path::PathBuf) {
+    fn with_obj(folder: &Path, text: &str) -> (SceneFile, std::path::PathBuf) {
         std::fs::write(folder.join("obj.obj"), text).unwrap();
         let mut scene = scene();
         let mut mesh = crate::mesh::Mesh::new(

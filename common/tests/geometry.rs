@@ -48,9 +48,6 @@ fn scene(spheres: Vec<Sphere>) -> Scene {
         spheres: spheres.into(),
         bounces: 0,
         gamma: 1.0,
-        meshes: Vec::new(),
-        textures: Vec::new(),
-        filter: common::Filter::Centre,
     }
 }
 

@@ -9,7 +9,7 @@ use common::hash::pixel_hash;
 use common::render::{self, Watch};
 use common::run::check_scene;
 use common::scene_file;
-use common::{Scene, Stage};
+use common::{CourseScene, SceneFile, Stage};
 
 use crate::{FigureError, Rendered};
 
@@ -23,7 +23,7 @@ pub struct StageEntry {
     /// pixels.
     pub fast_engine: bool,
     render: fn(&[&str], usize) -> Result<Rendered, FigureError>,
-    describe: fn(&[&str]) -> Result<Scene, FigureError>,
+    describe: fn(&[&str]) -> Result<SceneFile, FigureError>,
     accepts: fn(&[&str]) -> bool,
 }
 
@@ -44,13 +44,13 @@ impl StageEntry {
     }
 
     /// The stage's own scene, as `--describe` prints it.
-    pub fn scene(&self) -> Result<Scene, FigureError> {
+    pub fn scene(&self) -> Result<SceneFile, FigureError> {
         (self.describe)(&[])
     }
 
     /// The scene the stage renders with `arguments` (those that change it, such as
     /// `--filter box`), as `--describe` with them prints it.
-    pub fn scene_with(&self, arguments: &[&str]) -> Result<Scene, FigureError> {
+    pub fn scene_with(&self, arguments: &[&str]) -> Result<SceneFile, FigureError> {
         (self.describe)(arguments)
     }
 }
@@ -107,14 +107,15 @@ fn accepts<C: StageCommand>(arguments: &[&str]) -> bool {
     C::try_parse_from(args).is_ok()
 }
 
-fn scene_of<C: StageCommand>(arguments: &[&str]) -> Result<Scene, FigureError> {
+fn scene_of<C: StageCommand>(arguments: &[&str]) -> Result<SceneFile, FigureError> {
     let args =
         std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
     let command = C::try_parse_from(args);
     Ok(command
         .map_err(|e| FigureError(e.to_string()))?
         .stage()
-        .scene())
+        .scene()
+        .to_file())
 }
 
 fn render_with<C: StageCommand>(
@@ -127,11 +128,19 @@ fn render_with<C: StageCommand>(
         C::try_parse_from(args).map_err(|e| FigureError(e.to_string()))?;
     let (stage, common) = (command.stage(), command.common());
     let scene = match &common.scene {
-        Some(path) => scene_file::load(&from_the_root(path))
-            .map_err(|e| FigureError(e.to_string()))?,
-        None => stage.scene(),
+        Some(path) => {
+            let file = scene_file::load(&from_the_root(path))
+                .map_err(|e| FigureError(e.to_string()))?;
+            check_scene(&stage, &file).map_err(FigureError)?;
+            command.scene_from(file)
+        }
+        None => {
+            let scene = stage.scene();
+            check_scene(&stage, &scene.to_file()).map_err(FigureError)?;
+            scene
+        }
     };
-    check_scene(&stage, &scene).map_err(FigureError)?;
+    let gamma = scene.spheres_scene().gamma;
     let start = Instant::now();
     let rendered = render::render(
         &stage,
@@ -143,14 +152,11 @@ fn render_with<C: StageCommand>(
     )
     .map_err(|e| FigureError(e.to_string()))?;
     let seconds = start.elapsed().as_secs_f64();
-    let hash = pixel_hash(
-        common.width,
-        common.height,
-        &rendered.image.to_rgb8(scene.gamma),
-    );
+    let hash =
+        pixel_hash(common.width, common.height, &rendered.image.to_rgb8(gamma));
     Ok(Rendered {
         image: rendered.image,
-        gamma: scene.gamma,
+        gamma,
         hash,
         seconds,
         rays: rendered.rays,

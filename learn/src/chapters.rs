@@ -1052,7 +1052,7 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Every triangle, after the spheres",
             ),
             f(
-                "common/src/scene.rs",
+                "stages/stage13_meshes/src/meshes.rs",
                 "Scene::closer_mesh_hit",
                 "Every triangle, after the spheres",
             ),
@@ -1068,7 +1068,11 @@ pub const CHAPTERS: &[Chapter] = &[
                 "smooth_normals",
                 "Smooth normals",
             ),
-            f("common/src/hit.rs", "Hit::on_triangle", "Smooth normals"),
+            f(
+                "stages/stage13_meshes/src/hit.rs",
+                "Hit::on_triangle",
+                "Smooth normals",
+            ),
             f(
                 "stages/stage13_meshes/src/light.rs",
                 "above",

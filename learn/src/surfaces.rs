@@ -1,7 +1,8 @@
 //! Which surface each pixel shows, from the reference scene: the report says *where* an
 //! image differs by naming them ("the floor", "the mirror").
 
-use common::{Material, Scene, Surface};
+use common::{CourseScene, Material, SceneFile};
+use stage13_meshes::Surface;
 
 /// The name of what a pixel's camera ray meets first, for every pixel.
 #[derive(Clone, Debug)]
@@ -22,7 +23,7 @@ impl Surfaces {
     /// The surfaces of `scene` at `width` x `height`, through the reference's camera and
     /// closest hit: its spheres, then its meshes (each one surface, through a tree of
     /// boxes built here, so that a mesh of many triangles takes no longer than a sphere).
-    pub fn of(scene: &Scene, width: u32, height: u32) -> Self {
+    pub fn of(scene: &SceneFile, width: u32, height: u32) -> Self {
         let camera = scene.camera.rays(width, height);
         let name = |name: &str, what: &str, i: usize| {
             if name.is_empty() {
@@ -58,7 +59,8 @@ impl Surfaces {
             .chain([false])
             .collect();
         // Chapter 14's trees: the same hits, sooner.
-        let scene = stage14_bvh::Stage14::default().with_bvhs(scene);
+        let meshes_scene = stage13_meshes::Scene::from_file(scene.clone());
+        let scene = stage14_bvh::Stage14::default().with_bvhs(&meshes_scene);
         let mut index = Vec::with_capacity(width as usize * height as usize);
         for y in 0..height {
             for x in 0..width {

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use common::{Scene, scene_file};
+use common::{SceneFile, scene_file};
 
 use crate::chapters::Variant;
 use crate::error::Failure;
@@ -18,7 +18,7 @@ pub fn scene(
     stage: &str,
     arguments: &str,
     variant: &Variant,
-) -> Result<Scene, Failure> {
+) -> Result<SceneFile, Failure> {
     let words: Vec<&str> = arguments.split_whitespace().collect();
     let entry =
         figures::stages::find(stage).map_err(|e| Failure::io(e.to_string()))?;

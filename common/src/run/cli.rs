@@ -10,6 +10,8 @@ use std::path::PathBuf;
 use clap::error::ErrorKind;
 use clap::{Args, Parser};
 
+use crate::course_scene::CourseScene;
+use crate::scene_file::SceneFile;
 use crate::stage::Stage;
 
 /// The largest width or height accepted.
@@ -82,6 +84,13 @@ pub trait StageCommand: Parser {
 
     /// The stage, as its own options set it up.
     fn stage(&self) -> Self::Stage;
+
+    /// The stage's scene made of a scene file (`--scene`): by default what its
+    /// scene type keeps of the file; chapter 14 builds each mesh's tree here, as
+    /// its options ask.
+    fn scene_from(&self, file: SceneFile) -> <Self::Stage as Stage>::Scene {
+        CourseScene::from_file(file)
+    }
 
     /// A line to print after the image is written, if any: how to render the
     /// chapter's figure, when a bare run renders less of it.

@@ -14,12 +14,12 @@ use std::fmt;
 use glam::DVec3;
 
 use super::SceneError;
+use super::SceneFile;
 use crate::camera::Camera;
 use crate::filter::Filter;
 use crate::light::PointLight;
 use crate::material::Material;
 use crate::mesh::{Mesh, Model};
-use crate::scene::Scene;
 use crate::texture::Texture;
 
 /// The largest coordinate of a position (camera, light, sphere centre), in either
@@ -68,7 +68,7 @@ pub const MAX_LAMP_RADIANCE: f64 = 1e30;
 
 /// Checks the scene's numbers against the limits above, naming the first field out
 /// of them.
-pub fn validate(scene: &Scene) -> Result<(), SceneError> {
+pub fn validate(scene: &SceneFile) -> Result<(), SceneError> {
     camera(scene)?;
     let light = &scene.light;
     position("light.position", light.position)?;
@@ -191,7 +191,7 @@ fn lens(camera: &Camera) -> Result<(), SceneError> {
 
 /// A mesh's model and placement (its triangles, once made, are checked by
 /// `load_files`).
-fn mesh(scene: &Scene, index: usize, mesh: &Mesh) -> Result<(), SceneError> {
+fn mesh(scene: &SceneFile, index: usize, mesh: &Mesh) -> Result<(), SceneError> {
     let field = |name: &str| format!("meshes[{index}].{name}");
     match mesh.model {
         Model::Teapot { steps } if !(1..=MAX_TEAPOT_STEPS).contains(&steps) => {
@@ -218,7 +218,7 @@ fn mesh(scene: &Scene, index: usize, mesh: &Mesh) -> Result<(), SceneError> {
 
 /// A material's own numbers, and the texture it names.
 fn material(
-    scene: &Scene,
+    scene: &SceneFile,
     field: &str,
     material: &Material,
 ) -> Result<(), SceneError> {
@@ -260,7 +260,7 @@ fn albedo(field: &str, albedo: DVec3) -> Result<(), SceneError> {
 
 /// The diagonal of the box that holds the camera's position and every sphere: no
 /// ray starts farther than that from a sphere's centre.
-fn size(scene: &Scene) -> f64 {
+fn size(scene: &SceneFile) -> f64 {
     let eye = scene.camera.position;
     let (low, high) =
         scene
@@ -278,7 +278,7 @@ fn size(scene: &Scene) -> f64 {
 
 /// The camera: positions in range, a view direction, an `up` not along it, a field
 /// of view.
-fn camera(scene: &Scene) -> Result<(), SceneError> {
+fn camera(scene: &SceneFile) -> Result<(), SceneError> {
     let camera = &scene.camera;
     position("camera.position", camera.position)?;
     position("camera.look_at", camera.look_at)?;
@@ -355,8 +355,8 @@ mod tests {
     use super::*;
     use crate::sphere::Sphere;
 
-    fn scene() -> Scene {
-        Scene {
+    fn scene() -> SceneFile {
+        SceneFile {
             camera: Camera::course(),
             light: PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e5),
             spheres: vec![Sphere::new(
@@ -374,7 +374,7 @@ mod tests {
         }
     }
 
-    fn error(edit: impl FnOnce(&mut Scene)) -> String {
+    fn error(edit: impl FnOnce(&mut SceneFile)) -> String {
         let mut scene = scene();
         edit(&mut scene);
         validate(&scene).unwrap_err().0
@@ -410,7 +410,7 @@ mod tests {
 
     #[test]
     fn the_lamp_the_lens_and_the_filter_are_checked_by_field() {
-        type Edit = fn(&mut Scene);
+        type Edit = fn(&mut SceneFile);
         let cases: [(Edit, &str); 7] = [
             (
                 |s| s.light.radius = -1.0,
@@ -476,7 +476,7 @@ mod tests {
 
     #[test]
     fn numbers_the_arithmetic_cannot_handle_are_refused_by_field() {
-        type Edit = fn(&mut Scene);
+        type Edit = fn(&mut SceneFile);
         let cases: [(Edit, &str); 11] = [
             (
                 |s| s.camera.fov_degrees = 5e-324,

@@ -3,9 +3,9 @@
 //! triangle of the teapot it meets, drawn in its own plane, and the point reached
 //! along the two edges.
 
+use common::Stage;
 use common::glam::{DVec2, DVec3};
-use common::{Stage, Surface};
-use stage13_meshes::Stage13;
+use stage13_meshes::{Stage13, Surface};
 
 use super::style::{
     BLUE, GREEN, INK, LABEL, NOTE, OUTLINE, SPHERE_FILL, THIN, WIDTH,

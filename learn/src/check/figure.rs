@@ -7,7 +7,7 @@ use crate::error::Failure;
 use crate::reference::{self, Linear};
 use crate::shown::shown;
 use crate::surfaces::Surfaces;
-use common::Scene;
+use common::SceneFile;
 
 /// Checks a figure pixel by pixel, within the tolerance of `compare`.
 pub(super) fn check(context: &Context, file: &str) -> Result<Verdict, Failure> {
@@ -28,7 +28,7 @@ pub(super) fn pixel_by_pixel(
     context: &Context,
     stage: &str,
     arguments: &[String],
-    scene: &Scene,
+    scene: &SceneFile,
     file: &str,
     size: u32,
 ) -> Result<Verdict, Failure> {

@@ -4,10 +4,11 @@
 //! estimation counts the lamp's light once, no more, no less.
 
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;
 use stage8_indirect::{cosine_direction, survives};
+use stage9_antialiasing::Scene;
 
 use crate::lamp::Lamp;
 

@@ -4,8 +4,9 @@
 use std::f64::consts::PI;
 
 use common::random::PixelRng;
-use common::{DVec3, Hit, Ray, Scene};
+use common::{DVec3, Hit, Ray};
 use stage4_shadows::direct_light;
+use stage9_antialiasing::Scene;
 
 use crate::cone::Cone;
 use crate::lamp::Lamp;

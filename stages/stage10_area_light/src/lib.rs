@@ -34,9 +34,8 @@ pub use scene::{LAMP_RADIUS, scene};
 use std::time::Duration;
 
 use common::random::PixelRng;
-use common::{
-    CameraRays, DVec3, Feature, Filter, Material, PointLight, Ray, Scene, Stage,
-};
+use common::{CameraRays, DVec3, Filter, Material, Ray, Stage};
+use stage9_antialiasing::Scene;
 use stage9_antialiasing::{Paths, Stage9, pixel_point};
 
 /// The stage: the chapter's figure.
@@ -102,17 +101,13 @@ impl Stage10 {
 
 impl Stage for Stage10 {
     const NAME: &'static str = "stage10_area_light";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
-        let scene = scene();
-        Scene {
-            filter: self.filter.unwrap_or(scene.filter),
-            light: PointLight {
-                radius: self.lamp_radius.unwrap_or(scene.light.radius),
-                ..scene.light
-            },
-            ..scene
-        }
+        let mut scene = scene();
+        scene.filter = self.filter.unwrap_or(scene.filter);
+        scene.light.radius = self.lamp_radius.unwrap_or(scene.light.radius);
+        scene
     }
 
     fn shades(&self, material: &Material) -> bool {
@@ -120,10 +115,6 @@ impl Stage for Stage10 {
             material,
             Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
         )
-    }
-
-    fn renders(&self, feature: Feature) -> bool {
-        matches!(feature, Feature::PixelFilter | Feature::SphericalLamp)
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {

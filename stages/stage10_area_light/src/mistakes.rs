@@ -6,11 +6,12 @@ use std::f64::consts::PI;
 
 use clap::ValueEnum;
 use common::random::PixelRng;
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Hit, Material, Ray};
 use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;
 use stage8_indirect::{cosine_direction, survives};
+use stage9_antialiasing::Scene;
 
 use crate::cone::Cone;
 use crate::direct::direct_from_lamp;

@@ -1,10 +1,11 @@
 //! Chapter 10's paths: chapter 8's loop, lit by a lamp that rays can meet.
 
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;
 use stage8_indirect::{cosine_direction, survives};
+use stage9_antialiasing::Scene;
 
 use crate::direct::direct_at;
 use crate::lamp::Lamp;

@@ -22,7 +22,7 @@ use std::f64::consts::PI;
 use std::ops::Range;
 
 use common::random::PixelRng;
-use common::{Camera, DVec3, Hit, Material, PointLight, Scene, Sphere, Surface};
+use common::{Camera, DVec3, Hit, Material, PointLight, Scene, Sphere};
 use course_tests::render_scene;
 use stage9_antialiasing::Stage9;
 use stage10_area_light::{Lamp, Stage10, direct_from_lamp};
@@ -32,7 +32,11 @@ const ALBEDO: f64 = 0.5;
 const POWER: f64 = 4000.0;
 const SIZE: u32 = 16;
 
-fn closed_sphere(lamp_at: DVec3, lamp_radius: f64, bounces: u32) -> Scene {
+fn closed_sphere(
+    lamp_at: DVec3,
+    lamp_radius: f64,
+    bounces: u32,
+) -> stage9_antialiasing::Scene {
     let camera = Camera {
         position: DVec3::new(0.0, 0.0, 7.0),
         look_at: DVec3::new(0.0, 0.0, -1.0),
@@ -51,9 +55,11 @@ fn closed_sphere(lamp_at: DVec3, lamp_radius: f64, bounces: u32) -> Scene {
             albedo: DVec3::splat(ALBEDO),
         },
     );
-    Scene {
-        bounces,
-        ..Scene::new(camera, lamp, vec![wall])
+    let mut scene = Scene::new(camera, lamp, vec![wall]);
+    scene.bounces = bounces;
+    stage9_antialiasing::Scene {
+        earlier: scene,
+        filter: common::Filter::Centre,
     }
 }
 
@@ -270,16 +276,18 @@ fn hit_at<'a>(point: DVec3, normal: DVec3, material: &'a Material) -> Hit<'a> {
         t: 1.0,
         point,
         normal,
-        geometric_normal: normal,
         outside: true,
         material,
         name: "test",
-        surface: Surface::Sphere { index: 0 },
+        index: 0,
     }
 }
 
-fn empty_scene(lamp: PointLight) -> Scene {
-    Scene::new(Camera::course(), lamp, Vec::new())
+fn empty_scene(lamp: PointLight) -> stage9_antialiasing::Scene {
+    stage9_antialiasing::Scene {
+        earlier: Scene::new(Camera::course(), lamp, Vec::new()),
+        filter: common::Filter::Centre,
+    }
 }
 
 #[test]

@@ -25,9 +25,8 @@ pub use scene::{APERTURE_RADIUS, FOCUS_DISTANCE, scene};
 use std::time::Duration;
 
 use common::random::PixelRng;
-use common::{
-    CameraRays, DVec3, Feature, Filter, Material, PointLight, Ray, Scene, Stage,
-};
+use common::{CameraRays, DVec3, Filter, Material, Ray, Stage};
+use stage9_antialiasing::Scene;
 use stage9_antialiasing::{Paths, Stage9, pixel_point};
 use stage10_area_light::radiance;
 
@@ -77,21 +76,23 @@ impl Stage11 {
     }
 
     /// The mean of paths through points of the pixel and of the lens, each followed
-    /// by `path`.
-    pub fn mean_of(
+    /// by `path` in `scene`: this chapter's scene, or a later chapter's built
+    /// around it (`AsRef`).
+    pub fn mean_of<S: AsRef<Scene>>(
         &self,
-        scene: &Scene,
+        scene: &S,
         camera: &CameraRays,
         x: u32,
         y: u32,
-        path: impl Fn(&Scene, Ray, &mut PixelRng, f64, bool) -> DVec3,
+        path: impl Fn(&S, Ray, &mut PixelRng, f64, bool) -> DVec3,
     ) -> DVec3 {
         let Paths {
             epsilon, roulette, ..
         } = self.paths;
-        let lens = Lens::of(&scene.camera);
+        let filtered: &Scene = scene.as_ref();
+        let lens = Lens::of(&filtered.camera);
         self.paths.mean(x, y, |camera_rng, rng| {
-            let (u, v) = pixel_point(&scene.filter, x, y, camera_rng);
+            let (u, v) = pixel_point(&filtered.filter, x, y, camera_rng);
             let ray = match &lens {
                 Some(lens) => through_lens(camera, lens, u, v, camera_rng),
                 None => camera.through(u, v), // a pinhole
@@ -104,37 +105,23 @@ impl Stage11 {
 
 impl Stage for Stage11 {
     const NAME: &'static str = "stage11_depth_of_field";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
-        let scene = scene();
-        Scene {
-            filter: self.filter.unwrap_or(scene.filter),
-            light: PointLight {
-                radius: self.lamp_radius.unwrap_or(scene.light.radius),
-                ..scene.light
-            },
-            camera: common::Camera {
-                aperture_radius: self
-                    .aperture_radius
-                    .unwrap_or(scene.camera.aperture_radius),
-                focus_distance: self.focus_distance.or(scene.camera.focus_distance),
-                ..scene.camera
-            },
-            ..scene
-        }
+        let mut scene = scene();
+        scene.filter = self.filter.unwrap_or(scene.filter);
+        scene.light.radius = self.lamp_radius.unwrap_or(scene.light.radius);
+        let camera = &mut scene.camera;
+        camera.aperture_radius =
+            self.aperture_radius.unwrap_or(camera.aperture_radius);
+        camera.focus_distance = self.focus_distance.or(camera.focus_distance);
+        scene
     }
 
     fn shades(&self, material: &Material) -> bool {
         matches!(
             material,
             Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
-        )
-    }
-
-    fn renders(&self, feature: Feature) -> bool {
-        matches!(
-            feature,
-            Feature::PixelFilter | Feature::SphericalLamp | Feature::ThinLens
         )
     }
 

@@ -4,7 +4,8 @@
 
 use clap::ValueEnum;
 use common::random::PixelRng;
-use common::{CameraRays, DVec3, Ray, Scene};
+use common::{CameraRays, DVec3, Ray};
+use stage9_antialiasing::Scene;
 use stage9_antialiasing::{Paths, pixel_point};
 use stage10_area_light::radiance;
 

@@ -6,7 +6,7 @@
 use std::f64::consts::PI;
 
 use common::random::PixelRng;
-use common::{Camera, DVec3, Image, PointLight, Scene};
+use common::{Camera, DVec3, Image, PointLight};
 use course_tests::render_scene;
 use stage9_antialiasing::Stage9;
 use stage11_depth_of_field::{Lens, Mistake, Stage11, through_lens};
@@ -81,13 +81,16 @@ const LAMP_RADIUS: f64 = 0.5;
 
 /// A small lamp of radiance 1 on the view axis, `LAMP_DEPTH` in front of the
 /// camera, and nothing else.
-fn small_lamp(camera: Camera) -> Scene {
+fn small_lamp(camera: Camera) -> stage9_antialiasing::Scene {
     let lamp = PointLight {
         position: camera.position + DVec3::NEG_Z * LAMP_DEPTH,
         power: 4.0 * PI * PI * LAMP_RADIUS * LAMP_RADIUS,
         radius: LAMP_RADIUS,
     };
-    Scene::new(camera, lamp, Vec::new())
+    stage9_antialiasing::Scene {
+        earlier: common::Scene::new(camera, lamp, Vec::new()),
+        filter: common::Filter::Centre,
+    }
 }
 
 /// The image's total light, and its spread: the mean squared distance from the

@@ -27,7 +27,8 @@ pub use scene::{FURNACE_RADIANCE, FURNACE_RADIUS, furnace, scene};
 
 use std::time::Duration;
 
-use common::{CameraRays, DVec3, Feature, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage9_antialiasing::Scene;
 use stage11_depth_of_field::Stage11;
 
 /// The stage: the chapter's figure, or the furnace.
@@ -59,14 +60,13 @@ impl Stage12 {
 
 impl Stage for Stage12 {
     const NAME: &'static str = "stage12_fresnel";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         if self.furnace {
-            let furnace = furnace();
-            return Scene {
-                filter: self.chapter11.filter.unwrap_or(scene().filter),
-                ..furnace
-            };
+            let mut furnace = furnace();
+            furnace.filter = self.chapter11.filter.unwrap_or(scene().filter);
+            return furnace;
         }
         self.chapter11.scene() // chapter 11's scene, which is this chapter's
     }
@@ -76,10 +76,6 @@ impl Stage for Stage12 {
             material,
             Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
         )
-    }
-
-    fn renders(&self, feature: Feature) -> bool {
-        self.chapter11.renders(feature)
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {

@@ -4,11 +4,12 @@
 
 use clap::ValueEnum;
 use common::random::PixelRng;
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Hit, Material, Ray};
 use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
 use stage6_refraction::refract;
 use stage8_indirect::{cosine_direction, survives};
+use stage9_antialiasing::Scene;
 use stage10_area_light::{Lamp, direct_from_lamp};
 
 use crate::fresnel::fresnel;

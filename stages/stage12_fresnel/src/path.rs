@@ -2,9 +2,10 @@
 //! refracts.
 
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
+use stage9_antialiasing::Scene;
 use stage10_area_light::{Lamp, direct_at};
 
 use crate::glass::fresnel_glass;

@@ -3,8 +3,9 @@
 
 use std::f64::consts::PI;
 
-use common::{Camera, DVec3, Material, PointLight, Scene, Sphere};
+use common::{Camera, DVec3, Filter, Material, PointLight, Sphere};
 use stage6_refraction::IOR;
+use stage9_antialiasing::Scene;
 
 /// The radiance of the furnace's walls: mid-grey, 0.5.
 pub const FURNACE_RADIANCE: f64 = 0.5;
@@ -34,9 +35,11 @@ pub fn furnace() -> Scene {
     };
     let ball =
         Sphere::new("glass", DVec3::ZERO, 10.0, Material::Glass { ior: IOR });
+    let mut furnace = common::Scene::new(Camera::course(), lamp, vec![ball]);
+    furnace.bounces = 64;
     Scene {
-        bounces: 64,
-        ..Scene::new(Camera::course(), lamp, vec![ball])
+        earlier: furnace,
+        filter: Filter::Centre,
     }
 }
 // ANCHOR_END: furnace

@@ -5,7 +5,7 @@
 //! is for the course's glass.
 
 use common::random::PixelRng;
-use common::{DVec3, Hit, Material, Ray, Surface};
+use common::{DVec3, Hit, Material, Ray};
 use stage12_fresnel::{fresnel, fresnel_glass, schlick};
 
 fn cos_of(degrees: f64) -> f64 {
@@ -127,11 +127,10 @@ fn glass_follows_the_reflected_ray_as_often_as_fresnel_says() {
             t: 1.0,
             point: DVec3::ZERO,
             normal: DVec3::Y,
-            geometric_normal: DVec3::Y,
             outside,
             material: &glass,
             name: "glass",
-            surface: Surface::Sphere { index: 0 },
+            index: 0,
         };
         let eta = if outside { 1.0 / 1.3 } else { 1.3 };
         let expected = fresnel(cos, eta).unpolarised();

@@ -5,15 +5,16 @@
 //! here, with the book's formulas where they need one (the hit a ray makes), so that a
 //! case checks its own function alone. Not part of the listings: the tool's.
 
+use crate::Surface;
+use crate::{Hit, Scene};
 use common::cases::{
     self, Case, number, optional, pair, point, shown, stream, unit, vector,
 };
-use common::hit::Surface;
 use common::mesh::{Mesh, Model};
 use common::teapot::{patch_point, patches, tessellate};
 use common::triangle::{TriangleHit, intersect};
 use common::triangle_mesh::smooth_normals;
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 
 use crate::{above, leaves};
 
@@ -126,13 +127,18 @@ pub fn cases(count: u32) -> Vec<Case> {
     }
     let ball = ball();
     let mesh = &ball.triangles;
-    let spheres = Scene::new(
+    let spheres = common::Scene::new(
         common::Camera::course(),
         common::PointLight::new(DVec3::new(0.0, 30.0, 0.0), 1e4),
         Vec::new(),
     );
-    let mut scene = spheres.clone();
-    scene.meshes = vec![ball.clone()];
+    let scene = Scene {
+        earlier: stage9_antialiasing::Scene {
+            earlier: spheres,
+            filter: common::Filter::Centre,
+        },
+        meshes: vec![ball.clone()],
+    };
     for k in 0..count {
         let mut rng = stream(1302, k);
         let origin = if k.is_multiple_of(4) {
@@ -176,15 +182,16 @@ pub fn cases(count: u32) -> Vec<Case> {
         } else {
             Some(20.0 * rng.uniform())
         };
-        let sphere_hit = before.map(|t| Hit {
-            t,
-            point: ray.at(t),
-            normal: -ray.direction,
-            geometric_normal: -ray.direction,
-            outside: true,
-            material: &ball.material,
-            name: "a sphere",
-            surface: Surface::Sphere { index: 0 },
+        let sphere_hit = before.map(|t| {
+            Hit::of_sphere(common::Hit {
+                t,
+                point: ray.at(t),
+                normal: -ray.direction,
+                outside: true,
+                material: &ball.material,
+                name: "a sphere",
+                index: 0,
+            })
         });
         all.push(Case::of(
             "Scene::closer_mesh_hit",
@@ -222,13 +229,16 @@ pub fn cases(count: u32) -> Vec<Case> {
         let geometric = unit(&mut rng);
         let smooth = (geometric + 0.5 * unit(&mut rng)).normalize_or(geometric);
         let hit = Hit {
-            t: at.t,
-            point: ray.at(at.t),
-            normal: smooth,
+            earlier: common::Hit {
+                t: at.t,
+                point: ray.at(at.t),
+                normal: smooth,
+                outside: true,
+                material: &ball.material,
+                name: "ball",
+                index: 0,
+            },
             geometric_normal: geometric,
-            outside: true,
-            material: &ball.material,
-            name: "ball",
             surface: Surface::Triangle {
                 mesh: 0,
                 index,

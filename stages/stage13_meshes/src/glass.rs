@@ -1,8 +1,9 @@
 //! Glass on a mesh: chapter 12's, with the reflected ray started above the surface
 //! and the refracted one below it, along the geometric normal.
 
+use crate::Hit;
+use common::Ray;
 use common::random::PixelRng;
-use common::{Hit, Ray};
 use stage5_mirror::reflect;
 use stage6_refraction::refract;
 use stage12_fresnel::{fresnel, unit};

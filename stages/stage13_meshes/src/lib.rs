@@ -14,7 +14,9 @@
 
 pub mod function_check;
 mod glass;
+mod hit;
 mod light;
+mod meshes;
 mod mistakes;
 mod options;
 mod path;
@@ -22,7 +24,9 @@ mod scene;
 mod side;
 
 pub use glass::{below, glass};
+pub use hit::{Hit, Surface};
 pub use light::{above, direct_at, direct_from_lamp, direct_light};
+pub use meshes::Scene;
 pub use mistakes::{Mistake, path_through_the_plane};
 pub use options::Options;
 pub use path::{Seen, path, radiance};
@@ -31,7 +35,7 @@ pub use side::leaves;
 
 use std::time::Duration;
 
-use common::{CameraRays, DVec3, Feature, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
 use stage12_fresnel::Stage12;
 
 /// The stage: the chapter's figure, with the teapot or another model.
@@ -67,6 +71,7 @@ impl Stage13 {
 
 impl Stage for Stage13 {
     const NAME: &'static str = "stage13_meshes";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         // Chapter 12's room, as the options of chapters 9 to 11 set it up.
@@ -78,10 +83,6 @@ impl Stage for Stage13 {
             material,
             Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
         )
-    }
-
-    fn renders(&self, feature: Feature) -> bool {
-        feature == Feature::TriangleMesh || self.chapter12.renders(feature)
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {

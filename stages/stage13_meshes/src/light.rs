@@ -3,8 +3,9 @@
 
 use std::f64::consts::PI;
 
+use crate::{Hit, Scene};
 use common::random::PixelRng;
-use common::{DVec3, Hit, Ray, Scene};
+use common::{DVec3, Ray};
 use stage10_area_light::{Cone, Lamp};
 
 // ANCHOR: above

@@ -1,8 +1,9 @@
 //! Chapter 13's paths: chapter 12's loop, with rays leaving a surface offset along
 //! the geometric normal.
 
+use crate::{Hit, Scene};
 use common::random::PixelRng;
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::Lamp;

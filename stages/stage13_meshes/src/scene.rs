@@ -1,7 +1,8 @@
 //! The scene of chapter 13: chapter 12's, a mesh in place of the centre sphere.
 
+use crate::Scene;
 use clap::ValueEnum;
-use common::{DVec3, Material, Mesh, Model, Scene};
+use common::{DVec3, Material, Mesh, Model};
 
 /// Squares along each side of a teapot patch in the chapter's figure: 32 patches
 /// of 4 x 4 squares, 992 triangles (some squares at the lid's top and the bottom's
@@ -34,7 +35,15 @@ pub fn scene() -> Scene {
 /// Chapter 12's scene `room` with `centre` in place of its centre sphere, cut as
 /// finely as `detail` says (steps for the teapot, subdivisions for the icosphere),
 /// of that sphere's material.
-pub fn in_room(mut room: Scene, centre: Centre, detail: Option<u32>) -> Scene {
+pub fn in_room(
+    room: stage9_antialiasing::Scene,
+    centre: Centre,
+    detail: Option<u32>,
+) -> Scene {
+    let mut room = Scene {
+        earlier: room,
+        meshes: Vec::new(),
+    };
     if centre == Centre::Sphere {
         return room;
     }

@@ -1,6 +1,7 @@
 //! Which side of the triangle a ray leaving it goes to.
 
-use common::{DVec3, Hit};
+use crate::Hit;
+use common::DVec3;
 
 // ANCHOR: leaves
 /// Whether `direction`, leaving the surface at `hit`, goes out to the side of the

@@ -7,8 +7,8 @@
 use std::sync::Arc;
 
 use common::random::PixelRng;
-use common::{DVec3, Scene, Stage, TriangleMesh};
-use stage13_meshes::{Centre, Stage13, path, path_through_the_plane};
+use common::{DVec3, Stage, TriangleMesh};
+use stage13_meshes::{Centre, Scene, Stage13, path, path_through_the_plane};
 
 /// The chapter's room with a coarse icosphere (80 triangles) in the middle.
 fn room() -> Scene {

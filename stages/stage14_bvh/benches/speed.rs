@@ -12,9 +12,10 @@
 
 use std::time::{Duration, Instant};
 
+use common::Stage;
 use common::render::{Watch, render};
-use common::{Scene, Stage};
 use stage8_indirect::Stage8;
+use stage13_meshes::Scene;
 use stage13_meshes::{Centre, Stage13, in_room};
 use stage14_bvh::Bvh;
 use stage14_bvh::Stage14;
@@ -30,7 +31,7 @@ fn cores() -> usize {
 }
 
 /// Rays per second of one render of `scene` by `stage`.
-fn rays_per_second<S: Stage>(stage: &S, scene: &Scene) -> f64 {
+fn rays_per_second<S: Stage>(stage: &S, scene: &S::Scene) -> f64 {
     let start = Instant::now();
     let rendered = render(stage, scene, SIZE, SIZE, cores(), &Watch::default())
         .expect("render");
@@ -81,7 +82,7 @@ fn main() {
         chapter13: brute,
         mistake: None,
     };
-    let bunny = bvh.scene();
+    let bunny = brute.scene(); // chapter 13's: no trees
     let triangles = bunny.meshes[0].triangles.triangles.len();
     let built = bvh.with_bvhs(&bunny);
     let build = build_time(&bunny);
@@ -102,7 +103,12 @@ fn main() {
 
     // Chapter 8's room, and the same room with the fine teapot in the middle.
     let room = stage8_indirect::scene();
-    let teapot = in_room(room.clone(), Centre::Teapot, Some(FINE));
+    let spheres = stage9_antialiasing::Scene {
+        earlier: room.clone(),
+        filter: common::Filter::Centre,
+    };
+    let room13 = in_room(spheres.clone(), Centre::Sphere, None);
+    let teapot = in_room(spheres, Centre::Teapot, Some(FINE));
     let triangles = teapot.meshes[0].triangles.triangles.len();
     let stage = Stage14 {
         chapter13: Stage13 {
@@ -128,7 +134,7 @@ fn main() {
     );
     let (room14_rate, fast_rate) = alternate(
         5,
-        || rays_per_second(&stage, &room),
+        || rays_per_second(&stage, &room13),
         || {
             let fast = Stage8 {
                 samples: 4,

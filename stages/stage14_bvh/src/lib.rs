@@ -5,7 +5,7 @@
 //! hierarchy (BVH) puts the triangles in boxes, two boxes in a bigger box, up to one
 //! box around the whole mesh. A ray that misses a box skips everything in it, so a
 //! ray tests a few dozen boxes and a few triangles. The tree is built once per mesh
-//! before rendering (`Stage::prepare`), by the surface area heuristic, the same way
+//! before rendering ([`Stage14::with_bvhs`]), by the surface area heuristic, the same way
 //! every time; it is walked near child first for the closest hit, and shadow rays
 //! stop at the first triangle in the way. It finds exactly the hits that testing
 //! every triangle finds (a property test checks it), so the stage renders chapter
@@ -23,12 +23,11 @@ pub use bvh::Bvh;
 pub use mistakes::Mistake;
 pub use options::Options;
 
-use std::borrow::Cow;
 use std::sync::Arc;
 use std::time::Duration;
 
-use common::{CameraRays, DVec3, Feature, Material, Scene, Stage};
-use stage13_meshes::{Centre, Stage13, in_room};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage13_meshes::{Centre, Scene, Stage13, in_room};
 
 /// The stage: the chapter's figure, the bunny, or another model.
 #[derive(Clone, Copy, Debug)]
@@ -53,8 +52,10 @@ impl Default for Stage14 {
 
 impl Stage14 {
     // ANCHOR: prepare
-    /// The scene with a BVH built over each of its meshes that has none; the mesh's
-    /// queries use it from then on ([`Mesh::closest`](common::Mesh::closest)).
+    /// Chapter 13's scene with a BVH built over each of its meshes that has none;
+    /// the mesh's queries use it from then on
+    /// ([`Mesh::closest`](common::Mesh::closest)). Chapter 14's scene is chapter
+    /// 13's, its meshes with their trees.
     pub fn with_bvhs(&self, scene: &Scene) -> Scene {
         let mut scene = scene.clone();
         for mesh in scene.meshes.iter_mut() {
@@ -73,29 +74,19 @@ impl Stage14 {
 
 impl Stage for Stage14 {
     const NAME: &'static str = "stage14_bvh";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         let chapter13 = &self.chapter13;
-        in_room(
+        self.with_bvhs(&in_room(
             chapter13.chapter12.scene(),
             chapter13.centre,
             chapter13.detail,
-        )
+        ))
     }
 
     fn shades(&self, material: &Material) -> bool {
         self.chapter13.shades(material)
-    }
-
-    fn renders(&self, feature: Feature) -> bool {
-        self.chapter13.renders(feature)
-    }
-
-    fn prepare<'a>(&self, scene: &'a Scene) -> Cow<'a, Scene> {
-        if scene.meshes.iter().all(|mesh| mesh.accelerator.is_some()) {
-            return Cow::Borrowed(scene); // no mesh, or every tree built already
-        }
-        Cow::Owned(self.with_bvhs(scene))
     }
 
     /// Chapter 13's pixel: its loop asks the scene, whose meshes now answer through

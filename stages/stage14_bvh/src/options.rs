@@ -109,6 +109,11 @@ impl StageCommand for Options {
         }
     }
 
+    fn scene_from(&self, file: common::SceneFile) -> stage13_meshes::Scene {
+        self.stage()
+            .with_bvhs(&common::CourseScene::from_file(file))
+    }
+
     fn cases(count: u32) -> Vec<common::cases::Case> {
         crate::function_check::cases(count)
     }

@@ -7,7 +7,8 @@
 //! it is the tool's, like the command line.
 
 use common::random::PixelRng;
-use common::{DVec3, Ray, Scene};
+use common::{DVec3, Ray};
+use stage13_meshes::Scene;
 
 use crate::Stage14;
 
@@ -22,7 +23,12 @@ pub fn disagreements(
     scene: &Scene,
     rays: u32,
 ) -> (usize, Vec<String>) {
-    let scene = stage.with_bvhs(scene);
+    // The trees `stage` builds now, not any the scene was made with.
+    let mut bare = scene.clone();
+    for mesh in &mut bare.meshes {
+        mesh.accelerator = None;
+    }
+    let scene = stage.with_bvhs(&bare);
     let mut count = 0;
     let mut lines = Vec::new();
     for (m, mesh) in scene.meshes.iter().enumerate() {

@@ -9,8 +9,9 @@ use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use common::random::PixelRng;
-use common::{DVec3, Hit, Scene, Stage, Surface};
+use common::{DVec3, Stage};
 use stage8_indirect::cosine_direction;
+use stage13_meshes::{Hit, Scene, Surface};
 use stage14_bvh::Stage14;
 
 thread_local! {
@@ -52,7 +53,7 @@ fn watch<'a>(_scene: &'a Scene, hit: Hit<'a>) -> Hit<'a> {
 #[test]
 fn no_path_meets_the_triangle_it_leaves() {
     let stage = Stage14::default();
-    let scene = stage.prepare(&stage.scene()).into_owned();
+    let scene = stage.scene(); // with its trees
     let size = 48;
     let camera = scene.camera.rays(size, size);
     let epsilon = stage4_shadows::EPSILON;

@@ -7,13 +7,16 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 
+use crate::Scene;
+use common::CourseScene;
 use common::cases::{Case, pair, point, shown, stream, unit, vector};
 use common::glam::DVec2;
-use common::hit::Surface;
 use common::mesh::{Mesh, Model};
 use common::picture::{Picture, TEST_CARD_PNG};
 use common::texture::Texture;
-use common::{DVec3, Hit, Material, Scene, Sphere};
+use common::{DVec3, Material, Sphere};
+use stage13_meshes::Hit;
+use stage13_meshes::Surface;
 
 use crate::uv;
 
@@ -58,12 +61,15 @@ pub fn cases(count: u32) -> Vec<Case> {
         Mesh::new("teapot", Model::Teapot { steps: 2 }, 1.0, DVec3::ZERO, grey)
             .unwrap_or_else(|e| panic!("the checks' teapot: {e}"));
     let ball = Sphere::new("ball", DVec3::new(20.0, 0.0, 0.0), 5.0, grey);
-    let mut scene = Scene::new(
+    let spheres = common::Scene::new(
         common::Camera::course(),
         common::PointLight::new(DVec3::Y * 30.0, 1e4),
         vec![ball.clone()],
     );
-    scene.meshes = vec![teapot.clone()];
+    let scene = Scene::from_file(common::SceneFile {
+        meshes: vec![teapot.clone()],
+        ..common::SceneFile::of(&spheres)
+    });
     for k in 0..count {
         let mut rng = stream(1503, k);
         let (surface, at, words) = if k.is_multiple_of(2) {
@@ -98,13 +104,16 @@ pub fn cases(count: u32) -> Vec<Case> {
             )
         };
         let hit = Hit {
-            t: 1.0,
-            point: at,
-            normal: DVec3::Y,
+            earlier: common::Hit {
+                t: 1.0,
+                point: at,
+                normal: DVec3::Y,
+                outside: true,
+                material: &ball.material,
+                name: "hit",
+                index: 0,
+            },
             geometric_normal: DVec3::Y,
-            outside: true,
-            material: &ball.material,
-            name: "hit",
             surface,
         };
         all.push(Case::of("uv", format!("a hit on {words}"), || {

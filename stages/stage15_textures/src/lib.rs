@@ -15,18 +15,19 @@ mod mistakes;
 mod options;
 mod path;
 mod scene;
+mod textured;
 mod uv;
 
 pub use mistakes::Mistake;
 pub use options::Options;
 pub use path::{LookUp, path, radiance};
 pub use scene::{Pattern, dressed, scene};
+pub use textured::Scene;
 pub use uv::uv;
 
-use std::borrow::Cow;
 use std::time::Duration;
 
-use common::{CameraRays, DVec3, Feature, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
 use stage13_meshes::Centre;
 use stage14_bvh::Stage14;
 
@@ -70,26 +71,31 @@ impl Stage15 {
     // ANCHOR_END: mean_radiance
 }
 
+impl Stage15 {
+    /// The scene with chapter 14's tree over each of its meshes.
+    pub fn with_bvhs(&self, scene: &Scene) -> Scene {
+        Scene {
+            earlier: self.chapter14.with_bvhs(&scene.earlier),
+            textures: scene.textures.clone(),
+        }
+    }
+}
+
 impl Stage for Stage15 {
     const NAME: &'static str = "stage15_textures";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         let chapter13 = &self.chapter14.chapter13;
         let room = chapter13.chapter12.scene();
-        dressed(room, chapter13.centre, chapter13.detail, self.pattern)
+        let dressed =
+            dressed(room, chapter13.centre, chapter13.detail, self.pattern);
+        self.with_bvhs(&dressed)
     }
 
     fn shades(&self, material: &Material) -> bool {
         matches!(material, Material::Textured { .. })
             || self.chapter14.shades(material)
-    }
-
-    fn renders(&self, feature: Feature) -> bool {
-        self.chapter14.renders(feature)
-    }
-
-    fn prepare<'a>(&self, scene: &'a Scene) -> Cow<'a, Scene> {
-        self.chapter14.prepare(scene) // a BVH over each mesh
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {

@@ -117,6 +117,11 @@ impl StageCommand for Options {
         }
     }
 
+    fn scene_from(&self, file: common::SceneFile) -> crate::Scene {
+        self.stage()
+            .with_bvhs(&common::CourseScene::from_file(file))
+    }
+
     fn cases(count: u32) -> Vec<common::cases::Case> {
         crate::function_check::cases(count)
     }

@@ -1,9 +1,10 @@
 //! Chapter 15's paths: chapter 13's loop, where a textured surface is diffuse with
 //! the albedo its texture has at the hit.
 
+use crate::Scene;
 use common::glam::DVec2;
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Scene, Texture};
+use common::{DVec3, Material, Ray, Texture};
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::Lamp;

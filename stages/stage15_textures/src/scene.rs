@@ -1,7 +1,8 @@
 //! The scene of chapter 15: chapter 14's room, its centre wearing a texture.
 
+use crate::Scene;
 use clap::ValueEnum;
-use common::{DVec3, Material, Scene, Texture};
+use common::{DVec3, Material, Texture};
 use stage13_meshes::{Centre, in_room};
 
 /// The texture the centre of the room wears.
@@ -46,12 +47,15 @@ pub fn scene() -> Scene {
 /// `pattern`: the centre sphere, or a mesh that has texture coordinates (the
 /// teapot; the bunny and the icosphere have none, and stay plain).
 pub fn dressed(
-    room: Scene,
+    room: stage9_antialiasing::Scene,
     centre: Centre,
     detail: Option<u32>,
     pattern: Pattern,
 ) -> Scene {
-    let mut scene = in_room(room, centre, detail);
+    let mut scene = Scene {
+        earlier: in_room(room, centre, detail),
+        textures: Vec::new(),
+    };
     let on_mesh = !scene.meshes.is_empty();
     let mut texture = pattern.texture(on_mesh);
     texture

@@ -1,7 +1,8 @@
 //! Where on its texture a hit is.
 
+use crate::Scene;
 use common::glam::DVec2;
-use common::{Hit, Scene, Surface};
+use stage13_meshes::{Hit, Surface};
 
 // ANCHOR: uv
 /// The texture coordinates of the hit: on a sphere, its longitude and latitude

@@ -31,6 +31,7 @@ pub struct Stage1 {
 // ANCHOR: stage
 impl Stage for Stage1 {
     const NAME: &'static str = "stage1_light";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         scene()

@@ -27,6 +27,7 @@ pub struct Stage2 {
 
 impl Stage for Stage2 {
     const NAME: &'static str = "stage2_spheres";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         scene()

@@ -26,6 +26,7 @@ pub struct Stage3 {
 
 impl Stage for Stage3 {
     const NAME: &'static str = "stage3_colors";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         scene()

@@ -48,6 +48,7 @@ impl Default for Stage4 {
 
 impl Stage for Stage4 {
     const NAME: &'static str = "stage4_shadows";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         scene()

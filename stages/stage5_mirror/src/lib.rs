@@ -42,6 +42,7 @@ impl Default for Stage5 {
 
 impl Stage for Stage5 {
     const NAME: &'static str = "stage5_mirror";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         scene()

@@ -54,6 +54,7 @@ impl Default for Stage6 {
 
 impl Stage for Stage6 {
     const NAME: &'static str = "stage6_refraction";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         if self.bubble {

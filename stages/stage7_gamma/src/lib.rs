@@ -50,6 +50,7 @@ impl Default for Stage7 {
 
 impl Stage for Stage7 {
     const NAME: &'static str = "stage7_gamma";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         let mut scene = scene();

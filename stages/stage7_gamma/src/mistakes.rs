@@ -1,8 +1,8 @@
 //! Chapter 7's classic mistake, drawn on purpose with `--mistake` for the book's
 //! "What goes wrong".
 
+use crate::Scene;
 use clap::ValueEnum;
-use common::Scene;
 
 /// A mistake of chapter 7.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

@@ -70,6 +70,7 @@ impl Default for Stage8 {
 
 impl Stage for Stage8 {
     const NAME: &'static str = "stage8_indirect";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
         scene()

@@ -48,9 +48,6 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
         .into(),
         bounces,
         gamma: 1.0,
-        meshes: Vec::new(),
-        textures: Vec::new(),
-        filter: common::Filter::Centre,
     }
 }
 

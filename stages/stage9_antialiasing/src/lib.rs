@@ -27,11 +27,11 @@ pub use magnify::Magnifier;
 pub use mistakes::Mistake;
 pub use options::{FilterKind, FilterOption, Options, PathOptions};
 pub use pixel::{Paths, pixel_point};
-pub use scene::{BOX_WIDTH, SIGMA, scene};
+pub use scene::{BOX_WIDTH, SIGMA, Scene, scene};
 
 use std::time::Duration;
 
-use common::{CameraRays, DVec3, Feature, Filter, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Filter, Material, Stage};
 use stage4_shadows::EPSILON;
 use stage8_indirect::radiance;
 
@@ -91,13 +91,12 @@ impl Stage9 {
 
 impl Stage for Stage9 {
     const NAME: &'static str = "stage9_antialiasing";
+    type Scene = Scene;
 
     fn scene(&self) -> Scene {
-        let scene = scene();
-        Scene {
-            filter: self.filter.unwrap_or(scene.filter),
-            ..scene
-        }
+        let mut scene = scene();
+        scene.filter = self.filter.unwrap_or(scene.filter);
+        scene
     }
 
     fn shades(&self, material: &Material) -> bool {
@@ -105,10 +104,6 @@ impl Stage for Stage9 {
             material,
             Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
         )
-    }
-
-    fn renders(&self, feature: Feature) -> bool {
-        feature == Feature::PixelFilter
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {

@@ -2,11 +2,11 @@
 //! "What goes wrong".
 
 use clap::ValueEnum;
-use common::{CameraRays, DVec3, Scene};
+use common::{CameraRays, DVec3};
 use stage8_indirect::radiance;
 
-use crate::Stage9;
 use crate::filter::{filter_offset, filter_weight};
+use crate::{Scene, Stage9};
 
 /// A mistake of chapter 9.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

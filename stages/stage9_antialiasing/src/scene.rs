@@ -1,6 +1,8 @@
-//! The scene of chapter 9: chapter 8's, with a Gaussian pixel filter.
+//! The scene of chapter 9: chapter 8's, with a pixel filter.
 
-use common::{Filter, Scene};
+use std::ops::{Deref, DerefMut};
+
+use common::{CourseScene, Filter, SceneFile};
 
 /// The standard deviation of the Gaussian filter, in pixels: pbrt's default, wide
 /// enough to smooth an edge over about two pixels, narrow enough to keep the image
@@ -10,12 +12,69 @@ pub const SIGMA: f64 = 0.5;
 /// The box filter's side, in pixels: the pixel itself.
 pub const BOX_WIDTH: f64 = 1.0;
 
+// ANCHOR: scene_type
+/// What chapter 9 renders: chapter 8's scene of spheres, and how the paths of a
+/// pixel are spread over it. Everything of chapter 8's scene reads as before
+/// (`scene.spheres`, `scene.hit(&ray)`): Rust's `Deref` turns `scene.spheres` into
+/// `scene.earlier.spheres`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// Chapter 8's scene: the camera, the light, the spheres, the bounces, the
+    /// gamma.
+    pub earlier: common::Scene,
+    /// How the paths of a pixel are spread over it: through its centre, as until
+    /// now, or over a box or a Gaussian.
+    pub filter: Filter,
+}
+
+impl Deref for Scene {
+    type Target = common::Scene;
+
+    fn deref(&self) -> &common::Scene {
+        &self.earlier
+    }
+}
+// ANCHOR_END: scene_type
+
+impl DerefMut for Scene {
+    fn deref_mut(&mut self) -> &mut common::Scene {
+        &mut self.earlier
+    }
+}
+
+impl AsRef<Scene> for Scene {
+    fn as_ref(&self) -> &Scene {
+        self
+    }
+}
+
+impl CourseScene for Scene {
+    fn spheres_scene(&self) -> &common::Scene {
+        &self.earlier
+    }
+
+    fn from_file(file: SceneFile) -> Self {
+        let filter = file.filter;
+        Scene {
+            earlier: common::Scene::from_file(file),
+            filter,
+        }
+    }
+
+    fn to_file(&self) -> SceneFile {
+        SceneFile {
+            filter: self.filter,
+            ..self.earlier.to_file()
+        }
+    }
+}
+
 // ANCHOR: scene
 /// Chapter 8's scene, each pixel's paths spread by a Gaussian filter.
 pub fn scene() -> Scene {
     Scene {
+        earlier: stage8_indirect::scene(),
         filter: Filter::Gaussian { sigma: SIGMA },
-        ..stage8_indirect::scene()
     }
 }
 // ANCHOR_END: scene

@@ -6,8 +6,8 @@ mod through;
 
 pub use through::path_through_the_plane;
 
+use crate::Hit;
 use clap::ValueEnum;
-use common::Hit;
 
 use crate::path::Seen;
 
@@ -32,9 +32,9 @@ impl Mistake {
     /// What this mistake makes of a hit.
     pub fn seen(self) -> Seen {
         match self {
-            Mistake::FlatNormals => |_, hit| Hit {
-                normal: hit.geometric_normal, // shaded flat
-                ..hit
+            Mistake::FlatNormals => |_, mut hit| {
+                hit.earlier.normal = hit.geometric_normal; // shaded flat
+                hit
             },
             Mistake::SmoothOffset => |_, hit| Hit {
                 geometric_normal: hit.normal, // offset along the smooth normal

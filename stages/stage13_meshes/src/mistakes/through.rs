@@ -4,8 +4,9 @@
 //! mistakes, so that the chapter's listing stays the plain loop; its glass is the
 //! chapter's own.
 
+use crate::Scene;
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::Lamp;
