@@ -460,3 +460,42 @@ fn every_chapter_ends_with_how_we_know_and_keeps_test_names_there() {
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
+
+/// Chapter 1 shows only what exists at chapter 1: its prose and its listings name no
+/// type, field or method of a later chapter (the scene's filter, meshes and textures,
+/// a hit's geometric normal and surface, a stage's features and preparation).
+#[test]
+fn chapter_1_names_nothing_of_a_later_chapter() {
+    let path = book().join("chapter1-light.md");
+    let text = std::fs::read_to_string(&path).expect("chapter 1");
+    let mut shown = text.clone();
+    for (_, listing) in listings(&path, &text) {
+        shown.push('\n');
+        shown.push_str(&listing);
+    }
+    let later = [
+        "meshes",
+        "textures",
+        "Filter",
+        "geometric_normal",
+        "Surface",
+        "Triangle",
+        "prepare",
+        "Feature",
+        "aperture",
+        "Texture",
+        "Mesh",
+        "Bvh",
+        "lamp",
+        "Model",
+    ];
+    let words: Vec<&str> = shown
+        .split(|c: char| !(c.is_alphanumeric() || c == '_'))
+        .collect();
+    for name in later {
+        assert!(
+            !words.contains(&name),
+            "chapter 1 names {name}, which a later chapter brings"
+        );
+    }
+}
