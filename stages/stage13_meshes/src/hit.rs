@@ -94,7 +94,7 @@ impl<'a> Hit<'a> {
                 outside,
                 material: &mesh.material,
                 name: &mesh.name,
-                index: mesh_index,
+                index: mesh_index, // its place in `scene.meshes`
             },
             geometric_normal: side * outward,
             surface: Surface::Triangle {
