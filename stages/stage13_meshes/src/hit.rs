@@ -58,6 +58,7 @@ pub enum Surface {
 // ANCHOR_END: surface
 
 impl<'a> Hit<'a> {
+    // ANCHOR: of_sphere
     /// A hit on a sphere, as chapter 1 makes it: both normals are the sphere's.
     pub fn of_sphere(hit: common::Hit<'a>) -> Self {
         Hit {
@@ -66,6 +67,7 @@ impl<'a> Hit<'a> {
             surface: Surface::Sphere { index: hit.index },
         }
     }
+    // ANCHOR_END: of_sphere
 
     // ANCHOR: on_triangle
     /// The hit of `ray` on triangle `index` of `mesh` (number `mesh_index` of the
