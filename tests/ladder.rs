@@ -1,7 +1,7 @@
 //! The ladder of Part II: each of chapters 9 to 12 adds one feature, and with that
 //! feature switched off it renders the chapter before it, bit for bit. That holds
 //! because each feature draws its random numbers only when it is on, and the
-//! camera's draws come from a stream of their own (`PixelRng::camera`), so the
+//! camera's draws come from a stream of their own (`camera_stream`), so the
 //! bounces draw the numbers chapter 8 drew.
 
 use common::scene_file::describe;

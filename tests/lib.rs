@@ -42,7 +42,14 @@ pub fn render_file<S: Stage>(
     height: u32,
     threads: usize,
 ) -> Image {
-    render_scene(stage, &S::Scene::from_file(file), width, height, threads)
+    render_scene(stage, &scene_of::<S::Scene>(file), width, height, threads)
+}
+
+/// A chapter's scene of a scene file, its models and pictures read relative to the
+/// workspace's root (the built-in ones are read from nowhere).
+pub fn scene_of<S: CourseScene>(file: SceneFile) -> S {
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    S::from_file(file, &folder).unwrap_or_else(|e| panic!("the scene file: {e}"))
 }
 
 /// What a snapshot holds: the stage, its options, the size, the hash of the 8-bit

@@ -4,8 +4,8 @@
 //! and a sphere made of triangles comes closer to the true sphere's image as it is
 //! cut finer.
 
-use common::scene_file::describe;
-use common::{DVec3, Image, Material, Mesh, Model, SceneFile, Texture};
+use common::scene_file::{MeshFile, Model, TextureFile, describe};
+use common::{DVec3, Image, Material, SceneFile};
 use figures::stages::{self, STAGES};
 
 /// The image of `stage` with `arguments`, at `size`.
@@ -105,13 +105,17 @@ fn meshes_and_textures_are_refused_before_their_chapters() {
         albedo: DVec3::splat(0.5),
     };
     let ball = Model::Icosphere { subdivisions: 1 };
-    let mesh = Mesh::new("ball", ball, 3.0, DVec3::new(0.0, 0.0, 20.0), grey)
-        .expect("a built-in model");
+    let mesh = MeshFile {
+        name: "ball".to_string(),
+        model: ball,
+        scale: 3.0,
+        turn_degrees: 0.0,
+        position: DVec3::new(0.0, 0.0, 20.0),
+        material: grey,
+    };
     let with_mesh = chapter4(|s| s.meshes.push(mesh.clone()));
     let textured = chapter4(|s| {
-        s.textures.push(Texture::TestCard {
-            picture: Default::default(),
-        });
+        s.textures.push(TextureFile::TestCard {});
         let mut spheres = s.spheres.to_vec();
         spheres[0].material = Material::Textured { texture: 0 };
         s.spheres = spheres.into();

@@ -225,7 +225,7 @@ fn apply(json: &mut Value, mutation: &Mutation) {
 fn accepted(json: &Value) -> Option<Scene> {
     scene_file::parse(&json.to_string())
         .ok()
-        .map(Scene::from_file)
+        .map(course_tests::scene_of::<Scene>)
 }
 
 /// Puts the light exactly where the ray of pixel (x, y) of an 8 x 8 image meets a
@@ -335,7 +335,7 @@ fn json_number(value: f64) -> Option<Value> {
 /// Renders the scene with the stage, if it shades every material of it, and checks
 /// that every pixel is finite, in the image and in each file format.
 fn renders_finite<S: Stage>(stage: &S, file: &SceneFile, folder: &std::path::Path) {
-    let scene = &S::Scene::from_file(file.clone());
+    let scene = &course_tests::scene_of::<S::Scene>(file.clone());
     if !file.spheres.iter().all(|s| stage.shades(&s.material)) {
         return;
     }

@@ -3,6 +3,9 @@
 //! is one; each chapter of Part II that adds to the scene defines its own, around
 //! the one before.
 
+use std::path::Path;
+
+use crate::files::LoadError;
 use crate::scene::Scene;
 use crate::scene_file::SceneFile;
 
@@ -12,9 +15,11 @@ pub trait CourseScene: Sized + Sync {
     /// bounces and the gamma.
     fn spheres_scene(&self) -> &Scene;
 
-    /// What this chapter's scene keeps of a scene file. The tool calls it only once
-    /// the stage is known to render all the file asks for.
-    fn from_file(file: SceneFile) -> Self;
+    /// What this chapter's scene keeps of a scene file, with the files it names
+    /// (models, pictures) read from `folder` where the chapter uses them: chapter
+    /// 13 makes its meshes' triangles here, chapter 15 reads its pictures. An
+    /// error is one line, naming the part of the scene and the file.
+    fn from_file(file: SceneFile, folder: &Path) -> Result<Self, LoadError>;
 
     /// The scene as a file would hold it, for `--describe` and for the checks of
     /// its materials and features.
@@ -26,14 +31,14 @@ impl CourseScene for Scene {
         self
     }
 
-    fn from_file(file: SceneFile) -> Self {
-        Scene {
+    fn from_file(file: SceneFile, _folder: &Path) -> Result<Self, LoadError> {
+        Ok(Scene {
             camera: file.camera,
             light: file.light,
             spheres: file.spheres,
             bounces: file.bounces,
             gamma: file.gamma,
-        }
+        })
     }
 
     fn to_file(&self) -> SceneFile {

@@ -29,6 +29,19 @@ impl fmt::Display for LoadError {
 
 impl std::error::Error for LoadError {}
 
+impl LoadError {
+    /// The same error, its message starting with `what` ("meshes[0]", a scene
+    /// file's path): where the trouble is.
+    pub fn within(self, what: &str) -> LoadError {
+        match self {
+            LoadError::Unreadable(why) => {
+                LoadError::Unreadable(format!("{what}: {why}"))
+            }
+            LoadError::Invalid(why) => LoadError::Invalid(format!("{what}: {why}")),
+        }
+    }
+}
+
 /// The largest scene file read, in bytes (1 MiB): some thousands of spheres, far
 /// more than a scene without an acceleration structure can render in a reasonable
 /// time. Reading stops there, so that `--scene /dev/zero` fails at once.
@@ -52,11 +65,7 @@ pub fn text(path: &Path) -> Result<String, LoadError> {
 
 /// The bytes of the file at `path`, at most `limit` of them; `what` names the
 /// file in messages ("scene file", "model").
-pub(crate) fn bytes(
-    path: &Path,
-    what: &str,
-    limit: u64,
-) -> Result<Vec<u8>, LoadError> {
+pub fn bytes(path: &Path, what: &str, limit: u64) -> Result<Vec<u8>, LoadError> {
     let name = shown(path);
     let cannot = |e: std::io::Error| {
         // ELOOP, which std names only in an unstable kind.

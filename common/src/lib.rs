@@ -5,12 +5,11 @@
 //! image and its output, the parallel render loop, the command line every stage
 //! shares, scene files ([`SceneFile`], read into a chapter's scene through
 //! [`CourseScene`]), and a stable pixel hash. The shading, which is what each
-//! chapter teaches, lives in the stage crates, and so do the scenes of Part II:
-//! chapter 9's adds a pixel filter, chapter 13's meshes (with its hit on a
-//! triangle), chapter 15's textures. Some geometry of Part II is still here:
-//! triangles and meshes with their models (chapter 13) and textures (chapter 15);
-//! chapter 14's tree lives in its own crate, installed in a mesh as its
-//! [`mesh::Accelerator`].
+//! chapter teaches, lives in the stage crates, and so do the scenes of Part II and
+//! their geometry: chapter 9's scene adds a pixel filter, chapter 13's its meshes
+//! (triangles, models, the hit on a triangle), chapter 14 its tree, chapter 15 its
+//! textures and pictures. Scene files describe those parts ([`scene_file::MeshFile`],
+//! [`scene_file::TextureFile`]); the chapters make them.
 
 pub mod allocator;
 pub mod camera;
@@ -23,14 +22,10 @@ pub mod filter;
 pub mod hash;
 pub mod histogram;
 pub mod hit;
-pub mod icosphere;
 pub mod image;
 pub mod light;
 pub mod material;
-pub mod mesh;
-pub mod obj;
 pub mod output;
-pub mod picture;
 pub mod random;
 pub mod ray;
 pub mod rays;
@@ -42,10 +37,6 @@ pub mod side_by_side;
 pub mod sphere;
 pub mod spheres;
 pub mod stage;
-pub mod teapot;
-pub mod texture;
-pub mod triangle;
-pub mod triangle_mesh;
 pub mod turns;
 
 pub use glam;
@@ -59,7 +50,6 @@ pub use hit::Hit;
 pub use image::Image;
 pub use light::PointLight;
 pub use material::Material;
-pub use mesh::{Mesh, Model};
 pub use ray::Ray;
 pub use run::{cli, run};
 pub use scene::Scene;
@@ -67,5 +57,3 @@ pub use scene_file::SceneFile;
 pub use sphere::Sphere;
 pub use spheres::Spheres;
 pub use stage::Stage;
-pub use texture::Texture;
-pub use triangle_mesh::TriangleMesh;

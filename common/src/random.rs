@@ -16,26 +16,16 @@ pub struct PixelRng(Xoshiro256PlusPlus);
 impl PixelRng {
     /// The stream of sample `sample` of pixel (x, y), for the given seed.
     pub fn new(seed: u64, x: u32, y: u32, sample: u32) -> Self {
-        let pixel = (u64::from(y) << 32) | u64::from(x);
-        PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(mix(
-            mix(seed) ^ pixel
-        ) ^ u64::from(
-            sample,
-        ))))
+        PixelRng::seeded(path_seed(seed, x, y, sample))
     }
 
-    // ANCHOR: camera_stream
-    /// The stream of the camera's choices for sample `sample` of pixel (x, y):
-    /// where in the pixel the path starts (chapter 9) and where on the lens
-    /// (chapter 11). It is another stream than the path's own ([`new`](Self::new)),
-    /// so that a chapter which starts drawing camera samples leaves the numbers of
-    /// every bounce as the chapter before drew them.
-    pub fn camera(seed: u64, x: u32, y: u32, sample: u32) -> Self {
-        let pixel = (u64::from(y) << 32) | u64::from(x);
-        let path = mix(mix(mix(seed) ^ pixel) ^ u64::from(sample));
-        PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(path ^ CAMERA)))
+    /// The stream that starts from `seed`: xoshiro256++ seeded by SplitMix64, as
+    /// [`new`](Self::new) seeds it from [`path_seed`]. A chapter that needs another
+    /// stream for the same sample (chapter 9's camera) makes its seed from
+    /// [`path_seed`] and [`mix`].
+    pub fn seeded(seed: u64) -> Self {
+        PixelRng(Xoshiro256PlusPlus::seed_from_u64(seed))
     }
-    // ANCHOR_END: camera_stream
 
     /// A number uniformly distributed in [0, 1), with 53 random bits.
     pub fn uniform(&mut self) -> f64 {
@@ -44,13 +34,16 @@ impl PixelRng {
     }
 }
 
-/// Told apart from the path's stream by one more mixing with this constant (the
-/// first 64 bits of the fractional part of pi).
-const CAMERA: u64 = 0x243f_6a88_85a3_08d3;
+/// The number the stream of sample `sample` of pixel (x, y) starts from, for the
+/// given seed: the seed, the pixel and the sample mixed in turn.
+pub fn path_seed(seed: u64, x: u32, y: u32, sample: u32) -> u64 {
+    let pixel = (u64::from(y) << 32) | u64::from(x);
+    mix(mix(mix(seed) ^ pixel) ^ u64::from(sample))
+}
 
 /// SplitMix64's finaliser: spreads nearby inputs (neighbouring pixels, seeds 1, 2,
 /// 3) far apart.
-fn mix(mut z: u64) -> u64 {
+pub fn mix(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
@@ -82,14 +75,13 @@ mod tests {
     }
 
     #[test]
-    fn the_camera_stream_is_not_the_path_stream() {
+    fn a_stream_is_its_seed_and_another_seed_another_stream() {
         let mut path = PixelRng::new(7, 3, 4, 5);
-        let mut camera = PixelRng::camera(7, 3, 4, 5);
-        let path: Vec<f64> = (0..8).map(|_| path.uniform()).collect();
-        let camera: Vec<f64> = (0..8).map(|_| camera.uniform()).collect();
-        assert!(path.iter().all(|u| !camera.contains(u)));
-        let mut again = PixelRng::camera(7, 3, 4, 5);
-        assert_eq!(again.uniform(), camera[0]);
+        let mut same = PixelRng::seeded(path_seed(7, 3, 4, 5));
+        let mut other = PixelRng::seeded(mix(path_seed(7, 3, 4, 5)));
+        let (a, b, c) = (path.uniform(), same.uniform(), other.uniform());
+        assert_eq!(a.to_bits(), b.to_bits());
+        assert_ne!(a, c);
     }
 
     #[test]

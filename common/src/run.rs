@@ -44,7 +44,7 @@ pub fn run_command<C: StageCommand>(command: &C) -> ExitCode {
         None => run_noting(
             command.common(),
             &command.stage(),
-            |file| command.scene_from(file),
+            |file, folder| command.scene_from(file, folder),
             command.note(),
         ),
     }
@@ -64,7 +64,7 @@ pub fn run<S: Stage>(args: &CommonArgs, stage: &S) -> ExitCode {
 fn run_noting<S: Stage>(
     args: &CommonArgs,
     stage: &S,
-    scene_from: impl FnOnce(SceneFile) -> S::Scene,
+    scene_from: impl FnOnce(SceneFile, &Path) -> Result<S::Scene, LoadError>,
     note: Option<String>,
 ) -> ExitCode {
     let default = default_output::default_output(S::NAME, std::env::args_os());
@@ -82,22 +82,28 @@ fn run_noting<S: Stage>(
 fn execute<S: Stage>(
     args: &CommonArgs,
     stage: &S,
-    scene_from: impl FnOnce(SceneFile) -> S::Scene,
+    scene_from: impl FnOnce(SceneFile, &Path) -> Result<S::Scene, LoadError>,
     default: &Path,
     note: Option<String>,
 ) -> Result<(), Failure> {
-    // The scene as a file holds it, and the stage's own scene when it is that.
-    let (file, built) = match &args.scene {
+    // The scene as a file holds it, and the stage's own scene of it. A file's
+    // models and pictures are read here, as the stage's chapters use them, so that
+    // a file that cannot be rendered is not described either.
+    let failed = |e: LoadError| match e {
+        LoadError::Unreadable(why) => Failure::Environment(why),
+        LoadError::Invalid(why) => Failure::Usage(why),
+    };
+    let (file, scene) = match &args.scene {
         Some(path) => {
-            let file = scene_file::load(path).map_err(|e| match e {
-                LoadError::Unreadable(why) => Failure::Environment(why),
-                LoadError::Invalid(why) => Failure::Usage(why),
-            })?;
-            (file, None)
+            let file = scene_file::load(path).map_err(failed)?;
+            let folder = scene_file::folder_of(path);
+            let scene = scene_from(file.clone(), folder)
+                .map_err(|e| failed(e.within(&path.display().to_string())))?;
+            (file, scene)
         }
         None => {
             let scene = stage.scene();
-            (scene.to_file(), Some(scene))
+            (scene.to_file(), scene)
         }
     };
     if args.describe {
@@ -114,10 +120,6 @@ fn execute<S: Stage>(
     check_scene(stage, &file).map_err(Failure::Usage)?;
     check_size(args.width, args.height)?;
     let gamma = file.gamma;
-    let scene = match built {
-        Some(scene) => scene,
-        None => scene_from(file),
-    };
     let path = match &args.output {
         Some(path) => path.clone(),
         None => {

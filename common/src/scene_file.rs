@@ -4,14 +4,15 @@
 mod form;
 mod json;
 pub mod limits;
+mod mesh_file;
+mod texture_file;
 
 use std::fmt;
 use std::path::Path;
 
-use glam::DVec3;
-
-use crate::material::Material;
 pub use form::SceneFile;
+pub use mesh_file::{MeshFile, Model};
+pub use texture_file::TextureFile;
 
 use crate::files as read;
 pub use crate::files::{LoadError, MAX_MODEL_BYTES, MAX_SCENE_BYTES};
@@ -34,127 +35,29 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
-/// Reads and checks the scene in a JSON file of at most [`MAX_SCENE_BYTES`]. The
-/// files it names (OBJ models, PNG pictures) are found relative to the scene file's
-/// folder.
+/// Reads and checks the scene in a JSON file of at most [`MAX_SCENE_BYTES`]: its
+/// fields and numbers. The files it names (OBJ models, PNG pictures) are read by
+/// the chapters that use them, relative to the scene file's folder
+/// ([`folder_of`]), when a stage makes its scene of it
+/// ([`CourseScene::from_file`](crate::CourseScene::from_file)).
 pub fn load(path: &Path) -> Result<SceneFile, LoadError> {
     let text = read::text(path)?;
-    let folder = match path.parent() {
+    parse(&text).map_err(|SceneError(why)| {
+        LoadError::Invalid(format!("{}: {why}", path.display()))
+    })
+}
+
+/// The folder in which the files a scene file names are found: the scene file's.
+pub fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
         Some(parent) if !parent.as_os_str().is_empty() => parent,
         _ => Path::new("."),
-    };
-    let name = path.display();
-    let in_file = |why: String| format!("{name}: {why}");
-    let mut scene = parse_numbers(&text)
-        .map_err(|SceneError(why)| LoadError::Invalid(in_file(why)))?;
-    load_files(&mut scene, folder).map_err(|error| match error {
-        LoadError::Unreadable(why) => LoadError::Unreadable(in_file(why)),
-        LoadError::Invalid(why) => LoadError::Invalid(in_file(why)),
-    })?;
-    Ok(scene)
+    }
 }
 
-/// Reads and checks a scene from JSON text, with the files it names relative to
-/// the current folder.
+/// Reads a scene from JSON text and checks its fields and numbers, without reading
+/// the files it names.
 pub fn parse(text: &str) -> Result<SceneFile, SceneError> {
-    let mut scene = parse_numbers(text)?;
-    load_files(&mut scene, Path::new("."))
-        .map_err(|error| SceneError(error.to_string()))?;
-    Ok(scene)
-}
-
-/// Makes the triangles of each mesh and reads each texture's picture, files
-/// relative to `folder`; then checks that each textured mesh has texture
-/// coordinates, and that every mesh stays within the scene's coordinates. Each
-/// error is one line, naming the mesh or texture and the file.
-pub fn load_files(scene: &mut SceneFile, folder: &Path) -> Result<(), LoadError> {
-    for (index, mesh) in scene.meshes.iter_mut().enumerate() {
-        let named = |why: String| format!("meshes[{index}]: {why}");
-        mesh.load(folder).map_err(|error| match error {
-            LoadError::Unreadable(why) => LoadError::Unreadable(named(why)),
-            LoadError::Invalid(why) => LoadError::Invalid(named(why)),
-        })?;
-    }
-    for (index, texture) in scene.textures.iter_mut().enumerate() {
-        let named = |why: String| format!("textures[{index}]: {why}");
-        texture.load(folder).map_err(|error| match error {
-            LoadError::Unreadable(why) => LoadError::Unreadable(named(why)),
-            LoadError::Invalid(why) => LoadError::Invalid(named(why)),
-        })?;
-    }
-    for (index, mesh) in scene.meshes.iter().enumerate() {
-        let textured = matches!(mesh.material, Material::Textured { .. });
-        if textured && mesh.triangles.uvs.is_empty() {
-            return Err(LoadError::Invalid(format!(
-                "meshes[{index}] is textured, but its model has no texture coordinates"
-            )));
-        }
-        let (min, max) = mesh.triangles.bounds();
-        let reach = min.abs().max(max.abs()).max_element();
-        if reach > MAX_COORDINATE {
-            return Err(LoadError::Invalid(format!(
-                "meshes[{index}] reaches {reach} from the origin once placed, {} beyond the {MAX_COORDINATE:e} a coordinate may be",
-                reach - MAX_COORDINATE
-            )));
-        }
-        // As for spheres: on a surface the light's 1 / d^2 has no value.
-        let light = scene.light.position;
-        let clearance = LIGHT_CLEARANCE * reach.max(1.0);
-        let triangles = &mesh.triangles;
-        let nearest = (0..triangles.triangles.len())
-            .map(|t| distance_to_triangle(light, triangles.corners(t)))
-            .fold(f64::INFINITY, f64::min);
-        if nearest < clearance {
-            return Err(LoadError::Invalid(format!(
-                "light.position must not lie on the surface of meshes[{index}] (it is {nearest:.3e} from it; the least is {clearance:.3e})"
-            )));
-        }
-    }
-    Ok(())
-}
-
-/// The distance from `p` to the nearest point of the triangle `[a, b, c]` (Ericson,
-/// Real-Time Collision Detection, 5.1.5: which region of the triangle's plane `p`
-/// projects to, a corner's, an edge's or the inside).
-fn distance_to_triangle(p: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
-    let (ab, ac, ap) = (b - a, c - a, p - a);
-    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return p.distance(a);
-    }
-    let bp = p - b;
-    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return p.distance(b);
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        return p.distance(a + ab * (d1 / (d1 - d3)));
-    }
-    let cp = p - c;
-    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return p.distance(c);
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        return p.distance(a + ac * (d2 / (d2 - d6)));
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        return p.distance(b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
-    }
-    let total = va + vb + vc;
-    if total == 0.0 {
-        // No area: the nearest of its three edges' ends will do.
-        return p.distance(a).min(p.distance(b)).min(p.distance(c));
-    }
-    p.distance(a + ab * (vb / total) + ac * (vc / total))
-}
-
-/// Reads a scene from JSON text and checks its numbers, without reading the files
-/// it names.
-fn parse_numbers(text: &str) -> Result<SceneFile, SceneError> {
     let mut json = serde_json::Deserializer::from_str(text);
     let scene: SceneFile =
         serde_path_to_error::deserialize(&mut json).map_err(|e| {
@@ -180,6 +83,7 @@ mod tests {
     use crate::light::PointLight;
     use crate::material::Material;
     use crate::sphere::Sphere;
+    use glam::DVec3;
 
     fn scene() -> SceneFile {
         SceneFile {
@@ -370,12 +274,15 @@ mod tests {
 
     fn with_meshes() -> SceneFile {
         let mut scene = scene();
-        let model = crate::mesh::Model::Icosphere { subdivisions: 1 };
-        let material = Material::Textured { texture: 0 };
-        let mesh =
-            crate::mesh::Mesh::new("ball", model, 3.0, DVec3::Y, material).unwrap();
-        scene.meshes.push(mesh);
-        scene.textures.push(crate::texture::Texture::Checker {
+        scene.meshes.push(MeshFile {
+            name: "ball".to_string(),
+            model: Model::Icosphere { subdivisions: 1 },
+            scale: 3.0,
+            turn_degrees: 0.0,
+            position: DVec3::Y,
+            material: Material::Textured { texture: 0 },
+        });
+        scene.textures.push(TextureFile::Checker {
             even: DVec3::ONE,
             odd: DVec3::ZERO,
             squares: [8, 4],
@@ -391,11 +298,7 @@ mod tests {
             text.contains(r#""model": {"#) && text.contains(r#""squares": [8, 4]"#),
             "{text}"
         );
-        let error = parse(&text).unwrap_err().0;
-        assert_eq!(
-            error,
-            "meshes[0] is textured, but its model has no texture coordinates"
-        );
+        assert_eq!(parse(&text).unwrap(), with_meshes());
         let text = text.replace(r#""texture": 0"#, r#""texture": 3"#);
         let error = parse(&text).unwrap_err().0;
         assert!(
@@ -404,48 +307,22 @@ mod tests {
             ),
             "{error}"
         );
-        let mut plain = with_meshes();
-        plain.meshes[0].material = Material::Mirror;
-        assert_eq!(parse(&describe(&plain)).unwrap(), plain);
     }
 
     #[test]
-    fn a_model_file_is_found_beside_the_scene_file_and_its_errors_say_where() {
+    fn a_scene_file_names_its_path_in_its_errors_and_its_folder_holds_its_files() {
         let folder = tempfile::tempdir().unwrap();
-        let mut scene = scene();
-        let model = crate::mesh::Model::Obj {
-            file: "models/tri.obj".into(),
-        };
-        let material = Material::Mirror;
-        let mut mesh = crate::mesh::Mesh::new(
-            "",
-            crate::mesh::Model::Bunny,
-            1.0,
-            DVec3::ZERO,
-            material,
-        )
-        .unwrap();
-        mesh.model = model;
-        scene.meshes.push(mesh);
         let path = folder.path().join("scene.json");
-        std::fs::write(&path, describe(&scene)).unwrap();
-        let error = load(&path).unwrap_err().to_string();
-        assert!(error.contains("meshes[0]: cannot read model "), "{error}");
-        assert!(error.ends_with("models/tri.obj: no such file"), "{error}");
-        std::fs::create_dir(folder.path().join("models")).unwrap();
-        let obj = folder.path().join("models/tri.obj");
-        std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
-        let loaded = load(&path).unwrap();
-        assert_eq!(loaded.meshes[0].triangles.triangles.len(), 1);
-        std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").unwrap();
+        let text =
+            describe(&scene()).replace(r#""bounces": 5"#, r#""bounces": 1000"#);
+        std::fs::write(&path, text).unwrap();
         let error = load(&path).unwrap_err().to_string();
         assert!(
-            error.ends_with(
-                "models/tri.obj: line 4: face corner \"4\" names a position 4, and 3 are defined above it"
-            ),
+            error.starts_with(&format!("{}: bounces", path.display())),
             "{error}"
         );
-        assert!(!error.contains('\n'));
+        assert_eq!(folder_of(&path), folder.path());
+        assert_eq!(folder_of(Path::new("scene.json")), Path::new("."));
     }
 
     #[test]
@@ -494,78 +371,6 @@ mod tests {
         }
     }
 
-    /// The test scene with a mesh read from `obj.obj` in `folder` (written with
-    /// `text`), and the path its scene file is to have there.
-    fn with_obj(folder: &Path, text: &str) -> (SceneFile, std::path::PathBuf) {
-        std::fs::write(folder.join("obj.obj"), text).unwrap();
-        let mut scene = scene();
-        let mut mesh = crate::mesh::Mesh::new(
-            "",
-            crate::mesh::Model::Bunny,
-            1.0,
-            DVec3::ZERO,
-            Material::Mirror,
-        )
-        .unwrap();
-        mesh.model = crate::mesh::Model::Obj {
-            file: "obj.obj".into(),
-        };
-        scene.meshes.push(mesh);
-        (scene, folder.join("scene.json"))
-    }
-
-    #[test]
-    fn a_light_on_a_triangle_of_a_mesh_is_refused_and_one_beside_it_is_not() {
-        let folder = tempfile::tempdir().unwrap();
-        let (mut scene, path) =
-            with_obj(folder.path(), "v -5 0 -5\nv 5 0 -5\nv 0 0 5\nf 1 2 3\n");
-        for (height, refused) in
-            [(0.0, true), (1e-300, true), (1e-7, true), (1e-3, false)]
-        {
-            scene.light.position = DVec3::new(0.5, height, 0.5);
-            std::fs::write(&path, describe(&scene)).unwrap();
-            let result = load(&path);
-            assert_eq!(result.is_err(), refused, "{height}: {result:?}");
-            if let Err(error) = result {
-                assert!(
-                    error.to_string().contains(
-                        ": light.position must not lie on the surface of meshes[0]"
-                    ),
-                    "{error}"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn the_distance_to_a_triangle_is_the_least_over_its_points() {
-        let corners = [
-            DVec3::new(0.0, 0.0, 0.0),
-            DVec3::new(4.0, 0.0, 0.0),
-            DVec3::new(1.0, 3.0, 0.0),
-        ];
-        let mut rng = crate::random::PixelRng::new(1, 2, 3, 4);
-        for _ in 0..200 {
-            let p = DVec3::new(rng.uniform(), rng.uniform(), rng.uniform()) * 10.0
-                - 3.0;
-            let mut least = f64::INFINITY;
-            for i in 0..=100 {
-                for j in 0..=(100 - i) {
-                    let (u, v) = (f64::from(i) / 100.0, f64::from(j) / 100.0);
-                    let q = corners[0]
-                        + u * (corners[1] - corners[0])
-                        + v * (corners[2] - corners[0]);
-                    least = least.min(p.distance(q));
-                }
-            }
-            let exact = distance_to_triangle(p, corners);
-            assert!(
-                exact <= least + 1e-12 && least - exact < 0.05,
-                "{p}: {exact} {least}"
-            );
-        }
-    }
-
     #[test]
     fn unknown_fields_are_refused_in_every_tagged_part_of_a_scene() {
         let described = describe(&scene());
@@ -591,18 +396,5 @@ mod tests {
             let error = parse(&text).expect_err(with).to_string();
             assert!(error.contains("unknown field"), "{with}: {error}");
         }
-    }
-
-    #[test]
-    fn a_mesh_past_the_limit_says_by_how_much() {
-        let folder = tempfile::tempdir().unwrap();
-        let far = "v 1000000.5 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
-        let (scene, path) = with_obj(folder.path(), far);
-        std::fs::write(&path, describe(&scene)).unwrap();
-        let error = load(&path).unwrap_err().to_string();
-        assert!(
-            error.ends_with("meshes[0] reaches 1000000.5 from the origin once placed, 0.5 beyond the 1e6 a coordinate may be"),
-            "{error}"
-        );
     }
 }

@@ -1,8 +1,6 @@
 //! The one shape of the course, and where a ray meets it.
 
-use std::f64::consts::{PI, TAU};
-
-use glam::{DVec2, DVec3};
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::material::Material;
@@ -70,20 +68,6 @@ impl Sphere {
         (point - self.center) / self.radius
     }
     // ANCHOR_END: normal
-
-    // ANCHOR: uv
-    /// The texture coordinates of `point` on the sphere (chapter 15), as on a
-    /// globe: `u` the longitude, from 0 to 1 around the vertical axis, 0.5 facing
-    /// +z (the course's camera) and growing towards +x; `v` the latitude, from 0 at
-    /// the bottom (-y) to 1 at the top.
-    pub fn uv(&self, point: DVec3) -> DVec2 {
-        let n = self.normal(point);
-        let longitude = libm::atan2(n.x, n.z); // from -pi to pi, 0 facing +z
-        // 0 at the top, pi at the bottom.
-        let polar = libm::acos(n.y.clamp(-1.0, 1.0));
-        DVec2::new(0.5 + longitude / TAU, 1.0 - polar / PI)
-    }
-    // ANCHOR_END: uv
 }
 
 #[cfg(test)]
@@ -141,18 +125,6 @@ mod tests {
             Sphere::new("", DVec3::new(1.0, 2.0, 3.0), 4.0, Material::Mirror);
         assert_eq!(sphere.normal(DVec3::new(1.0, 2.0, 7.0)), DVec3::Z);
         assert_eq!(sphere.normal(DVec3::new(-3.0, 2.0, 3.0)), DVec3::NEG_X);
-    }
-
-    #[test]
-    fn texture_coordinates_run_around_and_up_the_sphere() {
-        let sphere =
-            Sphere::new("", DVec3::new(1.0, 2.0, 3.0), 2.0, Material::Mirror);
-        let at = |d: DVec3| sphere.uv(sphere.center + 2.0 * d);
-        assert_eq!(at(DVec3::Z), DVec2::new(0.5, 0.5));
-        assert_eq!(at(DVec3::X), DVec2::new(0.75, 0.5));
-        assert_eq!(at(DVec3::NEG_X), DVec2::new(0.25, 0.5));
-        assert_eq!(at(DVec3::Y).y, 1.0);
-        assert_eq!(at(DVec3::NEG_Y).y, 0.0);
     }
 
     #[test]

@@ -129,10 +129,14 @@ fn render_with<C: StageCommand>(
     let (stage, common) = (command.stage(), command.common());
     let scene = match &common.scene {
         Some(path) => {
-            let file = scene_file::load(&from_the_root(path))
-                .map_err(|e| FigureError(e.to_string()))?;
+            let path = from_the_root(path);
+            let file =
+                scene_file::load(&path).map_err(|e| FigureError(e.to_string()))?;
             check_scene(&stage, &file).map_err(FigureError)?;
-            command.scene_from(file)
+            let folder = scene_file::folder_of(&path);
+            command
+                .scene_from(file, folder)
+                .map_err(|e| FigureError(format!("{}: {e}", path.display())))?
         }
         None => {
             let scene = stage.scene();

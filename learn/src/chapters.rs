@@ -666,8 +666,8 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Drawing the points",
             ),
             f(
-                "common/src/random.rs",
-                "PixelRng::camera",
+                "stages/stage9_antialiasing/src/camera_stream.rs",
+                "camera_stream",
                 "Two streams of random numbers",
             ),
             f(
@@ -702,8 +702,8 @@ pub const CHAPTERS: &[Chapter] = &[
                 name: "the chapter's deterministic functions against the book's, 2000 cases",
                 functions: &[
                     (
-                        "PixelRng::camera",
-                        "the camera's stream is another stream than the path's: the path's seed mixed with the CAMERA constant, PixelRng(Xoshiro256PlusPlus::seed_from_u64(mix(path ^ CAMERA)))",
+                        "camera_stream",
+                        "the camera's stream is another stream than the path's: the path's seed mixed with the CAMERA constant, PixelRng::seeded(mix(path_seed(seed, x, y, sample) ^ CAMERA))",
                     ),
                     (
                         "scene",
@@ -1037,17 +1037,17 @@ pub const CHAPTERS: &[Chapter] = &[
         page: "chapter13-meshes.md",
         functions: &[
             f(
-                "common/src/obj.rs",
+                "stages/stage13_meshes/src/obj.rs",
                 "read",
                 "A mesh, and where it comes from",
             ),
             f(
-                "common/src/triangle.rs",
+                "stages/stage13_meshes/src/triangle.rs",
                 "intersect",
                 "Where a ray meets a triangle",
             ),
             f(
-                "common/src/triangle_mesh.rs",
+                "stages/stage13_meshes/src/triangle_mesh.rs",
                 "TriangleMesh::closest",
                 "Every triangle, after the spheres",
             ),
@@ -1057,14 +1057,22 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Every triangle, after the spheres",
             ),
             f(
-                "common/src/triangle_mesh.rs",
+                "stages/stage13_meshes/src/triangle_mesh.rs",
                 "TriangleMesh::normal_at",
                 "Smooth normals",
             ),
-            f("common/src/teapot.rs", "patch_point", "Smooth normals"),
-            f("common/src/teapot.rs", "tessellate", "Smooth normals"),
             f(
-                "common/src/triangle_mesh.rs",
+                "stages/stage13_meshes/src/teapot.rs",
+                "patch_point",
+                "Smooth normals",
+            ),
+            f(
+                "stages/stage13_meshes/src/teapot.rs",
+                "tessellate",
+                "Smooth normals",
+            ),
+            f(
+                "stages/stage13_meshes/src/triangle_mesh.rs",
                 "smooth_normals",
                 "Smooth normals",
             ),
@@ -1212,8 +1220,16 @@ pub const CHAPTERS: &[Chapter] = &[
                 "Bvh::any_closer",
                 "Walking the tree",
             ),
-            f("common/src/mesh.rs", "Mesh::closest", "Walking the tree"),
-            f("common/src/mesh.rs", "Mesh::any_closer", "Walking the tree"),
+            f(
+                "stages/stage13_meshes/src/mesh.rs",
+                "Mesh::closest",
+                "Walking the tree",
+            ),
+            f(
+                "stages/stage13_meshes/src/mesh.rs",
+                "Mesh::any_closer",
+                "Walking the tree",
+            ),
         ],
         by_what_they_do: &[
             "split",
@@ -1275,16 +1291,28 @@ pub const CHAPTERS: &[Chapter] = &[
         stage: "stage15_textures",
         page: "chapter15-textures.md",
         functions: &[
-            f("common/src/sphere.rs", "Sphere::uv", "Texture coordinates"),
+            f(
+                "stages/stage15_textures/src/uv.rs",
+                "sphere_uv",
+                "Texture coordinates",
+            ),
             f(
                 "stages/stage15_textures/src/uv.rs",
                 "uv",
                 "Texture coordinates",
             ),
-            f("common/src/texture.rs", "Texture::albedo", "Two textures"),
-            f("common/src/picture.rs", "Picture::bilinear", "Two textures"),
             f(
-                "common/src/picture.rs",
+                "stages/stage15_textures/src/texture.rs",
+                "Texture::albedo",
+                "Two textures",
+            ),
+            f(
+                "stages/stage15_textures/src/picture.rs",
+                "Picture::bilinear",
+                "Two textures",
+            ),
+            f(
+                "stages/stage15_textures/src/picture.rs",
                 "Picture::decode",
                 "A picture's values are not albedos",
             ),
@@ -1300,12 +1328,12 @@ pub const CHAPTERS: &[Chapter] = &[
                 name: "the chapter's deterministic functions against the book's, 2000 cases",
                 functions: &[
                     (
-                        "Sphere::uv",
+                        "sphere_uv",
                         "u = 0.5 + atan2(n.x, n.z) / (2 pi), v = 1 - acos(n.y) / pi, n the unit normal",
                     ),
                     (
                         "uv",
-                        "a sphere's hit: Sphere::uv of its point; a triangle's: its corners' uvs blended by (1 - b1 - b2, b1, b2)",
+                        "a sphere's hit: sphere_uv of its point; a triangle's: its corners' uvs blended by (1 - b1 - b2, b1, b2)",
                     ),
                     (
                         "Texture::albedo",

@@ -122,7 +122,10 @@ mod tests {
         let (c, _) = function("intersect", None, Some(1)).unwrap();
         assert_eq!(c.number, 1);
         let (c, f) = function("intersect", None, Some(13)).unwrap();
-        assert_eq!((c.number, f.file), (13, "common/src/triangle.rs"));
+        assert_eq!(
+            (c.number, f.file),
+            (13, "stages/stage13_meshes/src/triangle.rs")
+        );
         let (c, _) = function("stage13_meshes::intersect", None, None).unwrap();
         assert_eq!(c.number, 13);
         let (c, _) = function("stage4_shadows::radiance", None, None).unwrap();

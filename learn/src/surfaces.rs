@@ -59,7 +59,18 @@ impl Surfaces {
             .chain([false])
             .collect();
         // Chapter 14's trees: the same hits, sooner.
-        let meshes_scene = stage13_meshes::Scene::from_file(scene.clone());
+        // The reference's scenes name built-in models; a model that cannot be read
+        // is left out, and its pixels are named by what lies behind it.
+        let here = std::path::Path::new(".");
+        let meshes_scene = stage13_meshes::Scene::from_file(scene.clone(), here)
+            .unwrap_or_else(|_| {
+                let spheres = SceneFile {
+                    meshes: Vec::new(),
+                    ..scene.clone()
+                };
+                stage13_meshes::Scene::from_file(spheres, here)
+                    .expect("a scene of spheres reads no file")
+            });
         let scene = stage14_bvh::Stage14::default().with_bvhs(&meshes_scene);
         let mut index = Vec::with_capacity(width as usize * height as usize);
         for y in 0..height {

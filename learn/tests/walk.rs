@@ -478,7 +478,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 13,
-        file: "common/src/triangle.rs",
+        file: "stages/stage13_meshes/src/triangle.rs",
         from: "b2 >= 0.0 && b1 + b2 <= 1.0",
         to: "b2 >= 0.0",
         says: &[
@@ -490,7 +490,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 13,
-        file: "common/src/triangle_mesh.rs",
+        file: "stages/stage13_meshes/src/triangle_mesh.rs",
         from: "        blend
             .try_normalize()
             .unwrap_or_else(|| self.face_normal(index))",
@@ -577,7 +577,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 15,
-        file: "common/src/texture.rs",
+        file: "stages/stage15_textures/src/texture.rs",
         from: "(1.0 - uv.y) * height as f64",
         to: "uv.y * height as f64",
         says: &[
@@ -591,7 +591,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 15,
-        file: "common/src/picture.rs",
+        file: "stages/stage15_textures/src/picture.rs",
         from: "libm::pow(f64::from(c) / 255.0, TEXTURE_GAMMA)",
         to: "f64::from(c) / 255.0",
         says: &[

@@ -5,13 +5,13 @@
 //! and exit code 2.
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::error::ErrorKind;
 use clap::{Args, Parser};
 
 use crate::course_scene::CourseScene;
-use crate::scene_file::SceneFile;
+use crate::scene_file::{LoadError, SceneFile};
 use crate::stage::Stage;
 
 /// The largest width or height accepted.
@@ -85,11 +85,15 @@ pub trait StageCommand: Parser {
     /// The stage, as its own options set it up.
     fn stage(&self) -> Self::Stage;
 
-    /// The stage's scene made of a scene file (`--scene`): by default what its
-    /// scene type keeps of the file; chapter 14 builds each mesh's tree here, as
+    /// The stage's scene made of a scene file (`--scene`), its files read from
+    /// `folder`: by default what its scene type keeps of the file; chapter 14 builds each mesh's tree here, as
     /// its options ask.
-    fn scene_from(&self, file: SceneFile) -> <Self::Stage as Stage>::Scene {
-        CourseScene::from_file(file)
+    fn scene_from(
+        &self,
+        file: SceneFile,
+        folder: &Path,
+    ) -> Result<<Self::Stage as Stage>::Scene, LoadError> {
+        CourseScene::from_file(file, folder)
     }
 
     /// A line to print after the image is written, if any: how to render the

@@ -8,10 +8,11 @@ use serde::{Deserialize, Serialize};
 use crate::camera::Camera;
 use crate::filter::Filter;
 use crate::light::PointLight;
-use crate::mesh::Mesh;
 use crate::scene::Scene;
 use crate::spheres::Spheres;
-use crate::texture::Texture;
+
+use super::mesh_file::MeshFile;
+use super::texture_file::TextureFile;
 
 /// The scene of a JSON file (`--scene`), or the one `--describe` prints.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -31,13 +32,14 @@ pub struct SceneFile {
     /// by default, which is left out of scene files.
     #[serde(default, skip_serializing_if = "Filter::is_centre")]
     pub filter: Filter,
-    /// Meshes of triangles (chapter 13). None by default, and then left out.
+    /// Meshes of triangles (chapter 13), as described: chapter 13's crate makes
+    /// their triangles. None by default, and then left out.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub meshes: Vec<Mesh>,
+    pub meshes: Vec<MeshFile>,
     /// The textures that textured materials name by their place in this list
-    /// (chapter 15).
+    /// (chapter 15), as described: chapter 15's crate reads their pictures.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub textures: Vec<Texture>,
+    pub textures: Vec<TextureFile>,
 }
 
 impl SceneFile {

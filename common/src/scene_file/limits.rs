@@ -15,12 +15,12 @@ use glam::DVec3;
 
 use super::SceneError;
 use super::SceneFile;
+use super::mesh_file::{MeshFile, Model};
+use super::texture_file::TextureFile;
 use crate::camera::Camera;
 use crate::filter::Filter;
 use crate::light::PointLight;
 use crate::material::Material;
-use crate::mesh::{Mesh, Model};
-use crate::texture::Texture;
 
 /// The largest coordinate of a position (camera, light, sphere centre), in either
 /// direction.
@@ -90,7 +90,7 @@ pub fn validate(scene: &SceneFile) -> Result<(), SceneError> {
         self::mesh(scene, index, mesh)?;
     }
     for (index, texture) in scene.textures.iter().enumerate() {
-        if let Texture::Checker { even, odd, squares } = texture {
+        if let TextureFile::Checker { even, odd, squares } = texture {
             let field = |name: &str| format!("textures[{index}].{name}");
             albedo(&field("even"), *even)?;
             albedo(&field("odd"), *odd)?;
@@ -189,9 +189,13 @@ fn lens(camera: &Camera) -> Result<(), SceneError> {
     Ok(())
 }
 
-/// A mesh's model and placement (its triangles, once made, are checked by
-/// `load_files`).
-fn mesh(scene: &SceneFile, index: usize, mesh: &Mesh) -> Result<(), SceneError> {
+/// A mesh's model and placement (its triangles, once made, are checked by chapter
+/// 13's crate).
+fn mesh(
+    scene: &SceneFile,
+    index: usize,
+    mesh: &MeshFile,
+) -> Result<(), SceneError> {
     let field = |name: &str| format!("meshes[{index}].{name}");
     match mesh.model {
         Model::Teapot { steps } if !(1..=MAX_TEAPOT_STEPS).contains(&steps) => {

@@ -1,5 +1,5 @@
 //! Chapter 13: where a ray meets a triangle, `P = p0 + b1 e1 + b2 e2`
-//! (`common::triangle::intersect`), for a camera ray of chapter 13's figure: the
+//! (`stage13_meshes::triangle::intersect`), for a camera ray of chapter 13's figure: the
 //! triangle of the teapot it meets, drawn in its own plane, and the point reached
 //! along the two edges.
 

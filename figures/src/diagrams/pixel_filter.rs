@@ -1,11 +1,10 @@
 //! Chapter 9: where the paths of one pixel go through it. Sixty-four points of the
 //! pixel in the middle of a 3 x 3 block, drawn by `stage9_antialiasing::box_offset`
-//! and `gaussian_offset` from one seeded camera stream (`PixelRng::camera`):
+//! and `gaussian_offset` from one seeded camera stream (`camera_stream`):
 //! through the centre (chapter 8), evenly over the pixel (box), and normally around
 //! its centre (Gaussian, sigma 0.5 pixel), with the circles of one and two sigma.
 
 use common::glam::DVec2;
-use common::random::PixelRng;
 use stage9_antialiasing::{BOX_WIDTH, SIGMA, box_offset, gaussian_offset};
 
 use super::style::{BLUE, GREY, INK, LABEL, NOTE, RED, WIDTH};
@@ -33,7 +32,7 @@ pub type Offsets = Vec<(f64, f64)>;
 /// The offsets of the points, in pixels, for the box and the Gaussian: successive
 /// draws of the camera stream of seed 0, pixel (0, 0), sample 0.
 pub fn offsets() -> (Offsets, Offsets) {
-    let mut rng = PixelRng::camera(0, 0, 0, 0);
+    let mut rng = stage9_antialiasing::camera_stream(0, 0, 0, 0);
     let boxed = (0..COUNT)
         .map(|_| box_offset(BOX_WIDTH, &mut rng))
         .collect();

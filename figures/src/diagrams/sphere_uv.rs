@@ -1,4 +1,4 @@
-//! Chapter 15: the texture coordinates of a sphere (`Sphere::uv`): `u` the
+//! Chapter 15: the texture coordinates of a sphere (`sphere_uv`): `u` the
 //! longitude, `v` the latitude; lines of constant `u` and `v` on the sphere as the
 //! camera sees it, and the same lines on the unit square of the texture.
 
@@ -16,7 +16,7 @@ use super::svg::{Anchor, Pen, Svg, View};
 pub const CAPTION: &str = "A sphere's texture coordinates: u, the longitude, runs around it from 0 to 1, 0.5 facing the camera; v, the latitude, runs from 0 at the bottom to 1 at the top; the picture is wrapped around it, its left and right edges meeting at the back";
 
 /// The point of the sphere with texture coordinates `(u, v)`: the inverse of
-/// `Sphere::uv` for the unit sphere at the origin.
+/// `sphere_uv` for the unit sphere at the origin.
 pub fn point(u: f64, v: f64) -> DVec3 {
     let (sin_lon, cos_lon) = libm::sincos(TAU * (u - 0.5));
     let (sin_polar, cos_polar) = libm::sincos(PI * (1.0 - v));
@@ -86,10 +86,10 @@ pub fn draw() -> String {
     }
     let (u, v) = MARK;
     let mark = point(u, v);
-    let back = sphere.uv(mark);
+    let back = stage15_textures::sphere_uv(&sphere, mark);
     assert!(
         (back - DVec2::new(u, v)).length() < 1e-12,
-        "Sphere::uv inverts point"
+        "sphere_uv inverts point"
     );
     let (page, _) = seen(mark);
     svg.dot(globe.at(page), 6.0, INK);

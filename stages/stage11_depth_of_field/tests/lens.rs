@@ -5,7 +5,6 @@
 
 use std::f64::consts::PI;
 
-use common::random::PixelRng;
 use common::{Camera, DVec3, Image, PointLight};
 use course_tests::render_scene;
 use stage9_antialiasing::Stage9;
@@ -28,7 +27,7 @@ fn rays_through_one_image_point_meet_on_the_focus_plane_and_fill_a_disc_elsewher
     let rays = camera.rays(512, 512);
     let lens = Lens::of(&camera).expect("a lens");
     let forward = rays.forward();
-    let mut rng = PixelRng::camera(1, 2, 3, 4);
+    let mut rng = stage9_antialiasing::camera_stream(1, 2, 3, 4);
     for (u, v) in [(256.0, 256.0), (10.5, 30.25), (500.0, 480.0)] {
         // Where the pinhole's ray through (u, v) is at depth z along the view
         // direction.

@@ -6,14 +6,15 @@
 //! case checks its own function alone. Not part of the listings: the tool's.
 
 use crate::Surface;
+use crate::mesh::Mesh;
+use crate::teapot::{patch_point, patches, tessellate};
+use crate::triangle::{TriangleHit, intersect};
+use crate::triangle_mesh::smooth_normals;
 use crate::{Hit, Scene};
 use common::cases::{
     self, Case, number, optional, pair, point, shown, stream, unit, vector,
 };
-use common::mesh::{Mesh, Model};
-use common::teapot::{patch_point, patches, tessellate};
-use common::triangle::{TriangleHit, intersect};
-use common::triangle_mesh::smooth_normals;
+use common::scene_file::Model;
 use common::{DVec3, Material, Ray};
 
 use crate::{above, leaves};
@@ -91,7 +92,7 @@ pub fn cases(count: u32) -> Vec<Case> {
     let mut all = Vec::new();
     for (k, text) in OBJ_FILES.iter().enumerate() {
         all.push(Case::of("read", format!("OBJ file {k}: {text:?}"), || {
-            match common::obj::read(text, "case.obj") {
+            match crate::obj::read(text, "case.obj") {
                 // An error's wording is the learner's own: only that there is one.
                 Err(_) => "an error".to_string(),
                 Ok(mesh) => {

@@ -3,8 +3,9 @@
 
 use std::ops::Deref;
 
-use common::triangle::TriangleHit;
-use common::{DVec3, Mesh, Ray};
+use crate::mesh::Mesh;
+use crate::triangle::TriangleHit;
+use common::{DVec3, Ray};
 
 // ANCHOR: hit
 /// The first surface a ray meets, sphere or triangle: chapter 1's hit, whose

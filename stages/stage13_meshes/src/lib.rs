@@ -12,26 +12,35 @@
 //! they could start below it. Without meshes the stage renders chapter 12's pixels,
 //! bit for bit.
 
+mod file;
 pub mod function_check;
 mod glass;
 mod hit;
+pub mod icosphere;
 mod light;
+pub mod mesh;
 mod meshes;
 mod mistakes;
+pub mod obj;
 mod options;
 mod path;
 mod scene;
 mod side;
+pub mod teapot;
+pub mod triangle;
+pub mod triangle_mesh;
 
 pub use glass::{below, glass};
 pub use hit::{Hit, Surface};
 pub use light::{above, direct_at, direct_from_lamp, direct_light};
+pub use mesh::{Accelerator, Mesh};
 pub use meshes::Scene;
 pub use mistakes::{Mistake, path_through_the_plane};
 pub use options::Options;
 pub use path::{Seen, path, radiance};
 pub use scene::{Centre, ICOSPHERE_SUBDIVISIONS, TEAPOT_STEPS, in_room, scene};
 pub use side::leaves;
+pub use triangle_mesh::TriangleMesh;
 
 use std::time::Duration;
 

@@ -3,7 +3,9 @@
 
 use std::ops::{Deref, DerefMut};
 
-use common::{CourseScene, Mesh, Ray, SceneFile, rays};
+use common::{Ray, rays};
+
+use crate::mesh::Mesh;
 
 use crate::hit::Hit;
 
@@ -93,25 +95,4 @@ impl Scene {
             || self.meshes.iter().any(|m| m.any_closer(ray, distance))
     }
     // ANCHOR_END: blocked
-}
-
-impl CourseScene for Scene {
-    fn spheres_scene(&self) -> &common::Scene {
-        self.earlier.spheres_scene()
-    }
-
-    fn from_file(mut file: SceneFile) -> Self {
-        let meshes = std::mem::take(&mut file.meshes);
-        Scene {
-            earlier: stage9_antialiasing::Scene::from_file(file),
-            meshes,
-        }
-    }
-
-    fn to_file(&self) -> SceneFile {
-        SceneFile {
-            meshes: self.meshes.clone(),
-            ..self.earlier.to_file()
-        }
-    }
 }

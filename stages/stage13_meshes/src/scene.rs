@@ -2,7 +2,10 @@
 
 use crate::Scene;
 use clap::ValueEnum;
-use common::{DVec3, Material, Mesh, Model};
+use common::scene_file::Model;
+use common::{DVec3, Material};
+
+use crate::mesh::Mesh;
 
 /// Squares along each side of a teapot patch in the chapter's figure: 32 patches
 /// of 4 x 4 squares, 992 triangles (some squares at the lid's top and the bottom's

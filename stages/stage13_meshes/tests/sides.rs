@@ -7,8 +7,10 @@
 use std::sync::Arc;
 
 use common::random::PixelRng;
-use common::{DVec3, Stage, TriangleMesh};
-use stage13_meshes::{Centre, Scene, Stage13, path, path_through_the_plane};
+use common::{DVec3, Stage};
+use stage13_meshes::{
+    Centre, Scene, Stage13, TriangleMesh, path, path_through_the_plane,
+};
 
 /// The chapter's room with a coarse icosphere (80 triangles) in the middle.
 fn room() -> Scene {

@@ -9,9 +9,10 @@
 //! triangle is tested by the same function and ties go to the lower triangle
 //! number, as in the brute-force loop.
 
-use common::mesh::Accelerator;
-use common::triangle::{self, TriangleHit};
-use common::{DVec3, Ray, TriangleMesh};
+use common::{DVec3, Ray};
+use stage13_meshes::Accelerator;
+use stage13_meshes::TriangleMesh;
+use stage13_meshes::triangle::{self, TriangleHit};
 
 use crate::aabb::{self, Aabb};
 
@@ -372,7 +373,7 @@ impl Accelerator for Bvh {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use common::icosphere::icosphere;
+    use stage13_meshes::icosphere::icosphere;
 
     #[test]
     fn every_triangle_is_in_exactly_one_leaf_inside_its_box() {

@@ -54,8 +54,8 @@ impl Stage14 {
     // ANCHOR: prepare
     /// Chapter 13's scene with a BVH built over each of its meshes that has none;
     /// the mesh's queries use it from then on
-    /// ([`Mesh::closest`](common::Mesh::closest)). Chapter 14's scene is chapter
-    /// 13's, its meshes with their trees.
+    /// ([`Mesh::closest`](stage13_meshes::Mesh::closest)). Chapter 14's scene is
+    /// chapter 13's, its meshes with their trees.
     pub fn with_bvhs(&self, scene: &Scene) -> Scene {
         let mut scene = scene.clone();
         for mesh in scene.meshes.iter_mut() {

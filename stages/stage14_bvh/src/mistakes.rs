@@ -3,7 +3,7 @@
 
 use crate::bvh::Bvh;
 use clap::ValueEnum;
-use common::TriangleMesh;
+use stage13_meshes::TriangleMesh;
 
 /// A mistake of chapter 14.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

@@ -109,9 +109,13 @@ impl StageCommand for Options {
         }
     }
 
-    fn scene_from(&self, file: common::SceneFile) -> stage13_meshes::Scene {
-        self.stage()
-            .with_bvhs(&common::CourseScene::from_file(file))
+    fn scene_from(
+        &self,
+        file: common::SceneFile,
+        folder: &std::path::Path,
+    ) -> Result<stage13_meshes::Scene, common::scene_file::LoadError> {
+        let scene = common::CourseScene::from_file(file, folder)?;
+        Ok(self.stage().with_bvhs(&scene))
     }
 
     fn cases(count: u32) -> Vec<common::cases::Case> {

@@ -65,7 +65,7 @@ pub fn disagreements(
             if lines.len() < SHOWN {
                 let said = |answer: Option<(
                     usize,
-                    common::triangle::TriangleHit,
+                    stage13_meshes::triangle::TriangleHit,
                 )>| match answer {
                     Some((index, hit)) => format!(
                         "triangle {index} at t = {:?} (b1 = {:?}, b2 = {:?})",

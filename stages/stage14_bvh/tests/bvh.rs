@@ -5,8 +5,9 @@
 //! ones on a grid, whose shared edges and corners rays along the axes pass exactly
 //! through (ties between triangles).
 
-use common::{DVec3, Ray, TriangleMesh};
+use common::{DVec3, Ray};
 use proptest::prelude::*;
+use stage13_meshes::TriangleMesh;
 use stage14_bvh::Bvh;
 
 fn point(range: f64) -> impl Strategy<Value = DVec3> {
@@ -118,7 +119,7 @@ fn case() -> impl Strategy<Value = (TriangleMesh, Vec<(Ray, f64)>)> {
 
 /// A hit, bit by bit.
 fn bits(
-    hit: Option<(usize, common::triangle::TriangleHit)>,
+    hit: Option<(usize, stage13_meshes::triangle::TriangleHit)>,
 ) -> Option<(usize, [u64; 3])> {
     hit.map(|(i, h)| (i, [h.t.to_bits(), h.b1.to_bits(), h.b2.to_bits()]))
 }

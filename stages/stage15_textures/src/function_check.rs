@@ -11,14 +11,14 @@ use crate::Scene;
 use common::CourseScene;
 use common::cases::{Case, pair, point, shown, stream, unit, vector};
 use common::glam::DVec2;
-use common::mesh::{Mesh, Model};
-use common::picture::{Picture, TEST_CARD_PNG};
-use common::texture::Texture;
+use common::scene_file::{MeshFile, Model};
 use common::{DVec3, Material, Sphere};
 use stage13_meshes::Hit;
 use stage13_meshes::Surface;
 
-use crate::uv;
+use crate::picture::{Picture, TEST_CARD_PNG};
+use crate::texture::Texture;
+use crate::{sphere_uv, uv};
 
 /// A small picture of the tool's, 5 x 3 texels of seeded colours.
 fn picture() -> Picture {
@@ -45,31 +45,38 @@ pub fn cases(count: u32) -> Vec<Case> {
         );
         let on = sphere.center + unit(&mut rng) * sphere.radius;
         all.push(Case::of(
-            "Sphere::uv",
+            "sphere_uv",
             format!(
                 "the point {} of the sphere of centre {} and radius {}",
                 shown(on),
                 shown(sphere.center),
                 sphere.radius
             ),
-            || pair(sphere.uv(on)),
+            || pair(sphere_uv(&sphere, on)),
         ));
     }
     // A scene of one sphere and the teapot, whose vertices have texture
     // coordinates; hits on both, made here.
-    let teapot =
-        Mesh::new("teapot", Model::Teapot { steps: 2 }, 1.0, DVec3::ZERO, grey)
-            .unwrap_or_else(|e| panic!("the checks' teapot: {e}"));
+    let teapot = MeshFile {
+        name: "teapot".to_string(),
+        model: Model::Teapot { steps: 2 },
+        scale: 1.0,
+        turn_degrees: 0.0,
+        position: DVec3::ZERO,
+        material: grey,
+    };
     let ball = Sphere::new("ball", DVec3::new(20.0, 0.0, 0.0), 5.0, grey);
     let spheres = common::Scene::new(
         common::Camera::course(),
         common::PointLight::new(DVec3::Y * 30.0, 1e4),
         vec![ball.clone()],
     );
-    let scene = Scene::from_file(common::SceneFile {
-        meshes: vec![teapot.clone()],
+    let file = common::SceneFile {
+        meshes: vec![teapot],
         ..common::SceneFile::of(&spheres)
-    });
+    };
+    let scene = Scene::from_file(file, std::path::Path::new("."))
+        .unwrap_or_else(|e| panic!("the checks' teapot: {e}"));
     for k in 0..count {
         let mut rng = stream(1503, k);
         let (surface, at, words) = if k.is_multiple_of(2) {
@@ -80,15 +87,16 @@ pub fn cases(count: u32) -> Vec<Case> {
                 format!("the sphere's point {}", shown(p)),
             )
         } else {
-            let index =
-                (rng.uniform() * teapot.triangles.triangles.len() as f64) as usize;
+            let index = (rng.uniform()
+                * scene.meshes[0].triangles.triangles.len() as f64)
+                as usize;
             let (b1, b2) = (rng.uniform(), rng.uniform());
             let (b1, b2) = if b1 + b2 > 1.0 {
                 (1.0 - b1, 1.0 - b2)
             } else {
                 (b1, b2)
             };
-            let [p0, p1, p2] = teapot.triangles.corners(index);
+            let [p0, p1, p2] = scene.meshes[0].triangles.corners(index);
             let p = (1.0 - b1 - b2) * p0 + b1 * p1 + b2 * p2;
             (
                 Surface::Triangle {

@@ -10,20 +10,25 @@
 //! gamma, and blended between their centres (bilinear). Without textures the stage
 //! renders chapter 14's pixels, bit for bit.
 
+mod file;
 pub mod function_check;
 mod mistakes;
 mod options;
 mod path;
+pub mod picture;
 mod scene;
+pub mod texture;
 mod textured;
 mod uv;
 
 pub use mistakes::Mistake;
 pub use options::Options;
 pub use path::{LookUp, path, radiance};
+pub use picture::Picture;
 pub use scene::{Pattern, dressed, scene};
+pub use texture::Texture;
 pub use textured::Scene;
-pub use uv::uv;
+pub use uv::{sphere_uv, uv};
 
 use std::time::Duration;
 

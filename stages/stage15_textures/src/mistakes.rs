@@ -2,10 +2,12 @@
 //! "What goes wrong": the chapter's loop ([`path`](crate::path)) with textures
 //! looked up wrong.
 
+use crate::picture::TEXTURE_GAMMA;
 use clap::ValueEnum;
+use common::DVec3;
 use common::glam::DVec2;
-use common::picture::TEXTURE_GAMMA;
-use common::{DVec3, Texture};
+
+use crate::texture::Texture;
 
 use crate::path::LookUp;
 

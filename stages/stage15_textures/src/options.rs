@@ -117,9 +117,13 @@ impl StageCommand for Options {
         }
     }
 
-    fn scene_from(&self, file: common::SceneFile) -> crate::Scene {
-        self.stage()
-            .with_bvhs(&common::CourseScene::from_file(file))
+    fn scene_from(
+        &self,
+        file: common::SceneFile,
+        folder: &std::path::Path,
+    ) -> Result<crate::Scene, common::scene_file::LoadError> {
+        let scene = common::CourseScene::from_file(file, folder)?;
+        Ok(self.stage().with_bvhs(&scene))
     }
 
     fn cases(count: u32) -> Vec<common::cases::Case> {

@@ -4,7 +4,9 @@
 use crate::Scene;
 use common::glam::DVec2;
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Texture};
+use common::{DVec3, Material, Ray};
+
+use crate::texture::Texture;
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::Lamp;

@@ -2,7 +2,10 @@
 
 use crate::Scene;
 use clap::ValueEnum;
-use common::{DVec3, Material, Texture};
+use common::scene_file::TextureFile;
+use common::{DVec3, Material};
+
+use crate::texture::Texture;
 use stage13_meshes::{Centre, in_room};
 
 /// The texture the centre of the room wears.
@@ -20,9 +23,11 @@ impl Pattern {
     /// teapot's patches.
     pub fn texture(self, on_mesh: bool) -> Texture {
         match self {
-            Pattern::TestCard => Texture::TestCard {
-                picture: Default::default(),
-            },
+            Pattern::TestCard => Texture::load(
+                &TextureFile::TestCard {},
+                std::path::Path::new("."),
+            )
+            .expect("the built-in picture decodes (the texture's tests check it)"),
             Pattern::Checker => Texture::Checker {
                 even: DVec3::splat(0.8),
                 odd: DVec3::new(0.6, 0.1, 0.1),
@@ -57,11 +62,7 @@ pub fn dressed(
         textures: Vec::new(),
     };
     let on_mesh = !scene.meshes.is_empty();
-    let mut texture = pattern.texture(on_mesh);
-    texture
-        .load(std::path::Path::new("."))
-        .expect("the built-in picture decodes (common's tests check it)");
-    scene.textures.push(texture);
+    scene.textures.push(pattern.texture(on_mesh));
     let textured = Material::Textured { texture: 0 };
     if on_mesh {
         for mesh in &mut scene.meshes {

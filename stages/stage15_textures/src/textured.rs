@@ -2,7 +2,7 @@
 
 use std::ops::{Deref, DerefMut};
 
-use common::{CourseScene, SceneFile, Texture};
+use crate::texture::Texture;
 
 // ANCHOR: scene
 /// What chapter 15 renders: chapter 14's scene (spheres, meshes with their trees)
@@ -34,26 +34,5 @@ impl DerefMut for Scene {
 impl AsRef<stage9_antialiasing::Scene> for Scene {
     fn as_ref(&self) -> &stage9_antialiasing::Scene {
         &self.earlier.earlier
-    }
-}
-
-impl CourseScene for Scene {
-    fn spheres_scene(&self) -> &common::Scene {
-        self.earlier.spheres_scene()
-    }
-
-    fn from_file(mut file: SceneFile) -> Self {
-        let textures = std::mem::take(&mut file.textures);
-        Scene {
-            earlier: stage13_meshes::Scene::from_file(file),
-            textures,
-        }
-    }
-
-    fn to_file(&self) -> SceneFile {
-        SceneFile {
-            textures: self.textures.clone(),
-            ..self.earlier.to_file()
-        }
     }
 }

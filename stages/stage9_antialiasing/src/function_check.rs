@@ -5,7 +5,6 @@
 //! Not part of the listings: the tool's.
 
 use common::cases::{self, Case, number, stream};
-use common::random::PixelRng;
 
 use crate::scene;
 
@@ -21,10 +20,10 @@ pub fn cases(count: u32) -> Vec<Case> {
             (rng.uniform() * 1000.0) as u32,
         );
         all.push(Case::of(
-            "PixelRng::camera",
+            "camera_stream",
             format!("seed {seed}, pixel ({x}, {y}), sample {sample}: its first four numbers"),
             || {
-                let mut camera = PixelRng::camera(seed, x, y, sample);
+                let mut camera = crate::camera_stream(seed, x, y, sample);
                 (0..4).map(|_| number(camera.uniform())).collect::<Vec<_>>().join(" ")
             },
         ));

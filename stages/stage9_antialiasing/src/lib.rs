@@ -13,6 +13,7 @@
 //! This chapter, like the ones after it, runs its own plain code: chapter 8's fast
 //! engine (Appendix A) stays with chapter 8.
 
+mod camera_stream;
 mod filter;
 pub mod function_check;
 mod magnify;
@@ -22,6 +23,7 @@ mod pixel;
 pub mod sampler_check;
 mod scene;
 
+pub use camera_stream::camera_stream;
 pub use filter::{box_offset, filter_offset, filter_weight, gaussian_offset};
 pub use magnify::Magnifier;
 pub use mistakes::Mistake;

@@ -4,6 +4,7 @@
 use common::random::PixelRng;
 use common::{DVec3, Filter};
 
+use crate::camera_stream::camera_stream;
 use crate::filter::filter_offset;
 
 /// How the paths of a pixel are traced: chapter 8's settings, which chapters 9 to
@@ -35,7 +36,7 @@ impl Paths {
     ) -> DVec3 {
         let mut sum = DVec3::ZERO;
         for sample in 0..self.samples {
-            let mut camera = PixelRng::camera(self.seed, x, y, sample);
+            let mut camera = camera_stream(self.seed, x, y, sample);
             let mut path = PixelRng::new(self.seed, x, y, sample);
             sum += trace(&mut camera, &mut path);
         }

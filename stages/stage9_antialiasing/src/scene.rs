@@ -1,7 +1,9 @@
 //! The scene of chapter 9: chapter 8's, with a pixel filter.
 
 use std::ops::{Deref, DerefMut};
+use std::path::Path;
 
+use common::scene_file::LoadError;
 use common::{CourseScene, Filter, SceneFile};
 
 /// The standard deviation of the Gaussian filter, in pixels: pbrt's default, wide
@@ -53,12 +55,12 @@ impl CourseScene for Scene {
         &self.earlier
     }
 
-    fn from_file(file: SceneFile) -> Self {
+    fn from_file(file: SceneFile, folder: &Path) -> Result<Self, LoadError> {
         let filter = file.filter;
-        Scene {
-            earlier: common::Scene::from_file(file),
+        Ok(Scene {
+            earlier: common::Scene::from_file(file, folder)?,
             filter,
-        }
+        })
     }
 
     fn to_file(&self) -> SceneFile {

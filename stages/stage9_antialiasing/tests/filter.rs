@@ -5,13 +5,12 @@
 //! usual range, for 200 000 draws.
 
 use common::Filter;
-use common::random::PixelRng;
 use stage9_antialiasing::{filter_offset, filter_weight, pixel_point};
 
 const DRAWS: u32 = 200_000;
 
 fn draws(filter: &Filter) -> Vec<(f64, f64)> {
-    let mut rng = PixelRng::camera(5, 6, 7, 8);
+    let mut rng = stage9_antialiasing::camera_stream(5, 6, 7, 8);
     (0..DRAWS)
         .map(|_| filter_offset(filter, &mut rng))
         .collect()
@@ -127,7 +126,7 @@ fn the_gaussian_distances_and_angles_follow_box_muller() {
 
 #[test]
 fn the_centre_draws_nothing_and_a_pixel_point_lies_around_its_centre() {
-    let mut rng = PixelRng::camera(1, 2, 3, 4);
+    let mut rng = stage9_antialiasing::camera_stream(1, 2, 3, 4);
     let before = rng.clone().uniform();
     assert_eq!(filter_offset(&Filter::Centre, &mut rng), (0.0, 0.0));
     assert_eq!(rng.uniform(), before, "the centre drew a number");

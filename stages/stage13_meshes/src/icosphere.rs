@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 
-use glam::DVec3;
+use common::glam::DVec3;
 
 use crate::triangle_mesh::TriangleMesh;
 

@@ -1,83 +1,46 @@
 //! A mesh in a scene: a model of triangles, where it stands, and what it is made
 //! of.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
-use glam::DVec3;
-use serde::{Deserialize, Serialize};
+use common::files::{self as read, LoadError, MAX_MODEL_BYTES};
+use common::glam::DVec3;
+use common::scene_file::{MeshFile, Model};
+use common::{Material, Ray};
 
-use crate::files::{self as read, LoadError, MAX_MODEL_BYTES};
 use crate::icosphere::icosphere;
-use crate::material::Material;
 use crate::obj;
-use crate::ray::Ray;
 use crate::teapot;
 use crate::triangle::TriangleHit;
 use crate::triangle_mesh::TriangleMesh;
 
 /// The Stanford bunny as an OBJ file (3674 triangles, no normals, no texture
 /// coordinates).
-pub const BUNNY_OBJ: &str = include_str!("../models/bunny.obj");
-
-// ANCHOR: model
-/// Where a mesh's triangles come from.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
-#[serde(from = "ModelFile")]
-pub enum Model {
-    /// The Stanford bunny, built in: 3674 triangles, 9.66 units high, standing on y
-    /// = 0.
-    Bunny,
-    /// The Utah teapot, built in: its 32 patches each cut into `steps x steps`
-    /// squares of two triangles, 3.15 units high, standing on y = 0.
-    Teapot {
-        /// Squares along each side of a patch, from 1 to 128.
-        steps: u32,
-    },
-    /// The unit sphere as triangles: an icosahedron subdivided `subdivisions` times
-    /// (20 x 4^n triangles), centred on the origin.
-    Icosphere {
-        /// Times each triangle is cut into four, from 0 to 7.
-        subdivisions: u32,
-    },
-    /// A Wavefront OBJ file, its path relative to the scene file.
-    Obj {
-        /// The file.
-        file: PathBuf,
-    },
-}
-// ANCHOR_END: model
+pub const BUNNY_OBJ: &str = include_str!("../../../common/models/bunny.obj");
 
 // ANCHOR: mesh
 /// A mesh of the scene: a model, scaled, turned about the vertical and moved into
 /// place, and the material of all its triangles.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug)]
 pub struct Mesh {
     /// A name for people reading the scene ("bunny"); the renderer ignores it.
-    #[serde(default, skip_serializing_if = "String::is_empty")]
     pub name: String,
-    /// Its triangles, as the model has them.
+    /// Where its triangles come from (a scene file's [`Model`]).
     pub model: Model,
-    /// How much larger than the model it is (1 by default).
-    #[serde(default = "one", skip_serializing_if = "is_one")]
+    /// How much larger than the model it is.
     pub scale: f64,
     /// How far it is turned about the y axis, in degrees, anticlockwise seen from
     /// above.
-    #[serde(default, skip_serializing_if = "is_zero")]
     pub turn_degrees: f64,
     /// Where the model's origin goes, after scaling and turning.
-    #[serde(default, skip_serializing_if = "is_origin")]
     pub position: DVec3,
     /// What every triangle of it is made of.
     pub material: Material,
     /// The triangles where they stand in the scene, made by [`Mesh::load`].
-    #[serde(skip)]
     pub triangles: Arc<TriangleMesh>,
     /// A faster way to find what a ray meets among them, if a later chapter
     /// installs one (chapter 14's tree); without it every triangle is tested.
-    #[serde(skip)]
     pub accelerator: Option<Arc<dyn Accelerator>>,
 }
 // ANCHOR_END: mesh
@@ -97,69 +60,8 @@ pub trait Accelerator: std::fmt::Debug + Send + Sync {
 /// accelerator changes how fast they answer, not what.
 impl PartialEq for Mesh {
     fn eq(&self, other: &Mesh) -> bool {
-        self.name == other.name
-            && self.model == other.model
-            && self.scale == other.scale
-            && self.turn_degrees == other.turn_degrees
-            && self.position == other.position
-            && self.material == other.material
-            && self.triangles == other.triangles
+        self.file() == other.file() && self.triangles == other.triangles
     }
-}
-
-/// [`Model`] as a scene file spells it: the bunny as a variant with no fields, which
-/// refuses any (`{"type": "bunny", "steps": 3}` would otherwise be taken without a
-/// word).
-#[derive(Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
-enum ModelFile {
-    Bunny {},
-    Teapot { steps: u32 },
-    Icosphere { subdivisions: u32 },
-    Obj { file: PathBuf },
-}
-
-impl From<ModelFile> for Model {
-    fn from(read: ModelFile) -> Self {
-        match read {
-            ModelFile::Bunny {} => Model::Bunny,
-            ModelFile::Teapot { steps } => Model::Teapot { steps },
-            ModelFile::Icosphere { subdivisions } => {
-                Model::Icosphere { subdivisions }
-            }
-            ModelFile::Obj { file } => Model::Obj { file },
-        }
-    }
-}
-
-impl Model {
-    /// The model as a message names it: "the bunny", "the OBJ model cube.obj".
-    pub fn name(&self) -> String {
-        match self {
-            Model::Bunny => "the bunny".to_string(),
-            Model::Teapot { steps } => format!("the teapot of {steps} steps"),
-            Model::Icosphere { subdivisions } => {
-                format!("the icosphere of {subdivisions} subdivisions")
-            }
-            Model::Obj { file } => format!("the OBJ model {}", file.display()),
-        }
-    }
-}
-
-fn one() -> f64 {
-    1.0
-}
-
-fn is_one(value: &f64) -> bool {
-    *value == 1.0
-}
-
-fn is_zero(value: &f64) -> bool {
-    *value == 0.0
-}
-
-fn is_origin(value: &DVec3) -> bool {
-    *value == DVec3::ZERO
 }
 
 impl Mesh {
@@ -172,18 +74,44 @@ impl Mesh {
         position: DVec3,
         material: Material,
     ) -> Result<Mesh, LoadError> {
-        let mut mesh = Mesh {
+        let file = MeshFile {
             name: name.to_string(),
             model,
             scale,
             turn_degrees: 0.0,
             position,
             material,
+        };
+        Mesh::of_file(&file, Path::new("."))
+    }
+
+    /// The mesh a scene file describes, its triangles made ([`Mesh::load`]) with
+    /// files relative to the folder `base`.
+    pub fn of_file(file: &MeshFile, base: &Path) -> Result<Mesh, LoadError> {
+        let mut mesh = Mesh {
+            name: file.name.clone(),
+            model: file.model.clone(),
+            scale: file.scale,
+            turn_degrees: file.turn_degrees,
+            position: file.position,
+            material: file.material,
             triangles: Arc::default(),
             accelerator: None,
         };
-        mesh.load(Path::new("."))?;
+        mesh.load(base)?;
         Ok(mesh)
+    }
+
+    /// The mesh as a scene file describes it.
+    pub fn file(&self) -> MeshFile {
+        MeshFile {
+            name: self.name.clone(),
+            model: self.model.clone(),
+            scale: self.scale,
+            turn_degrees: self.turn_degrees,
+            position: self.position,
+            material: self.material,
+        }
     }
 
     /// Makes the triangles of the model, placed in the scene: reads the OBJ file
@@ -239,6 +167,7 @@ impl Mesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::PathBuf;
 
     fn grey() -> Material {
         Material::Diffuse {

@@ -13,12 +13,12 @@
 //! exactly on the surface, with its exact normals (the cross product of the two
 //! derivatives) and the patch's own `(u, v)` as texture coordinates.
 
-use glam::{DVec2, DVec3};
+use common::glam::{DVec2, DVec3};
 
 use crate::triangle_mesh::TriangleMesh;
 
 /// POV-Ray's definition of the teapot, with its licence (CC-BY 3.0) at the top.
-pub const TEAPOT_INC: &str = include_str!("../models/teapot.inc");
+pub const TEAPOT_INC: &str = include_str!("../../../common/models/teapot.inc");
 
 /// The patches of the teapot: 16 control points each, row by row, in the file's
 /// z-up frame.

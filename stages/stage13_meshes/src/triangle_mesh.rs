@@ -2,10 +2,10 @@
 //! texture coordinates, and the triangles as three vertex numbers each (chapter
 //! 13).
 
-use glam::{DVec2, DVec3};
+use common::glam::{DVec2, DVec3};
 
-use crate::ray::Ray;
 use crate::triangle::{self, TriangleHit};
+use common::Ray;
 
 // ANCHOR: triangle_mesh
 /// Triangles that share their corners. Vertex `i` is at `positions[i]`, with the

@@ -8,7 +8,7 @@
 //! the faces first use them, so loading is the same every time. The file's objects
 //! and groups become one mesh; its materials are not read.
 
-use glam::{DVec2, DVec3};
+use common::glam::{DVec2, DVec3};
 
 use crate::triangle_mesh::TriangleMesh;
 

@@ -1,8 +1,8 @@
 //! Where a ray meets a triangle: the Moller-Trumbore test (chapter 13).
 
-use glam::DVec3;
+use common::glam::DVec3;
 
-use crate::ray::Ray;
+use common::Ray;
 
 /// Where a ray meets a triangle `p0 p1 p2`: at distance `t`, at the point
 /// `(1 - b1 - b2) p0 + b1 p1 + b2 p2`. The barycentric coordinates `b1` and `b2`

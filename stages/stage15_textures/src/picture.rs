@@ -1,7 +1,7 @@
 //! A picture to paint on a surface: an image file's pixels, as linear colours, and
 //! the colour between them (chapter 15).
 
-use glam::DVec3;
+use common::glam::DVec3;
 
 /// The gamma with which a texture's 8-bit pixels are decoded into linear albedo:
 /// chapter 7's, the display gamma with which the course writes its own images, and
@@ -11,7 +11,8 @@ pub const TEXTURE_GAMMA: f64 = 2.2;
 /// The PNG picture built into the course: POV-Ray's `test.png` (CC-BY-SA 3.0, see
 /// `common/models/README.md`), a card marked TL, TR, BL and BR in its four corners,
 /// so that a picture the wrong way round or upside down shows at once.
-pub const TEST_CARD_PNG: &[u8] = include_bytes!("../models/test-card.png");
+pub const TEST_CARD_PNG: &[u8] =
+    include_bytes!("../../../common/models/test-card.png");
 
 /// The most texels a picture may have: 4096 x 4096, which take 400 MB once
 /// decoded (24 bytes each). The size a PNG file declares is checked before it is

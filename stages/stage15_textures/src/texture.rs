@@ -4,17 +4,16 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use glam::{DVec2, DVec3};
-use serde::{Deserialize, Serialize};
+use common::files::{self as read, LoadError, MAX_MODEL_BYTES};
+use common::glam::{DVec2, DVec3};
+use common::scene_file::TextureFile;
 
-use crate::files::{self as read, LoadError, MAX_MODEL_BYTES};
 use crate::picture::{Picture, TEST_CARD_PNG};
 
 // ANCHOR: texture
 /// An albedo over the unit square of texture coordinates `(u, v)`, `v` going up:
 /// what a textured surface reflects at each point.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Texture {
     /// A checkerboard: `squares[0]` squares across `u` from 0 to 1 and `squares[1]`
     /// across `v`, the one at the origin `even`, its neighbours `odd`.
@@ -31,41 +30,63 @@ pub enum Texture {
     Image {
         /// The file.
         file: PathBuf,
-        /// Its texels, once read by [`Texture::load`].
-        #[serde(skip)]
+        /// Its texels, read by [`Texture::load`].
         picture: Arc<Picture>,
     },
     /// The picture built into the course: a card marked TL, TR, BL, BR in its
     /// corners.
     TestCard {
-        /// Its texels, once decoded by [`Texture::load`].
-        #[serde(skip)]
+        /// Its texels, decoded by [`Texture::load`].
         picture: Arc<Picture>,
     },
 }
 // ANCHOR_END: texture
 
 impl Texture {
-    /// Reads the texture's picture, if it has one: from its file (relative to the
-    /// folder `base`), or the built-in one. An error is one line naming the file.
-    pub fn load(&mut self, base: &Path) -> Result<(), LoadError> {
-        match self {
-            Texture::Checker { .. } => {}
-            Texture::Image { file, picture } => {
-                let path = base.join(&*file);
+    /// The texture a scene file describes, its picture read, if it has one: from
+    /// its file (relative to the folder `base`), or the built-in one. An error is
+    /// one line naming the file.
+    pub fn load(file: &TextureFile, base: &Path) -> Result<Texture, LoadError> {
+        Ok(match file {
+            TextureFile::Checker { even, odd, squares } => Texture::Checker {
+                even: *even,
+                odd: *odd,
+                squares: *squares,
+            },
+            TextureFile::Image { file } => {
+                let path = base.join(file);
                 let bytes = read::bytes(&path, "picture", MAX_MODEL_BYTES)?;
                 let name = path.display().to_string();
                 let decoded =
                     Picture::decode(&bytes, &name).map_err(LoadError::Invalid)?;
-                *picture = Arc::new(decoded);
+                Texture::Image {
+                    file: file.clone(),
+                    picture: Arc::new(decoded),
+                }
             }
-            Texture::TestCard { picture } => {
+            TextureFile::TestCard {} => {
                 let decoded = Picture::decode(TEST_CARD_PNG, "the test card")
                     .map_err(LoadError::Invalid)?;
-                *picture = Arc::new(decoded);
+                Texture::TestCard {
+                    picture: Arc::new(decoded),
+                }
             }
+        })
+    }
+
+    /// The texture as a scene file describes it.
+    pub fn file(&self) -> TextureFile {
+        match self {
+            Texture::Checker { even, odd, squares } => TextureFile::Checker {
+                even: *even,
+                odd: *odd,
+                squares: *squares,
+            },
+            Texture::Image { file, .. } => {
+                TextureFile::Image { file: file.clone() }
+            }
+            Texture::TestCard { .. } => TextureFile::TestCard {},
         }
-        Ok(())
     }
 
     /// What the texture is called in scene files.
@@ -141,10 +162,8 @@ mod tests {
 
     #[test]
     fn the_test_card_reads_the_right_way_up() {
-        let mut card = Texture::TestCard {
-            picture: Arc::default(),
-        };
-        card.load(Path::new(".")).unwrap();
+        let card =
+            Texture::load(&TextureFile::TestCard {}, Path::new(".")).unwrap();
         // v = 1 is the top: the top left corner (u = 0) is magenta, the bottom left
         // cyan.
         let top_left = card.albedo(DVec2::new(0.02, 0.98));
@@ -155,17 +174,19 @@ mod tests {
 
     #[test]
     fn a_texture_reads_back_from_json_and_a_missing_file_is_one_line() {
-        let json = serde_json::to_string(&checker()).unwrap();
+        let json = serde_json::to_string(&checker().file()).unwrap();
         assert_eq!(
             json,
             r#"{"type":"checker","even":[1.0,1.0,1.0],"odd":[0.0,0.0,0.0],"squares":[4,2]}"#
         );
-        let back: Texture = serde_json::from_str(&json).unwrap();
-        assert_eq!(back, checker());
-        let mut missing: Texture =
+        let back: TextureFile = serde_json::from_str(&json).unwrap();
+        assert_eq!(Texture::load(&back, Path::new(".")).unwrap(), checker());
+        let missing: TextureFile =
             serde_json::from_str(r#"{"type":"image","file":"nowhere.png"}"#)
                 .unwrap();
-        let error = missing.load(Path::new("/tmp")).unwrap_err().to_string();
+        let error = Texture::load(&missing, Path::new("/tmp"))
+            .unwrap_err()
+            .to_string();
         assert_eq!(error, "cannot read picture /tmp/nowhere.png: no such file");
     }
 }
