@@ -429,7 +429,7 @@ fn the_gamma_curves_are_the_powers_of_the_code() {
         }
     }
     let (written, _) = circle(&svg, "written");
-    let expected = f64::from(common::encode::channel(0.2, gamma)) / 255.0;
+    let expected = f64::from(stage7_gamma::channel(0.2, gamma)) / 255.0;
     assert!((value(written).1 - expected).abs() < 1e-4);
 }
 

@@ -53,13 +53,14 @@ fn every_figure_matches_its_snapshot() {
         arguments.extend(["--width", &size, "--height", &size]);
         let rendered =
             figures::stages::render(figure.stage, &arguments, 2).expect("render");
+        let display = figures::stages::display(rendered.gamma);
         let text = course_tests::snapshot(
             figure.stage,
             figure.arguments,
             &rendered.image,
-            rendered.gamma,
+            display,
         );
-        let new = rendered.image.to_rgb8(rendered.gamma);
+        let new = rendered.image.to_rgb8(display);
         let name = snapshot_name(figure.file);
         let picture = images().join(format!("{name}.png"));
         let old = committed(&picture);
@@ -77,13 +78,8 @@ fn every_figure_matches_its_snapshot() {
             (true, _) => {
                 // An accepted snapshot: its picture follows it.
                 let png = common::output::Format::Png;
-                common::output::write(
-                    &picture,
-                    &rendered.image,
-                    png,
-                    rendered.gamma,
-                )
-                .expect("snapshot picture");
+                common::output::write(&picture, &rendered.image, png, display)
+                    .expect("snapshot picture");
                 let _ = std::fs::remove_file(&changed);
             }
             (false, Some(old)) => {

@@ -6,6 +6,7 @@ pub mod picture;
 
 use std::fmt::Write;
 
+use common::encode::Display;
 use common::hash::pixel_hash;
 use common::render::{self, Watch};
 use common::{CourseScene, Image, SceneFile, Stage};
@@ -55,9 +56,14 @@ pub fn scene_of<S: CourseScene>(file: SceneFile) -> S {
 /// What a snapshot holds: the stage, its options, the size, the hash of the 8-bit
 /// pixels, and a grid of block-average colours, so that a changed snapshot can be
 /// read in review.
-pub fn snapshot(stage: &str, options: &str, image: &Image, gamma: f64) -> String {
+pub fn snapshot(
+    stage: &str,
+    options: &str,
+    image: &Image,
+    display: Display,
+) -> String {
     let (width, height) = (image.width(), image.height());
-    let rgb8 = image.to_rgb8(gamma);
+    let rgb8 = image.to_rgb8(display);
     let mut text = String::new();
     let _ = writeln!(text, "stage: {stage}");
     let options = if options.is_empty() {

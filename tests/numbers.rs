@@ -153,14 +153,14 @@ fn chapter_7_s_encodings_and_whites() {
             format!(
                 "$0.5 \\times 255 = {:.1}$, rounded to {}",
                 half * 255.0,
-                common::encode::channel(0.5, 1.0)
+                stage7_gamma::channel(0.5, 1.0)
             ),
         ),
         (
             "chapter7-gamma.md",
             format!(
                 "$0.5^{{1/2.2}} \\times 255 = {encoded:.1}$, rounded to {}",
-                common::encode::channel(0.5, gamma)
+                stage7_gamma::channel(0.5, gamma)
             ),
         ),
         ("chapter7-gamma.md", format!("$0.2$ becomes ${lifted:.2}$")),

@@ -356,7 +356,8 @@ fn renders_finite<S: Stage>(stage: &S, file: &SceneFile, folder: &std::path::Pat
         ("s.exr", Format::Exr),
     ] {
         let path = folder.join(name);
-        output::write(&path, &image, format, file.gamma).expect("write");
+        let display = common::encode::Display::new(stage.channel(), file.gamma);
+        output::write(&path, &image, format, display).expect("write");
         let read = image::open(&path).expect("read back");
         if format == Format::Exr {
             let linear = read.to_rgb32f();

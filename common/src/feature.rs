@@ -1,5 +1,5 @@
-//! What a scene may ask of a stage besides its materials: a pixel filter, a lamp
-//! with a size, a lens. A stage that cannot render one of them refuses the scene,
+//! What a scene may ask of a stage besides its materials: a display's gamma, a
+//! pixel filter, a lamp with a size, a lens, meshes. A stage that cannot render one of them refuses the scene,
 //! as it refuses a material it cannot shade, rather than drawing it wrong.
 
 use crate::scene_file::SceneFile;
@@ -8,6 +8,8 @@ use crate::scene_file::SceneFile;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Feature {
+    /// Values encoded for a display of a gamma other than 1 (`gamma`): chapter 7.
+    DisplayGamma,
     /// Paths spread over the pixel by a filter (`filter`): chapter 9.
     PixelFilter,
     /// A light with a radius, a spherical lamp (`light.radius`): chapter 10.
@@ -23,6 +25,7 @@ impl Feature {
     /// arrive in ...").
     pub fn name(&self) -> &'static str {
         match self {
+            Feature::DisplayGamma => "display gammas",
             Feature::PixelFilter => "pixel filters",
             Feature::SphericalLamp => "spherical lamps",
             Feature::ThinLens => "thin lenses",
@@ -33,6 +36,7 @@ impl Feature {
     /// The stage that first renders it.
     pub fn first_stage(&self) -> &'static str {
         match self {
+            Feature::DisplayGamma => "stage7_gamma",
             Feature::PixelFilter => "stage9_antialiasing",
             Feature::SphericalLamp => "stage10_area_light",
             Feature::ThinLens => "stage11_depth_of_field",
@@ -46,6 +50,12 @@ impl SceneFile {
     /// file would show it (`light.radius is 5`).
     pub fn features(&self) -> Vec<(Feature, String)> {
         let mut used = Vec::new();
+        if self.gamma != 1.0 {
+            used.push((
+                Feature::DisplayGamma,
+                format!("gamma is {:?}", self.gamma),
+            ));
+        }
         if !self.filter.is_centre() {
             used.push((
                 Feature::PixelFilter,

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use crate::encode;
+use crate::encode::Display;
 
 /// A width x height grid of linear RGB radiance, row 0 at the top, stored as 32-bit
 /// floats.
@@ -72,28 +72,32 @@ impl Image {
         &mut self.pixels
     }
 
-    /// The pixels as 8-bit RGB, row after row: clamped to [0, 1], encoded for a
-    /// display of the given gamma, quantised.
-    pub fn to_rgb8(&self, gamma: f64) -> Vec<u8> {
+    /// The pixels as 8-bit RGB, row after row, each channel encoded as `display`
+    /// says.
+    pub fn to_rgb8(&self, display: Display) -> Vec<u8> {
         self.pixels
             .iter()
             .flatten()
-            .map(|&channel| encode::channel(channel, gamma))
+            .map(|&channel| display.encode(channel))
             .collect()
     }
 
     /// [`Image::to_rgb8`], or the number of bytes it needed if they cannot be
     /// allocated.
-    pub fn try_to_rgb8(&self, gamma: f64) -> Result<Vec<u8>, usize> {
+    pub fn try_to_rgb8(&self, display: Display) -> Result<Vec<u8>, usize> {
         let mut bytes = Vec::new();
-        self.rgb8_into(&mut bytes, gamma)?;
+        self.rgb8_into(&mut bytes, display)?;
         Ok(bytes)
     }
 
     /// [`Image::to_rgb8`] into `bytes` (emptied first), which allocates only if
     /// their capacity is too small; the error is the number of bytes needed if they
     /// cannot be allocated.
-    pub fn rgb8_into(&self, bytes: &mut Vec<u8>, gamma: f64) -> Result<(), usize> {
+    pub fn rgb8_into(
+        &self,
+        bytes: &mut Vec<u8>,
+        display: Display,
+    ) -> Result<(), usize> {
         let count = self.pixels.len().saturating_mul(3);
         bytes.clear();
         crate::allocator::fallibly(|| bytes.try_reserve_exact(count))
@@ -102,7 +106,7 @@ impl Image {
             self.pixels
                 .iter()
                 .flatten()
-                .map(|&channel| encode::channel(channel, gamma)),
+                .map(|&channel| display.encode(channel)),
         );
         Ok(())
     }
@@ -164,8 +168,9 @@ mod tests {
     fn the_8_bit_and_linear_views_hold_every_channel() {
         let mut image = Image::new(2, 1);
         image.set(1, 0, DVec3::new(0.5, 1.0, 2.0));
-        assert_eq!(image.try_to_rgb8(1.0), Ok(image.to_rgb8(1.0)));
-        assert_eq!(image.to_rgb8(1.0), vec![0, 0, 0, 128, 255, 255]);
+        let linear = Display::linear();
+        assert_eq!(image.try_to_rgb8(linear), Ok(image.to_rgb8(linear)));
+        assert_eq!(image.to_rgb8(linear), vec![0, 0, 0, 128, 255, 255]);
         assert_eq!(image.into_channels(), vec![0.0, 0.0, 0.0, 0.5, 1.0, 2.0]);
     }
 }

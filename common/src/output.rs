@@ -10,6 +10,7 @@ use std::fmt;
 use std::io;
 use std::path::Path;
 
+use crate::encode::Display;
 use crate::image::Image;
 
 pub use pixels::{Pixels, Reserved};
@@ -89,8 +90,8 @@ impl From<io::Error> for WriteError {
     }
 }
 
-/// Writes the image to `path` in `format`, encoding 8-bit formats for a display of
-/// `gamma`.
+/// Writes the image to `path` in `format`, 8-bit formats encoded as `display`
+/// says.
 ///
 /// The file is first written to a temporary file in the same folder, then renamed
 /// over `path`: whenever the process stops, `path` holds the previous file or the
@@ -100,9 +101,9 @@ pub fn write(
     path: &Path,
     image: &Image,
     format: Format,
-    gamma: f64,
+    display: Display,
 ) -> Result<(), WriteError> {
-    let pixels = Pixels::copied(image, format, gamma)
+    let pixels = Pixels::copied(image, format, display)
         .map_err(|bytes| WriteError::OutOfMemory { bytes })?;
     file::write(path, pixels, never)
 }
@@ -116,13 +117,13 @@ pub fn write_until(
     path: &Path,
     image: Image,
     reserved: Reserved,
-    gamma: f64,
+    display: Display,
     stop: fn() -> bool,
 ) -> Result<(), WriteError> {
     if stop() {
         return Err(WriteError::Stopped);
     }
-    let pixels = Pixels::new(image, reserved, gamma)
+    let pixels = Pixels::new(image, reserved, display)
         .map_err(|bytes| WriteError::OutOfMemory { bytes })?;
     file::write(path, pixels, stop)
 }
@@ -177,9 +178,9 @@ mod tests {
         let image = gradient();
         for (name, format) in [("g.png", Format::Png), ("g.bmp", Format::Bmp)] {
             let path = folder.path().join(name);
-            write(&path, &image, format, 2.2).unwrap();
+            write(&path, &image, format, Display::linear()).unwrap();
             let read = image::open(&path).unwrap().to_rgb8();
-            assert_eq!(read.as_raw(), &image.to_rgb8(2.2), "{name}");
+            assert_eq!(read.as_raw(), &image.to_rgb8(Display::linear()), "{name}");
         }
     }
 
@@ -188,7 +189,7 @@ mod tests {
         let folder = tempfile::tempdir().unwrap();
         let path = folder.path().join("g.exr");
         let image = gradient();
-        write(&path, &image, Format::Exr, 2.2).unwrap();
+        write(&path, &image, Format::Exr, Display::linear()).unwrap();
         let read = image::open(&path).unwrap().to_rgb32f();
         let flat: Vec<f32> = image.pixels().iter().flatten().copied().collect();
         assert_eq!(read.as_raw(), &flat);
@@ -214,7 +215,8 @@ mod tests {
         let path = folder.path().join("g.png");
         std::fs::write(&path, "previous").unwrap();
         let reserved = Reserved::new(4, 3, Format::Png).unwrap();
-        let result = write_until(&path, gradient(), reserved, 1.0, always);
+        let result =
+            write_until(&path, gradient(), reserved, Display::linear(), always);
         assert!(matches!(result, Err(WriteError::Stopped)), "{result:?}");
         assert_eq!(std::fs::read(&path).unwrap(), b"previous");
         assert_eq!(names_in(folder.path()), vec!["g.png"]);
@@ -237,7 +239,13 @@ mod tests {
         let image = Image::new(512, 512);
         let reserved = Reserved::new(512, 512, Format::Bmp).unwrap();
         assert_eq!(reserved.bytes(), 512 * 512 * 3);
-        let result = write_until(&path, image, reserved, 1.0, at_the_fifth_look);
+        let result = write_until(
+            &path,
+            image,
+            reserved,
+            Display::linear(),
+            at_the_fifth_look,
+        );
         assert!(matches!(result, Err(WriteError::Stopped)), "{result:?}");
         assert_eq!(std::fs::read(&path).unwrap(), b"previous");
         assert_eq!(names_in(folder.path()), vec!["big.bmp"]);
@@ -252,12 +260,12 @@ mod tests {
         std::fs::write(&old, "previous").unwrap();
         std::fs::set_permissions(&old, std::fs::Permissions::from_mode(0o600))
             .unwrap();
-        write(&old, &gradient(), Format::Png, 1.0).unwrap();
+        write(&old, &gradient(), Format::Png, Display::linear()).unwrap();
         let mode =
             |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o7777;
         assert_eq!(mode(&old), 0o600);
         let new = folder.path().join("new.png");
-        write(&new, &gradient(), Format::Png, 1.0).unwrap();
+        write(&new, &gradient(), Format::Png, Display::linear()).unwrap();
         assert_eq!(mode(&new) & 0o444, 0o444, "{:o}", mode(&new));
     }
 
@@ -296,7 +304,7 @@ mod tests {
     fn a_full_disk_is_reported_as_such_by_every_encoder() {
         let image = Image::new(300, 200);
         for format in [Format::Png, Format::Bmp, Format::Exr] {
-            let pixels = Pixels::copied(&image, format, 1.0).unwrap();
+            let pixels = Pixels::copied(&image, format, Display::linear()).unwrap();
             let sink = FullAfter {
                 room: 1000,
                 position: 0,
@@ -314,7 +322,13 @@ mod tests {
     #[test]
     fn writing_leaves_no_temporary_file_behind() {
         let folder = tempfile::tempdir().unwrap();
-        write(&folder.path().join("g.png"), &gradient(), Format::Png, 1.0).unwrap();
+        write(
+            &folder.path().join("g.png"),
+            &gradient(),
+            Format::Png,
+            Display::linear(),
+        )
+        .unwrap();
         let names: Vec<_> = std::fs::read_dir(folder.path())
             .unwrap()
             .map(|entry| entry.unwrap().file_name())

@@ -20,6 +20,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::cli::{CommonArgs, MAX_PIXELS, StageCommand};
 use crate::course_scene::CourseScene;
+use crate::encode::Display;
 use crate::feature::Feature;
 use crate::output::{self, WriteError, memory, target};
 use crate::render::{self, RenderError, Watch};
@@ -119,7 +120,7 @@ fn execute<S: Stage>(
     })?;
     check_scene(stage, &file).map_err(Failure::Usage)?;
     check_size(args.width, args.height)?;
-    let gamma = file.gamma;
+    let display = Display::new(stage.channel(), file.gamma);
     let path = match &args.output {
         Some(path) => path.clone(),
         None => {
@@ -175,14 +176,14 @@ fn execute<S: Stage>(
     })?;
     let rays = rendered.rays;
 
-    output::write_until(&path, rendered.image, reserved, gamma, stop_requested)
+    output::write_until(&path, rendered.image, reserved, display, stop_requested)
         .map_err(|e| match e {
-            WriteError::Stopped => Failure::Stopped(stopped_by()),
-            other => Failure::Environment(format!(
-                "cannot write {}: {other}",
-                path.display()
-            )),
-        })?;
+        WriteError::Stopped => Failure::Stopped(stopped_by()),
+        other => Failure::Environment(format!(
+            "cannot write {}: {other}",
+            path.display()
+        )),
+    })?;
     let seconds = elapsed.as_secs_f64();
     let line = format!(
         "wrote {}: {} x {} pixels, rendered in {seconds:.3} s{}, {:.1} Mrays/s",

@@ -7,6 +7,7 @@ use glam::DVec3;
 
 use crate::camera::CameraRays;
 use crate::course_scene::CourseScene;
+use crate::encode::{self, Channel};
 use crate::material::Material;
 
 // ANCHOR: stage
@@ -50,6 +51,13 @@ pub trait Stage: Sync {
         _elapsed: Duration,
     ) -> String {
         String::new()
+    }
+
+    /// How the stage writes each channel of its images: chapter 1's linear values,
+    /// clamped and quantised ([`encode::linear`]), until chapter 7 encodes them for
+    /// the display with its own function.
+    fn channel(&self) -> Channel {
+        encode::linear
     }
 }
 // ANCHOR_END: stage

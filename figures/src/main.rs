@@ -107,7 +107,8 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         if let Some(folder) = path.parent() {
             std::fs::create_dir_all(folder)?;
         }
-        output::write(&path, &rendered.image, Format::Png, rendered.gamma)?;
+        let display = figures::stages::display(rendered.gamma);
+        output::write(&path, &rendered.image, Format::Png, display)?;
         println!(
             "{}: {} in {:.3} s ({})",
             figure.file,

@@ -84,6 +84,12 @@ pub const STAGES: &[StageEntry] = &[
     entry::<stage15_textures::Options>(false),
 ];
 
+/// How the course writes an image of the given gamma: chapter 7's channel (with
+/// gamma 1, chapter 1's linear values).
+pub fn display(gamma: f64) -> common::encode::Display {
+    common::encode::Display::new(stage7_gamma::channel, gamma)
+}
+
 /// The stage called `name`.
 pub fn find(name: &str) -> Result<&'static StageEntry, FigureError> {
     STAGES
@@ -156,8 +162,11 @@ fn render_with<C: StageCommand>(
     )
     .map_err(|e| FigureError(e.to_string()))?;
     let seconds = start.elapsed().as_secs_f64();
-    let hash =
-        pixel_hash(common.width, common.height, &rendered.image.to_rgb8(gamma));
+    let hash = pixel_hash(
+        common.width,
+        common.height,
+        &rendered.image.to_rgb8(display(gamma)),
+    );
     Ok(Rendered {
         image: rendered.image,
         gamma,

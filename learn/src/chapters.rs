@@ -577,7 +577,11 @@ pub const CHAPTERS: &[Chapter] = &[
         title: "Gamma",
         stage: "stage7_gamma",
         page: "chapter7-gamma.md",
-        functions: &[f("common/src/encode.rs", "channel", "Chapter 7: Gamma")],
+        functions: &[f(
+            "stages/stage7_gamma/src/channel.rs",
+            "channel",
+            "Chapter 7: Gamma",
+        )],
         by_what_they_do: &[],
         checks: &[
             Check::Functions(Called {

@@ -109,6 +109,7 @@ pub fn write(path: &Path, picture: &RgbImage) -> Result<(), Failure> {
 
 /// The 8-bit image a linear one is shown as, for a display of `gamma`.
 pub fn to_rgb8(image: &Image, gamma: f64) -> RgbImage {
-    RgbImage::from_raw(image.width(), image.height(), image.to_rgb8(gamma))
+    let display = common::encode::Display::new(stage7_gamma::channel, gamma);
+    RgbImage::from_raw(image.width(), image.height(), image.to_rgb8(display))
         .unwrap_or_else(|| RgbImage::new(image.width(), image.height()))
 }

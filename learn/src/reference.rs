@@ -55,7 +55,11 @@ pub fn converged(
     cache: &Path,
 ) -> Result<Linear, Failure> {
     let fingerprint = render(stage, &self::arguments("--samples 2", 16))?;
-    let hash = common::hash::pixel_hash(16, 16, &fingerprint.image.to_rgb8(1.0));
+    let hash = common::hash::pixel_hash(
+        16,
+        16,
+        &fingerprint.image.to_rgb8(common::encode::Display::linear()),
+    );
     // A path among the arguments (a scene file) is named by its file name alone.
     let named: Vec<&str> = arguments
         .iter()
@@ -82,9 +86,11 @@ pub fn converged(
     std::fs::create_dir_all(cache).map_err(|e| {
         Failure::io(format!("cannot create {}: {}", cache.display(), e.kind()))
     })?;
-    output::write(&path, &rendered.image, Format::Exr, rendered.gamma).map_err(
-        |e| Failure::io(format!("cannot write {}: {e}", path.display())),
-    )?;
+    // An EXR file holds the linear values: no display encoding.
+    let linear = common::encode::Display::linear();
+    output::write(&path, &rendered.image, Format::Exr, linear).map_err(|e| {
+        Failure::io(format!("cannot write {}: {e}", path.display()))
+    })?;
     Ok(rendered)
 }
 

@@ -202,7 +202,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 7,
-        file: "common/src/encode.rs",
+        file: "stages/stage7_gamma/src/channel.rs",
         from: "libm::pow(clamped, 1.0 / gamma)",
         to: "libm::pow(libm::pow(clamped, 1.0 / gamma), 1.0 / gamma)",
         says: &["gamma is applied twice"],
@@ -211,7 +211,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 7,
-        file: "common/src/encode.rs",
+        file: "stages/stage7_gamma/src/channel.rs",
         from: "(encoded * 255.0).round() as u8",
         to: "(encoded * 255.0) as u8",
         says: &["truncated"],

@@ -6,6 +6,7 @@ use std::io::{Seek, Write};
 use image::{ImageBuffer, ImageFormat, ImageResult, Rgb};
 
 use super::Format;
+use crate::encode::Display;
 use crate::image::Image;
 
 /// An image ready for its encoder; it owns its buffer, so that it can be encoded on
@@ -57,22 +58,22 @@ impl Reserved {
 }
 
 impl Pixels {
-    /// The image, taken, ready to be encoded for a display of `gamma` in the format
+    /// The image, taken, ready to be encoded as `display` says in the format
     /// `reserved` was made for. An EXR file uses the image's own buffer; an 8-bit
     /// one the reserved bytes. The error is the number of bytes needed if more had
     /// to be allocated and could not be.
     pub fn new(
         image: Image,
         reserved: Reserved,
-        gamma: f64,
+        display: Display,
     ) -> Result<Pixels, usize> {
         let (width, height) = (image.width(), image.height());
         let format = reserved.format;
         let data = match format {
             Format::Png | Format::Bmp => {
-                let mut display = reserved.display;
-                image.rgb8_into(&mut display, gamma)?;
-                Data::Display(display)
+                let mut bytes = reserved.display;
+                image.rgb8_into(&mut bytes, display)?;
+                Data::Display(bytes)
             }
             Format::Exr => Data::Linear(image.into_channels()),
         };
@@ -89,10 +90,10 @@ impl Pixels {
     pub fn copied(
         image: &Image,
         format: Format,
-        gamma: f64,
+        display: Display,
     ) -> Result<Pixels, usize> {
         let data = match format {
-            Format::Png | Format::Bmp => Data::Display(image.try_to_rgb8(gamma)?),
+            Format::Png | Format::Bmp => Data::Display(image.try_to_rgb8(display)?),
             Format::Exr => {
                 let channels = image.pixels().as_flattened();
                 let mut copy = Vec::new();

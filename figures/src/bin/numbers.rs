@@ -21,7 +21,9 @@ fn render(
     let rendered =
         stages::render(stage, &arguments, cores()).map_err(|e| e.to_string())?;
     Ok((
-        rendered.image.to_rgb8(rendered.gamma),
+        rendered
+            .image
+            .to_rgb8(figures::stages::display(rendered.gamma)),
         rendered.image.mean(),
     ))
 }

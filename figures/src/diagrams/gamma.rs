@@ -1,10 +1,10 @@
 //! Chapter 7: the gamma curves. A display shows a value `v` as about `v^2.2`;
-//! chapter 7 writes `v^(1/2.2)` instead of `v` (`common::encode::channel` with
+//! chapter 7 writes `v^(1/2.2)` instead of `v` (`stage7_gamma::channel` with
 //! `stage7_gamma::GAMMA`), so what is shown is `v` again.
 
-use common::encode::channel;
 use common::glam::DVec2;
 use stage7_gamma::GAMMA;
+use stage7_gamma::channel;
 
 use super::style::{BLUE, GREY, INK, LABEL, NOTE, RED, THIN, WIDTH};
 use super::svg::{Anchor, Font, Pen, Svg};

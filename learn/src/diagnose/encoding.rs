@@ -45,12 +45,12 @@ pub(super) fn encoding(e: &Evidence) -> Option<String> {
         }
         differing as f64 / linear.pixels().len().max(1) as f64
     };
-    let display = encode(&|v| common::encode::channel(v, e.gamma));
+    let display = encode(&|v| stage7_gamma::channel(v, e.gamma));
     if display < 0.01 {
         return None; // the 8-bit image is the display's encoding of the linear one
     }
     let linear_right = linear
-        .to_rgb8(e.gamma)
+        .to_rgb8(common::encode::Display::new(stage7_gamma::channel, e.gamma))
         .chunks(3)
         .zip(e.reference.pixels())
         .filter(|(p, q)| difference(p, &q.0) > LEVELS)
@@ -66,7 +66,9 @@ pub(super) fn encoding(e: &Evidence) -> Option<String> {
         .find(|(_, f)| encode(f.as_ref()) < 0.01)
         .map(|(what, _)| what);
     Some(match found {
-        Some(what) => format!("{prefix}: {what} (common/src/encode.rs, channel)"),
-        None => format!("{prefix} (common/src/encode.rs, channel)"),
+        Some(what) => format!(
+            "{prefix}: {what} (stages/stage7_gamma/src/channel.rs, channel)"
+        ),
+        None => format!("{prefix} (stages/stage7_gamma/src/channel.rs, channel)"),
     })
 }

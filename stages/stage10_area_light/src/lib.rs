@@ -138,4 +138,8 @@ impl Stage for Stage10 {
     ) -> String {
         self.paths.summary(elapsed)
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }

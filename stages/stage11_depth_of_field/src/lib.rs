@@ -141,4 +141,8 @@ impl Stage for Stage11 {
     ) -> String {
         self.paths.summary(elapsed)
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }

@@ -99,4 +99,8 @@ impl Stage for Stage12 {
     ) -> String {
         self.chapter11.paths.summary(elapsed)
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }

@@ -126,4 +126,8 @@ impl Stage for Stage13 {
     ) -> String {
         self.chapter12.chapter11.paths.summary(elapsed)
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }

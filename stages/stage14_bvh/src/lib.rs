@@ -104,4 +104,8 @@ impl Stage for Stage14 {
     ) -> String {
         self.chapter13.summary(scene, width, height, elapsed)
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }

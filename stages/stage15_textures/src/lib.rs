@@ -125,4 +125,8 @@ impl Stage for Stage15 {
     ) -> String {
         self.chapter14.summary(scene, width, height, elapsed)
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }

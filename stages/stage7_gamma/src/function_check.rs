@@ -3,10 +3,8 @@
 //! values from below 0 to above 1, NaN and the ends, without gamma and with the
 //! chapter's. Not part of the listings: the tool's.
 
+use crate::{GAMMA, channel};
 use common::cases::{Case, stream};
-use common::encode::channel;
-
-use crate::GAMMA;
 
 /// The chapter's cases.
 pub fn cases(count: u32) -> Vec<Case> {

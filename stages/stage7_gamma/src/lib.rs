@@ -13,16 +13,19 @@
 //! so the light can be dimmed until nothing burns out, and the image is brighter
 //! and less contrasted (Figure 8). The shading is chapter 6's, unchanged.
 
+mod channel;
 pub mod function_check;
 mod mistakes;
 mod options;
 mod scene;
 
+pub use channel::channel;
 pub use mistakes::Mistake;
 pub use options::Options;
 pub use scene::{GAMMA, POWER, scene};
 pub use stage6_refraction::radiance;
 
+use common::encode::Channel;
 use common::{CameraRays, DVec3, Material, Scene, Stage};
 use stage4_shadows::EPSILON;
 
@@ -75,5 +78,9 @@ impl Stage for Stage7 {
             self.epsilon,
             scene.bounces,
         )
+    }
+
+    fn channel(&self) -> Channel {
+        channel
     }
 }

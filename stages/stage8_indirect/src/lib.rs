@@ -110,4 +110,8 @@ impl Stage for Stage8 {
             " ({samples} sample{plural} per pixel, {per_sample:.4} s per sample)"
         )
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }

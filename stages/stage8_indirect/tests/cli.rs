@@ -85,7 +85,7 @@ fn exr_output_holds_the_linear_radiance() {
     // The PNG is the EXR clamped and encoded with gamma 2.2.
     for (l, d) in linear.pixels().zip(display.pixels()) {
         for c in 0..3 {
-            assert_eq!(common::encode::channel(l[c], 2.2), d[c]);
+            assert_eq!(stage7_gamma::channel(l[c], 2.2), d[c]);
         }
     }
     assert!(linear.pixels().any(|p| p[0] > 0.0));

@@ -128,4 +128,8 @@ impl Stage for Stage9 {
     ) -> String {
         self.paths.summary(elapsed)
     }
+
+    fn channel(&self) -> common::encode::Channel {
+        stage7_gamma::channel
+    }
 }
