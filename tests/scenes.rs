@@ -6,9 +6,10 @@
 
 use common::output::{self, Format};
 use common::render::{self, Watch};
-use common::{CourseScene, Scene, SceneFile, Stage, scene_file};
+use common::{CourseScene, SceneFile, Stage, scene_file};
 use proptest::prelude::*;
 use serde_json::{Value, json};
+use stage2_spheres::Scene;
 
 /// Numbers at the edges: of `f64`, and of the limits the loader sets.
 const EDGES: [f64; 27] = [
@@ -374,18 +375,17 @@ fn renders_finite<S: Stage>(stage: &S, file: &SceneFile, folder: &std::path::Pat
 
 fn bases() -> Vec<Value> {
     let scenes = [
-        stage1_light::Stage1::default().scene(),
-        stage2_spheres::Stage2::default().scene(),
-        stage3_colors::Stage3::default().scene(),
-        stage5_mirror::Stage5::default().scene(),
-        stage6_refraction::Stage6::default().scene(),
-        stage8_indirect::Stage8::default().scene(),
+        stage1_light::Stage1::default().scene().to_file(),
+        stage2_spheres::Stage2::default().scene().to_file(),
+        stage3_colors::Stage3::default().scene().to_file(),
+        stage5_mirror::Stage5::default().scene().to_file(),
+        stage6_refraction::Stage6::default().scene().to_file(),
+        stage8_indirect::Stage8::default().scene().to_file(),
     ];
     scenes
         .iter()
-        .map(|scene| {
-            serde_json::from_str(&scene_file::describe(&scene.to_file()))
-                .expect("JSON")
+        .map(|file| {
+            serde_json::from_str(&scene_file::describe(file)).expect("JSON")
         })
         .collect()
 }

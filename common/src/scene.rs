@@ -1,4 +1,5 @@
-//! A scene: a camera, a light, spheres, and how the image is made of them.
+//! A scene: a camera, a light, spheres, and how the image is made of them
+//! (chapter 1's, which later chapters build on).
 
 use crate::camera::Camera;
 use crate::hit::Hit;
@@ -50,33 +51,26 @@ impl Scene {
     // ANCHOR_END: new
 
     // ANCHOR: hit
-    /// The first surface the ray meets, if any
-    /// ([`closest_hit`](Self::closest_hit)). Each call is counted, for the rays per
-    /// second a stage prints.
+    /// The surface the ray meets, if any ([`first_hit`](Self::first_hit)). Each
+    /// call is counted, for the rays per second a stage prints.
     pub fn hit(&self, ray: &Ray) -> Option<Hit<'_>> {
         rays::count();
-        self.closest_hit(ray)
+        self.first_hit(ray)
     }
     // ANCHOR_END: hit
 
-    // ANCHOR: closest_hit
-    /// The first surface the ray meets: of all the spheres it hits, the closest
-    /// wins. Of two spheres hit at exactly the same distance, the first in the list
-    /// wins.
-    pub fn closest_hit(&self, ray: &Ray) -> Option<Hit<'_>> {
-        let mut closest: Option<(usize, f64)> = None;
-        for (index, sphere) in self.spheres.iter().enumerate() {
-            let Some(t) = sphere.intersect(ray) else {
-                continue; // this sphere is not on the ray's way
-            };
-            if closest.is_none_or(|(_, nearest)| t < nearest) {
-                closest = Some((index, t));
-            }
-        }
-        let (index, t) = closest?;
-        Some(Hit::on_sphere(ray, t, index, &self.spheres[index]))
+    // ANCHOR: first_hit
+    /// The spheres tested in their order, the first one the ray meets taken.
+    /// Chapter 1's scene has one sphere, so that is the one in front; with several
+    /// (chapter 2) a sphere later in the list may be nearer, and chapter 2's scene
+    /// takes the closest instead.
+    pub fn first_hit(&self, ray: &Ray) -> Option<Hit<'_>> {
+        self.spheres.iter().enumerate().find_map(|(index, sphere)| {
+            let t = sphere.intersect(ray)?;
+            Some(Hit::on_sphere(ray, t, index, sphere))
+        })
     }
-    // ANCHOR_END: closest_hit
+    // ANCHOR_END: first_hit
 
     // ANCHOR: blocked
     /// Whether anything lies on the ray closer than `distance`: the question a
@@ -114,23 +108,16 @@ mod tests {
     }
 
     #[test]
-    fn the_closest_of_several_hits_wins_whatever_their_order() {
-        let spheres = vec![
-            ball("far", -30.0, 2.0),
-            ball("near", -10.0, 2.0),
-            ball("mid", -20.0, 2.0),
-        ];
+    fn the_first_sphere_of_the_list_that_the_ray_meets_is_hit() {
         let ray = Ray::new(DVec3::ZERO, DVec3::NEG_Z);
-        for rotation in 0..spheres.len() {
-            let mut order = spheres.clone();
-            order.rotate_left(rotation);
-            let scene = scene(order);
-            let hit = scene.hit(&ray).unwrap();
-            assert_eq!(hit.name, "near");
-            assert!((hit.t - 8.0).abs() < 1e-12);
-            assert_eq!(hit.normal, DVec3::Z);
-            assert!(hit.outside);
-        }
+        let alone = scene(vec![ball("near", -10.0, 2.0)]);
+        let hit = alone.hit(&ray).unwrap();
+        assert_eq!(hit.name, "near");
+        assert!((hit.t - 8.0).abs() < 1e-12);
+        assert_eq!(hit.normal, DVec3::Z);
+        assert!(hit.outside);
+        let behind = scene(vec![ball("far", -30.0, 2.0), ball("near", -10.0, 2.0)]);
+        assert_eq!(behind.hit(&ray).unwrap().name, "far");
     }
 
     #[test]

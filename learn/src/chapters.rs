@@ -356,7 +356,7 @@ pub const CHAPTERS: &[Chapter] = &[
         page: "chapter2-spheres.md",
         functions: &[
             f(
-                "common/src/scene.rs",
+                "stages/stage2_spheres/src/closest.rs",
                 "Scene::closest_hit",
                 "The closest hit wins",
             ),

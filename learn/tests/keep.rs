@@ -120,37 +120,48 @@ fn next_moves_on_only_from_a_passed_chapter_and_keeps_a_function_the_learner_cha
         "{text}"
     );
     assert!(!root.join("stages/stage2_spheres").exists());
-    // Chapter 2's Scene::closest_hit is in a file a chapter-1 copy has already.
-    let chapter2 = &CHAPTERS[1];
-    let closest = chapter2
+    // Chapter 14's Mesh::closest is in a file a chapter-13 copy has already.
+    let (root, copy) = new_copy("keep-next-14", 13);
+    let chapter14 = &CHAPTERS[13];
+    let closest = chapter14
         .functions
         .iter()
-        .find(|f| f.name == "Scene::closest_hit")
-        .expect("chapter 2 writes Scene::closest_hit");
-    let marker = "// my own loop, written while at chapter 1\n        ";
+        .find(|f| f.name == "Mesh::closest")
+        .expect("chapter 14 writes Mesh::closest");
+    assert!(
+        root.join(closest.file).is_file()
+            && !root.join("stages/stage14_bvh").exists(),
+        "{}",
+        closest.file
+    );
+    let marker = "// my own dispatch, written while at chapter 13\n            ";
     edit(
         &root,
         closest.file,
-        "let mut closest: Option<(usize, f64)>",
-        &format!("{marker}let mut closest: Option<(usize, f64)>"),
+        "Some(faster) => faster.closest(ray, t_max),",
+        &format!("{marker}Some(faster) => faster.closest(ray, t_max),"),
     );
     let (code, text) = learn(&["next", &copy, "--anyway"]);
     assert_eq!(code, 0, "{text}");
     assert!(
         text.contains(&format!(
-            "Kept your own Scene::closest_hit in {}, which you had changed",
+            "Kept your own Mesh::closest in {}, which you had changed",
             closest.file
         )),
         "{text}"
     );
     assert!(read(&root.join(closest.file)).contains(marker));
-    // Its other functions are chapter 2's to write.
-    for function in chapter2.functions.iter().filter(|f| f.name != closest.name) {
-        let (code, text) = learn(&["list", &copy]);
-        assert_eq!(code, 0, "{text}");
+    // Its other functions are chapter 14's to write.
+    let (code, text) = learn(&["list", &copy]);
+    assert_eq!(code, 0, "{text}");
+    for function in chapter14
+        .functions
+        .iter()
+        .filter(|f| f.name != closest.name)
+    {
         let line = format!(
             "  {}  in {}  [todo]",
-            unique_name(chapter2, function),
+            unique_name(chapter14, function),
             function.file
         );
         assert!(text.contains(&line), "{line}: {text}");

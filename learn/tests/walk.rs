@@ -73,7 +73,7 @@ const PLANTS: &[Plant] = &[
     },
     Plant {
         chapter: 2,
-        file: "common/src/scene.rs",
+        file: "stages/stage2_spheres/src/closest.rs",
         from: "t < nearest",
         to: "t > nearest",
         says: &["likely cause"],

@@ -6,7 +6,8 @@
 
 use common::glam::{DVec2, DVec3};
 use common::random::PixelRng;
-use common::{Material, Ray, Scene};
+use common::{Material, Ray};
+use stage2_spheres::Scene;
 use stage4_shadows::{EPSILON, direct_light, light_visible};
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;

@@ -2,8 +2,9 @@
 //! (`stage5_mirror::reflect`), for a camera ray of chapter 5's image, drawn in its
 //! plane of incidence.
 
+use common::Ray;
 use common::glam::{DVec2, DVec3};
-use common::{Ray, Scene};
+use stage2_spheres::Scene;
 use stage5_mirror::reflect;
 
 use super::style::{

@@ -3,8 +3,9 @@
 //! spheres: each sphere's `intersect` gives a distance, and the closest wins
 //! (`Scene::hit`).
 
+use common::Ray;
 use common::glam::{DVec2, DVec3};
-use common::{Ray, Scene};
+use stage2_spheres::Scene;
 
 use super::style::{
     BLUE, INK, LABEL, NOTE, OUTLINE, RAY, RED, SPHERE_FILL, WALL_FILL, WIDTH,

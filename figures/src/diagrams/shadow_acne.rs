@@ -3,8 +3,9 @@
 //! surface, its shadow ray (from `P`) meets its own sphere at once; the one from
 //! `P + ε N` reaches the light.
 
+use common::Ray;
 use common::glam::{DVec2, DVec3};
-use common::{Ray, Scene};
+use stage2_spheres::Scene;
 use stage4_shadows::{EPSILON, light_visible};
 
 use super::style::{

@@ -58,7 +58,7 @@ fn closed_sphere(
     let mut scene = Scene::new(camera, lamp, vec![wall]);
     scene.bounces = bounces;
     stage9_antialiasing::Scene {
-        earlier: scene,
+        earlier: scene.into(),
         filter: common::Filter::Centre,
     }
 }
@@ -285,7 +285,7 @@ fn hit_at<'a>(point: DVec3, normal: DVec3, material: &'a Material) -> Hit<'a> {
 
 fn empty_scene(lamp: PointLight) -> stage9_antialiasing::Scene {
     stage9_antialiasing::Scene {
-        earlier: Scene::new(Camera::course(), lamp, Vec::new()),
+        earlier: Scene::new(Camera::course(), lamp, Vec::new()).into(),
         filter: common::Filter::Centre,
     }
 }

@@ -87,7 +87,7 @@ fn small_lamp(camera: Camera) -> stage9_antialiasing::Scene {
         radius: LAMP_RADIUS,
     };
     stage9_antialiasing::Scene {
-        earlier: common::Scene::new(camera, lamp, Vec::new()),
+        earlier: common::Scene::new(camera, lamp, Vec::new()).into(),
         filter: common::Filter::Centre,
     }
 }

@@ -38,7 +38,7 @@ pub fn furnace() -> Scene {
     let mut furnace = common::Scene::new(Camera::course(), lamp, vec![ball]);
     furnace.bounces = 64;
     Scene {
-        earlier: furnace,
+        earlier: furnace.into(),
         filter: Filter::Centre,
     }
 }

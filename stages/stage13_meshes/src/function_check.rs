@@ -135,7 +135,7 @@ pub fn cases(count: u32) -> Vec<Case> {
     );
     let scene = Scene {
         earlier: stage9_antialiasing::Scene {
-            earlier: spheres,
+            earlier: spheres.into(),
             filter: common::Filter::Centre,
         },
         meshes: vec![ball.clone()],

@@ -11,7 +11,7 @@ use crate::{room, scene};
 pub fn cases(count: u32) -> Vec<Case> {
     let mut all = Vec::new();
     // The painted room, written out in the tool: not the learner's `scene`.
-    let painted = cases::painted_room();
+    let painted = crate::Scene::from(cases::painted_room());
     for k in 0..count {
         let ray = room_ray(201, k);
         all.push(Case::of(

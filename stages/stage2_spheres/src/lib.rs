@@ -3,20 +3,25 @@
 //! The centre sphere now stands in a room. There are no planes in this course, only
 //! spheres: the walls, floor and ceiling are six huge spheres, of which the camera
 //! sees only the near caps, nearly flat. A ray may pass through several spheres;
-//! the one it meets first is the one seen (the closest hit, `Scene::closest_hit` in
-//! `common`). Shading is still chapter 1's (Figure 2).
+//! the one it meets first is the one seen: chapter 2's scene ([`Scene`]) is chapter
+//! 1's, whose hit is the closest of the spheres (`Scene::closest_hit`). Shading is
+//! still chapter 1's (Figure 2).
 
+mod closest;
+mod file;
 pub mod function_check;
 mod mistakes;
 mod options;
 mod scene;
+mod shading;
 
+pub use closest::Scene;
 pub use mistakes::Mistake;
 pub use options::Options;
 pub use scene::{POWER, room, scene};
-pub use stage1_light::radiance;
+pub use shading::radiance;
 
-use common::{CameraRays, DVec3, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
 
 /// The stage: Figure 2.
 #[derive(Clone, Copy, Debug, Default)]

@@ -2,7 +2,9 @@
 //! "What goes wrong": the chapter's listing with one thing wrong.
 
 use clap::ValueEnum;
-use common::{DVec3, Hit, Ray, Scene};
+use common::{DVec3, Ray};
+
+use crate::Scene;
 
 /// A mistake of chapter 2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -16,7 +18,8 @@ impl Mistake {
     pub fn radiance(self, scene: &Scene, ray: &Ray) -> DVec3 {
         match self {
             Mistake::FirstHit => {
-                let Some(hit) = first_hit(scene, ray) else {
+                // Chapter 1's hit: the first sphere of the list the ray meets.
+                let Some(hit) = scene.earlier.hit(ray) else {
                     return DVec3::ZERO;
                 };
                 let irradiance =
@@ -25,18 +28,4 @@ impl Mistake {
             }
         }
     }
-}
-
-/// The hit on the first sphere of the list that the ray meets, wherever the others
-/// are.
-fn first_hit<'a>(scene: &'a Scene, ray: &Ray) -> Option<Hit<'a>> {
-    common::rays::count();
-    scene
-        .spheres
-        .iter()
-        .enumerate()
-        .find_map(|(index, sphere)| {
-            let t = sphere.intersect(ray)?;
-            Some(Hit::on_sphere(ray, t, index, sphere))
-        })
 }

@@ -1,6 +1,8 @@
 //! The scene of chapter 2: the centre sphere in a room of six huge spheres.
 
-use common::{DVec3, Material, PointLight, Scene, Sphere};
+use common::{DVec3, Material, PointLight, Sphere};
+
+use crate::Scene;
 
 /// The light's power, lower than chapter 1's: the white floor comes close to the
 /// light.
@@ -30,14 +32,15 @@ pub fn scene() -> Scene {
     let alone = stage1_light::scene();
     let mut spheres = Vec::from(alone.spheres);
     spheres.extend(room());
-    Scene {
+    let earlier = common::Scene {
         spheres: spheres.into(),
         light: PointLight {
             power: POWER,
             ..alone.light
         },
         ..alone
-    }
+    };
+    Scene { earlier }
 }
 // ANCHOR_END: scene
 

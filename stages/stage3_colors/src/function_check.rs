@@ -11,7 +11,7 @@ use crate::{albedo_of, radiance, scene};
 /// The chapter's cases.
 pub fn cases(count: u32) -> Vec<Case> {
     let mut all = Vec::new();
-    let painted = cases::painted_room();
+    let painted = stage2_spheres::Scene::from(cases::painted_room());
     for k in 0..count {
         let ray = room_ray(301, k);
         all.push(Case::of(

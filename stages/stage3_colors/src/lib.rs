@@ -15,7 +15,8 @@ pub use options::Options;
 pub use scene::{POWER, albedo_of, scene};
 pub use shading::radiance;
 
-use common::{CameraRays, DVec3, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage2_spheres::Scene;
 
 /// The stage: Figure 3.
 #[derive(Clone, Copy, Debug, Default)]

@@ -4,8 +4,9 @@
 use std::f64::consts::PI;
 
 use clap::ValueEnum;
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 use stage1_light::irradiance;
+use stage2_spheres::Scene;
 
 /// A mistake of chapter 3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

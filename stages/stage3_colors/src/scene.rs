@@ -1,6 +1,7 @@
 //! The scene of chapter 3: chapter 2's room, painted.
 
-use common::{DVec3, Material, PointLight, Scene, Sphere};
+use common::{DVec3, Material, PointLight, Sphere};
+use stage2_spheres::Scene;
 
 /// The light's power: brighter than chapter 2's, because coloured surfaces send
 /// back less.
@@ -24,7 +25,8 @@ pub fn albedo_of(name: &str) -> DVec3 {
 // ANCHOR: scene
 /// Chapter 2's scene with every sphere given its colour.
 pub fn scene() -> Scene {
-    let white = stage2_spheres::scene();
+    // Chapter 1's fields of chapter 2's scene.
+    let white = stage2_spheres::scene().earlier;
     let painted: Vec<Sphere> = Vec::from(white.spheres)
         .into_iter()
         .map(|sphere| Sphere {
@@ -34,13 +36,14 @@ pub fn scene() -> Scene {
             ..sphere
         })
         .collect();
-    Scene {
+    let painted = common::Scene {
         spheres: painted.into(),
         light: PointLight {
             power: POWER,
             ..white.light
         },
         ..white
-    }
+    };
+    Scene::from(painted)
 }
 // ANCHOR_END: scene

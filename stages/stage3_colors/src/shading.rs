@@ -2,8 +2,9 @@
 
 use std::f64::consts::PI;
 
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
 use stage1_light::irradiance;
+use stage2_spheres::Scene;
 
 // ANCHOR: radiance
 /// Radiance towards the camera from the first surface the ray meets: the diffuse

@@ -10,7 +10,7 @@ use crate::{EPSILON, direct_light, light_visible, radiance};
 /// The chapter's cases.
 pub fn cases(count: u32) -> Vec<Case> {
     let mut all = Vec::new();
-    let painted = cases::painted_room();
+    let painted = stage2_spheres::Scene::from(cases::painted_room());
     for k in 0..count {
         let ray = room_ray(401, k);
         let inputs =

@@ -21,7 +21,8 @@ pub use shading::{direct_light, light_visible, radiance};
 /// Chapter 3's scene: only the shading changes.
 pub use stage3_colors::scene;
 
-use common::{CameraRays, DVec3, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage2_spheres::Scene;
 
 /// The default offset of the shadow ray's origin, in scene units (the centre
 /// sphere's radius is 10): far above the rounding error of a hit point, far below

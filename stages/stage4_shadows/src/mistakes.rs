@@ -5,7 +5,8 @@
 use std::f64::consts::PI;
 
 use clap::ValueEnum;
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Hit, Material, Ray};
+use stage2_spheres::Scene;
 
 /// A mistake of chapter 4.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

@@ -2,7 +2,8 @@
 
 use std::f64::consts::PI;
 
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Hit, Material, Ray};
+use stage2_spheres::Scene;
 
 // ANCHOR: light_visible
 /// Whether the light is in sight from the hit. A shadow ray leaves the point

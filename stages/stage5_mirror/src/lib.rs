@@ -19,7 +19,8 @@ pub use reflect::reflect;
 pub use scene::{mirror_sphere, on_the_floor, scene};
 pub use shading::radiance;
 
-use common::{CameraRays, DVec3, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage2_spheres::Scene;
 use stage4_shadows::EPSILON;
 
 /// The stage: Figure 6.

@@ -2,7 +2,8 @@
 //! "What goes wrong": the chapter's listing with one thing wrong.
 
 use clap::ValueEnum;
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
+use stage2_spheres::Scene;
 
 use crate::reflect::reflect;
 

@@ -1,7 +1,8 @@
 //! The scene of chapter 5: chapter 4's room with a mirror sphere beside the centre
 //! one.
 
-use common::{DVec3, Material, Scene, Sphere};
+use common::{DVec3, Material, Sphere};
+use stage2_spheres::Scene;
 
 /// Where the centre of a sphere of radius 10 stands, at `x` and `z`, when it rests
 /// on the floor: 1000 from the floor sphere's centre, the sum of their radii (990 +
@@ -20,14 +21,12 @@ pub fn mirror_sphere() -> Sphere {
 /// Chapter 4's scene with the mirror sphere added, and five bounces for the rays it
 /// reflects.
 pub fn scene() -> Scene {
-    let before = stage4_shadows::scene();
-    let mut spheres = Vec::from(before.spheres);
+    let mut scene = stage4_shadows::scene();
+    let mut spheres = scene.spheres.to_vec();
     spheres.insert(1, mirror_sphere());
-    Scene {
-        spheres: spheres.into(),
-        bounces: 5,
-        ..before
-    }
+    scene.spheres = spheres.into();
+    scene.bounces = 5;
+    scene
 }
 // ANCHOR_END: scene
 

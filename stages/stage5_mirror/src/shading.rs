@@ -1,6 +1,7 @@
 //! Shading of chapter 5: diffuse surfaces and mirrors.
 
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
+use stage2_spheres::Scene;
 use stage4_shadows::direct_light;
 
 use crate::reflect::reflect;

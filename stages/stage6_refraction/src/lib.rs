@@ -27,7 +27,8 @@ pub use shading::{radiance, through_glass};
 
 use std::time::Duration;
 
-use common::{CameraRays, DVec3, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage2_spheres::Scene;
 use stage4_shadows::EPSILON;
 
 /// The stage: Figure 7.

@@ -2,7 +2,8 @@
 //! "What goes wrong": the chapter's listings with one thing wrong.
 
 use clap::ValueEnum;
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Hit, Material, Ray};
+use stage2_spheres::Scene;
 use stage5_mirror::reflect;
 
 use crate::refract::refract;

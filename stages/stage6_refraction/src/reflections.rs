@@ -2,7 +2,8 @@
 //! and mirrors as the chapter follows them, meet a glass surface beyond the
 //! critical angle.
 
-use common::{CameraRays, Material, Ray, Scene};
+use common::{CameraRays, Material, Ray};
+use stage2_spheres::Scene;
 use stage5_mirror::reflect;
 
 use crate::refract::refract;

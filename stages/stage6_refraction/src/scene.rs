@@ -1,6 +1,7 @@
 //! The scene of chapter 6: chapter 5's, with a glass sphere on the other side.
 
-use common::{Material, Scene, Sphere};
+use common::{Material, Sphere};
+use stage2_spheres::Scene;
 use stage5_mirror::on_the_floor;
 
 /// The refractive index of the glass sphere: 1.3, the report's rounding of water's
@@ -21,13 +22,11 @@ pub fn glass_sphere() -> Sphere {
 
 /// Chapter 5's scene with the glass sphere added.
 pub fn scene() -> Scene {
-    let before = stage5_mirror::scene();
-    let mut spheres = Vec::from(before.spheres);
+    let mut scene = stage5_mirror::scene();
+    let mut spheres = scene.spheres.to_vec();
     spheres.insert(2, glass_sphere());
-    Scene {
-        spheres: spheres.into(),
-        ..before
-    }
+    scene.spheres = spheres.into();
+    scene
 }
 // ANCHOR_END: scene
 
@@ -46,12 +45,10 @@ pub fn air_bubble() -> Sphere {
 
 /// The chapter's scene with the air bubble in its glass sphere.
 pub fn scene_with_bubble() -> Scene {
-    let before = scene();
-    let mut spheres = Vec::from(before.spheres);
+    let mut scene = scene();
+    let mut spheres = scene.spheres.to_vec();
     spheres.push(air_bubble());
-    Scene {
-        spheres: spheres.into(),
-        ..before
-    }
+    scene.spheres = spheres.into();
+    scene
 }
 // ANCHOR_END: bubble

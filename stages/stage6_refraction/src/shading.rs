@@ -1,6 +1,7 @@
 //! Shading of chapter 6: diffuse surfaces, mirrors and glass.
 
-use common::{DVec3, Hit, Material, Ray, Scene};
+use common::{DVec3, Hit, Material, Ray};
+use stage2_spheres::Scene;
 use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
 

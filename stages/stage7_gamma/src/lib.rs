@@ -26,7 +26,8 @@ pub use scene::{GAMMA, POWER, scene};
 pub use stage6_refraction::radiance;
 
 use common::encode::Channel;
-use common::{CameraRays, DVec3, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage2_spheres::Scene;
 use stage4_shadows::EPSILON;
 
 /// The stage: Figure 8.

@@ -18,10 +18,11 @@ impl Mistake {
         match self {
             // (v^(1/g))^(1/g) = v^(1/g^2): encoding twice is encoding once for
             // gamma g^2.
-            Mistake::GammaTwice => Scene {
-                gamma: scene.gamma * scene.gamma,
-                ..scene
-            },
+            Mistake::GammaTwice => {
+                let mut twice = scene;
+                twice.gamma *= twice.gamma;
+                twice
+            }
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The scene of chapter 7: chapter 6's, for a display of gamma 2.2.
 
-use common::{PointLight, Scene};
+use stage2_spheres::Scene;
 
 /// The display gamma of the course, the usual value for computer screens.
 pub const GAMMA: f64 = 2.2;
@@ -14,14 +14,9 @@ pub const POWER: f64 = 2.5e4;
 /// Chapter 6's scene, written for a display of gamma 2.2, with the light dimmed to
 /// suit it.
 pub fn scene() -> Scene {
-    let linear = stage6_refraction::scene();
-    Scene {
-        gamma: GAMMA,
-        light: PointLight {
-            power: POWER,
-            ..linear.light
-        },
-        ..linear
-    }
+    let mut scene = stage6_refraction::scene();
+    scene.gamma = GAMMA;
+    scene.light.power = POWER;
+    scene
 }
 // ANCHOR_END: scene

@@ -14,6 +14,7 @@ use std::f64::consts::PI;
 use common::random::PixelRng;
 use common::side_by_side::{self, Path, SIDE_BY_SIDE};
 use common::{DVec3, Hit, Material, Ray, Scene, rays};
+
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;
 

@@ -27,7 +27,8 @@ pub use scene::{POWER, scene};
 
 use std::time::Duration;
 
-use common::{CameraRays, DVec3, Material, Scene, Stage};
+use common::{CameraRays, DVec3, Material, Stage};
+use stage2_spheres::Scene;
 use stage4_shadows::EPSILON;
 
 /// Paths per pixel of a default run: Figure 11.

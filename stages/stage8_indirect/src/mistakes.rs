@@ -4,7 +4,8 @@
 
 use clap::ValueEnum;
 use common::random::PixelRng;
-use common::{DVec3, Material, Ray, Scene};
+use common::{DVec3, Material, Ray};
+use stage2_spheres::Scene;
 use stage4_shadows::direct_light;
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;

@@ -1,7 +1,7 @@
 //! The scene of chapter 8: chapter 7's, with the light dimmed for the light that
 //! walls now add.
 
-use common::{PointLight, Scene};
+use stage2_spheres::Scene;
 
 /// The light's power: below chapter 7's, since every surface now also receives the
 /// light sent back by all the others.
@@ -10,13 +10,8 @@ pub const POWER: f64 = 1.5e4;
 // ANCHOR: scene
 /// Chapter 7's scene (gamma 2.2, five bounces), with the light dimmed.
 pub fn scene() -> Scene {
-    let direct_only = stage7_gamma::scene();
-    Scene {
-        light: PointLight {
-            power: POWER,
-            ..direct_only.light
-        },
-        ..direct_only
-    }
+    let mut scene = stage7_gamma::scene();
+    scene.light.power = POWER;
+    scene
 }
 // ANCHOR_END: scene

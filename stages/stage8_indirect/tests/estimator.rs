@@ -18,8 +18,9 @@ use std::f64::consts::PI;
 
 use std::ops::Range;
 
-use common::{Camera, DVec3, Image, Material, PointLight, Scene, Sphere};
+use common::{Camera, DVec3, Image, Material, PointLight, Sphere};
 use course_tests::render_scene;
+use stage2_spheres::Scene;
 use stage8_indirect::Stage8;
 
 const RADIUS: f64 = 10.0;
@@ -28,7 +29,7 @@ const POWER: f64 = 4000.0;
 const SIZE: u32 = 16;
 
 fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
-    Scene {
+    let inside = common::Scene {
         camera: Camera {
             position: DVec3::new(0.0, 0.0, 5.0),
             look_at: DVec3::new(0.0, 0.0, -1.0),
@@ -48,7 +49,8 @@ fn closed_sphere(light: DVec3, bounces: u32) -> Scene {
         .into(),
         bounces,
         gamma: 1.0,
-    }
+    };
+    Scene::from(inside)
 }
 
 /// The closed form above, at the point the camera sees through pixel (x, y).

@@ -23,23 +23,23 @@ pub const BOX_WIDTH: f64 = 1.0;
 pub struct Scene {
     /// Chapter 8's scene: the camera, the light, the spheres, the bounces, the
     /// gamma.
-    pub earlier: common::Scene,
+    pub earlier: stage2_spheres::Scene,
     /// How the paths of a pixel are spread over it: through its centre, as until
     /// now, or over a box or a Gaussian.
     pub filter: Filter,
 }
 
 impl Deref for Scene {
-    type Target = common::Scene;
+    type Target = stage2_spheres::Scene;
 
-    fn deref(&self) -> &common::Scene {
+    fn deref(&self) -> &stage2_spheres::Scene {
         &self.earlier
     }
 }
 // ANCHOR_END: scene_type
 
 impl DerefMut for Scene {
-    fn deref_mut(&mut self) -> &mut common::Scene {
+    fn deref_mut(&mut self) -> &mut stage2_spheres::Scene {
         &mut self.earlier
     }
 }
@@ -52,13 +52,13 @@ impl AsRef<Scene> for Scene {
 
 impl CourseScene for Scene {
     fn spheres_scene(&self) -> &common::Scene {
-        &self.earlier
+        &self.earlier.earlier
     }
 
     fn from_file(file: SceneFile, folder: &Path) -> Result<Self, LoadError> {
         let filter = file.filter;
         Ok(Scene {
-            earlier: common::Scene::from_file(file, folder)?,
+            earlier: stage2_spheres::Scene::from_file(file, folder)?,
             filter,
         })
     }

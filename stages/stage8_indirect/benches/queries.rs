@@ -1,12 +1,13 @@
 //! The two scene queries on their own: closest hit and shadow test, over rays like
 //! those of a path tracer in the course's room (nine spheres), the chapters' plain
 //! way and the packed way of the fast engine (Appendix A). Run with
-//! `cargo bench -p common`.
+//! `cargo bench -p stage8_indirect --bench queries`.
 
 use common::random::PixelRng;
-use common::{Camera, DVec3, Hit, Material, PointLight, Ray, Scene, Sphere};
+use common::{Camera, DVec3, Hit, Material, PointLight, Ray, Sphere};
 use divan::Bencher;
 use divan::counter::ItemsCount;
+use stage2_spheres::Scene;
 
 fn main() {
     divan::main();
@@ -21,7 +22,7 @@ fn room() -> Scene {
         Sphere::new("", DVec3::new(x, y, z), r, diffuse)
     };
     let light = PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e4);
-    Scene::new(
+    common::Scene::new(
         Camera::course(),
         light,
         vec![
@@ -36,6 +37,7 @@ fn room() -> Scene {
             sphere(0.0, -1000.0, 0.0, 990.0),
         ],
     )
+    .into()
 }
 
 /// The closest hit as the fast engine finds it: the packed query, then the hit
