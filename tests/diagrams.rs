@@ -118,9 +118,14 @@ fn every_diagram_is_a_well_formed_svg_that_scales() {
         }
         let elements = balanced(&svg).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(elements > 10, "{name} has {elements} elements");
-        assert!(diagram.chapter >= 1 && diagram.chapter <= 15, "{name}");
+        let chapters = figures::stages::STAGES.len() as u32;
+        assert!(
+            diagram.chapter >= 1 && diagram.chapter <= chapters,
+            "{name}"
+        );
     }
-    for chapter in (1..=8).chain(13..=15) {
+    // Every chapter has at least one: one per stage of the course's list.
+    for chapter in 1..=figures::stages::STAGES.len() as u32 {
         assert!(
             DIAGRAMS.iter().any(|d| d.chapter == chapter),
             "chapter {chapter} has no diagram"

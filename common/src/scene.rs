@@ -10,9 +10,9 @@ use crate::sphere::Sphere;
 use crate::spheres::Spheres;
 
 // ANCHOR: scene
-/// Everything a stage of Part I renders: the course's scene of spheres. The
-/// built-in scene of each chapter is one of these, and so is a scene read from a
-/// JSON file (`--scene`); `--describe` prints it.
+/// Chapter 1's scene of spheres, at the heart of every later chapter's scene
+/// (chapter 2's finds the closest hit in it). A scene read from a JSON file
+/// (`--scene`) gives one; `--describe` prints it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     /// Where the image is seen from.
