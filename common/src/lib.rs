@@ -33,7 +33,6 @@ pub mod render;
 pub mod run;
 pub mod scene;
 pub mod scene_file;
-pub mod side_by_side;
 pub mod sphere;
 pub mod spheres;
 pub mod stage;

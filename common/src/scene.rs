@@ -20,8 +20,7 @@ pub struct Scene {
     /// The one light.
     pub light: PointLight,
     /// Every object of the scene, in order. It reads as a slice of spheres,
-    /// `&[Sphere]`; it also keeps the packed copy that the fast engine of Appendix
-    /// A queries.
+    /// `&[Sphere]`.
     pub spheres: Spheres,
     /// How many times a path may bounce off a mirror, through glass or (chapter 8)
     /// off a diffuse surface after the camera ray. Stages 1 to 4 trace no bounces

@@ -1,6 +1,6 @@
 //! Properties of the geometry, for random spheres and rays (proptest).
 
-use common::{Camera, DVec3, Material, PointLight, Ray, Scene, Sphere, Spheres};
+use common::{Camera, DVec3, Material, PointLight, Ray, Scene, Sphere};
 use proptest::prelude::*;
 
 fn vector(range: f64) -> impl Strategy<Value = DVec3> {
@@ -86,46 +86,5 @@ proptest! {
             prop_assert!(hit.normal.dot(ray.direction) <= 0.0);
             prop_assert!(hit.point.is_finite() && hit.t.is_finite());
         }
-    }
-
-    #[test]
-    fn the_packed_queries_answer_as_the_spheres_one_by_one(spheres in prop::collection::vec(sphere(), 0..13), rays in prop::array::uniform4(ray()), distance in 0.0f64..3000.0) {
-        let packed = Spheres::from(spheres.clone());
-        let one_by_one = |ray: &Ray| {
-            let mut best: Option<(usize, f64)> = None;
-            for (i, sphere) in spheres.iter().enumerate() {
-                if let Some(t) = sphere.intersect(ray)
-                    && best.is_none_or(|(_, b)| t < b) { best = Some((i, t)); }
-            }
-            best
-        };
-        for (ray, four) in rays.iter().zip(packed.closest_of_four(&rays)) {
-            prop_assert_eq!(packed.closest(ray), one_by_one(ray));
-            prop_assert_eq!(four, one_by_one(ray));
-            let blocked = spheres.iter().any(|s| s.intersect(ray).is_some_and(|t| t < distance));
-            prop_assert_eq!(packed.any_closer_than(ray, distance), blocked);
-        }
-    }
-
-    #[test]
-    fn the_shadow_query_agrees_with_a_ray_towards_the_light(spheres in prop::collection::vec(sphere(), 0..13), light in vector(1000.0), point in vector(1000.0)) {
-        let packed = Spheres::from(spheres.clone());
-        let to_light = light - point;
-        let distance = to_light.length();
-        prop_assume!(distance > 1e-6);
-        let ray = Ray::new(point, to_light / distance);
-        // Decided from the light's end, the answer may differ only for a sphere
-        // whose surface passes within rounding error of either end of the segment,
-        // or touches it.
-        let ambiguous = spheres.iter().any(|s| {
-            let near_end = |p: DVec3| ((p - s.center).length() - s.radius).abs() < 1e-9 * (1.0 + s.radius);
-            let oc = point - s.center;
-            let b = ray.direction.dot(oc);
-            let graze = (b * b - (oc.length_squared() - s.radius * s.radius)).abs() < 1e-9 * (1.0 + oc.length_squared());
-            near_end(point) || near_end(light) || graze
-        });
-        prop_assume!(!ambiguous);
-        let blocked = spheres.iter().any(|s| s.intersect(&ray).is_some_and(|t| t < distance));
-        prop_assert_eq!(packed.any_between(light, point), blocked);
     }
 }

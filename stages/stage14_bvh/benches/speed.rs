@@ -102,9 +102,10 @@ fn main() {
     );
 
     // Chapter 8's room, and the same room with the fine teapot in the middle.
-    let room = stage8_indirect::scene();
+    let plain_room = stage8_indirect::scene();
+    let room = stage8_indirect::PackedScene::new(plain_room.clone());
     let spheres = stage9_antialiasing::Scene {
-        earlier: room.clone(),
+        earlier: plain_room,
         filter: common::Filter::Centre,
     };
     let room13 = in_room(spheres.clone(), Centre::Sphere, None);

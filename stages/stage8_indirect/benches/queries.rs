@@ -7,7 +7,7 @@ use common::random::PixelRng;
 use common::{Camera, DVec3, Hit, Material, PointLight, Ray, Sphere};
 use divan::Bencher;
 use divan::counter::ItemsCount;
-use stage2_spheres::Scene;
+use stage8_indirect::PackedScene as Scene;
 
 fn main() {
     divan::main();
@@ -22,7 +22,7 @@ fn room() -> Scene {
         Sphere::new("", DVec3::new(x, y, z), r, diffuse)
     };
     let light = PointLight::new(DVec3::new(-10.0, 20.0, 40.0), 1e4);
-    common::Scene::new(
+    let room = common::Scene::new(
         Camera::course(),
         light,
         vec![
@@ -36,14 +36,14 @@ fn room() -> Scene {
             sphere(0.0, 1000.0, 0.0, 940.0),
             sphere(0.0, -1000.0, 0.0, 990.0),
         ],
-    )
-    .into()
+    );
+    Scene::new(room.into())
 }
 
 /// The closest hit as the fast engine finds it: the packed query, then the hit
 /// point and normal.
 fn packed_hit<'a>(scene: &'a Scene, ray: &Ray) -> Option<Hit<'a>> {
-    let (index, t) = scene.spheres.closest(ray)?;
+    let (index, t) = scene.packed.closest(ray)?;
     Some(Hit::on_sphere(ray, t, index, &scene.spheres[index]))
 }
 
@@ -127,7 +127,7 @@ fn blocks(bencher: Bencher) {
             .iter()
             .filter(|(ray, distance)| {
                 scene
-                    .spheres
+                    .packed
                     .any_closer_than(divan::black_box(ray), *distance)
             })
             .count()
@@ -169,7 +169,7 @@ fn closest_index_chained(bencher: Bencher) {
         let mut ray = Ray::new(DVec3::new(0.0, 5.0, 30.0), DVec3::NEG_Z);
         let mut hits = 0;
         for &direction in &directions {
-            let Some((_, t)) = scene.spheres.closest(divan::black_box(&ray)) else {
+            let Some((_, t)) = scene.packed.closest(divan::black_box(&ray)) else {
                 break;
             };
             hits += 1;
@@ -216,7 +216,7 @@ fn closest_of_four(bencher: Bencher) {
             .map(|four| {
                 let four = [four[0], four[1], four[2], four[3]];
                 scene
-                    .spheres
+                    .packed
                     .closest_of_four(divan::black_box(&four))
                     .iter()
                     .flatten()
@@ -237,7 +237,7 @@ fn shadowed(bencher: Bencher) {
         points
             .iter()
             .filter(|&&point| {
-                scene.spheres.any_between(light, divan::black_box(point))
+                scene.packed.any_between(light, divan::black_box(point))
             })
             .count()
     });

@@ -12,15 +12,16 @@
 use std::f64::consts::PI;
 
 use common::random::PixelRng;
-use common::side_by_side::{self, Path, SIDE_BY_SIDE};
-use common::{DVec3, Hit, Material, Ray, Scene, rays};
+use common::{DVec3, Hit, Material, Ray, rays};
 
 use stage5_mirror::reflect;
 use stage6_refraction::through_glass;
 
 use crate::Stage8;
+use crate::packed_scene::PackedScene;
 use crate::roulette::survives;
 use crate::sampling::cosine_direction;
+use crate::side_by_side::{self, Path, SIDE_BY_SIDE};
 
 /// One path of light, advanced a bounce at a time by [`side_by_side::follow`]: the
 /// ray it goes along, the light it has gathered, and the weight of what it gathers
@@ -64,8 +65,13 @@ impl LightPath {
 
 /// Chapter 4's direct light (`stage4_shadows::direct_light`), with the shadow test
 /// asked from the light's end
-/// ([`Spheres::any_between`](common::Spheres::any_between)).
-fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DVec3 {
+/// ([`Packed::any_between`](crate::packed::Packed::any_between)).
+fn direct_light(
+    scene: &PackedScene,
+    hit: &Hit,
+    albedo: DVec3,
+    epsilon: f64,
+) -> DVec3 {
     let light = &scene.light;
     let to_light = light.position - hit.point;
     let d2 = to_light.length_squared();
@@ -75,7 +81,7 @@ fn direct_light(scene: &Scene, hit: &Hit, albedo: DVec3, epsilon: f64) -> DVec3 
     }
     rays::count(); // the shadow ray
     let origin = hit.point + epsilon * hit.normal;
-    if scene.spheres.any_between(light.position, origin) {
+    if scene.packed.any_between(light.position, origin) {
         return DVec3::ZERO;
     }
     albedo * (light.power * cos / (4.0 * PI * PI * d2))
@@ -89,7 +95,7 @@ impl Path for LightPath {
     // ANCHOR: bounce
     /// What [`radiance`](crate::radiance) does in one turn of its loop, once the
     /// hit is known.
-    fn bounce(&mut self, scene: &Scene, hit: Option<Hit<'_>>) {
+    fn bounce(&mut self, scene: &PackedScene, hit: Option<Hit<'_>>) {
         // The path ends here, unless a next ray is chosen below.
         let (Some(ray), Some(hit)) = (self.ray.take(), hit) else {
             return;
@@ -132,7 +138,7 @@ impl Stage8 {
     /// path.
     pub fn mean_radiance_fast(
         &self,
-        scene: &Scene,
+        scene: &PackedScene,
         ray: Ray,
         x: u32,
         y: u32,

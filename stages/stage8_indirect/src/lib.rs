@@ -12,14 +12,18 @@
 mod fast;
 mod mistakes;
 mod options;
+pub mod packed;
+mod packed_scene;
 mod path;
 mod roulette;
 pub mod sampler_check;
 mod sampling;
 mod scene;
+pub mod side_by_side;
 
 pub use mistakes::Mistake;
 pub use options::Options;
+pub use packed_scene::PackedScene;
 pub use path::radiance;
 pub use roulette::survives;
 pub use sampling::{cosine_direction, tangent_frame};
@@ -28,7 +32,6 @@ pub use scene::{POWER, scene};
 use std::time::Duration;
 
 use common::{CameraRays, DVec3, Material, Stage};
-use stage2_spheres::Scene;
 use stage4_shadows::EPSILON;
 
 /// Paths per pixel of a default run: Figure 11.
@@ -71,10 +74,10 @@ impl Default for Stage8 {
 
 impl Stage for Stage8 {
     const NAME: &'static str = "stage8_indirect";
-    type Scene = Scene;
+    type Scene = PackedScene;
 
-    fn scene(&self) -> Scene {
-        scene()
+    fn scene(&self) -> PackedScene {
+        PackedScene::new(scene())
     }
 
     fn shades(&self, material: &Material) -> bool {
@@ -85,7 +88,13 @@ impl Stage for Stage8 {
     }
 
     /// The mean radiance of `samples` paths through the pixel's centre.
-    fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+    fn pixel(
+        &self,
+        scene: &PackedScene,
+        camera: &CameraRays,
+        x: u32,
+        y: u32,
+    ) -> DVec3 {
         let ray = camera.through_pixel(x, y);
         if let Some(mistake) = self.mistake {
             return self.mean_radiance_with(mistake, scene, ray, x, y);
@@ -99,7 +108,7 @@ impl Stage for Stage8 {
 
     fn summary(
         &self,
-        _scene: &Scene,
+        _scene: &PackedScene,
         _width: u32,
         _height: u32,
         elapsed: Duration,

@@ -106,7 +106,8 @@ fn check(light: DVec3, bounces: u32, samples: u32) -> f64 {
         samples,
         ..Stage8::default()
     };
-    let image = render_scene(&stage, &scene, SIZE, SIZE, 2);
+    let packed = stage8_indirect::PackedScene::new(scene.clone());
+    let image = render_scene(&stage, &packed, SIZE, SIZE, 2);
     let level = expected(&scene, SIZE / 2, SIZE / 2);
     let (all, low, high) = (0..SIZE, 0..SIZE / 2, SIZE / 2..SIZE);
     let regions = [
@@ -188,7 +189,8 @@ fn russian_roulette_changes_the_noise_not_the_mean() {
         roulette: true,
         ..Stage8::default()
     };
-    let image = render_scene(&stage, &scene, SIZE, SIZE, 2);
+    let packed = stage8_indirect::PackedScene::new(scene.clone());
+    let image = render_scene(&stage, &packed, SIZE, SIZE, 2);
     let (mean, standard_error) = residual(&image, &scene);
     assert!(
         mean.abs() < 5.0 * standard_error + 1e-6,

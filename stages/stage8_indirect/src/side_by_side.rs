@@ -5,14 +5,13 @@
 //! scene query. Paths of the same pixel do not depend on each other, so following
 //! several of them in turn, one bounce of each, gives the processor independent
 //! work to do while it waits; and their rays, four at a time, fill the lanes of one
-//! SIMD query ([`Spheres::closest_of_four`](crate::Spheres::closest_of_four)). The
+//! SIMD query ([`Packed::closest_of_four`](crate::packed::Packed::closest_of_four)). The
 //! light each path gathers is the same as if it were followed alone. The book's
 //! appendix on speed has the measurements.
 
-use crate::hit::Hit;
-use crate::ray::Ray;
-use crate::rays;
-use crate::scene::Scene;
+use common::{Hit, Ray, rays};
+
+use crate::packed_scene::PackedScene;
 
 /// How many paths to follow side by side, a multiple of four. Measured on the
 /// course's machine (figure 12, 512 x 512): 4 give 0.054 s per sample, 8 give
@@ -26,7 +25,7 @@ pub trait Path {
 
     /// What the path does at the hit its ray found (`None`: the ray left the
     /// scene): gather light, and choose its next ray or end.
-    fn bounce(&mut self, scene: &Scene, hit: Option<Hit<'_>>);
+    fn bounce(&mut self, scene: &PackedScene, hit: Option<Hit<'_>>);
 }
 
 // ANCHOR: follow
@@ -37,7 +36,7 @@ pub trait Path {
 /// # Panics
 ///
 /// If there are more than [`SIDE_BY_SIDE`] paths, or none.
-pub fn follow<P: Path>(scene: &Scene, paths: &mut [P]) {
+pub fn follow<P: Path>(scene: &PackedScene, paths: &mut [P]) {
     assert!(
         (1..=SIDE_BY_SIDE).contains(&paths.len()),
         "1 to {SIDE_BY_SIDE} paths side by side"
@@ -68,7 +67,7 @@ pub fn follow<P: Path>(scene: &Scene, paths: &mut [P]) {
             let lanes = 4 * chunk..4 * chunk + 4;
             if going[lanes.clone()].contains(&true) {
                 let four: &[Ray; 4] = rays[lanes].try_into().expect("four lanes");
-                answers.copy_from_slice(&scene.spheres.closest_of_four(four));
+                answers.copy_from_slice(&scene.packed.closest_of_four(four));
             }
         }
         for (lane, path) in paths.iter_mut().enumerate() {

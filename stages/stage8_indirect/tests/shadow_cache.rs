@@ -9,7 +9,8 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use common::{DVec3, Material, Sphere, Spheres};
+use common::{DVec3, Material, Sphere};
+use stage8_indirect::packed::Packed;
 
 /// The system allocator, counting the allocations made.
 struct Counting;
@@ -40,7 +41,7 @@ fn shadow_queries_about_many_lights_do_not_allocate() {
             Sphere::new("", center, 3.0, Material::Mirror)
         })
         .collect();
-    let spheres = Spheres::from(list);
+    let spheres = Packed::of(&list);
     let point = DVec3::new(0.0, -10.0, -20.0);
     let first = DVec3::new(0.0, 30.0, 0.0);
     let mut blocked = spheres.any_between(first, point); // builds the cache
