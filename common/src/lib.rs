@@ -1,15 +1,15 @@
-//! What no chapter of the course is about, written once for every stage.
+//! What every stage stands on, written once: chapter 1's ground and the tool shell.
 //!
-//! The vector type (glam's [`DVec3`]), rays, spheres and their intersection, Part
-//! I's scene of spheres and its closest hit, the course camera, the linear-RGB
-//! image and its output, the parallel render loop, the command line every stage
-//! shares, scene files ([`SceneFile`], read into a chapter's scene through
-//! [`CourseScene`]), and a stable pixel hash. The shading, which is what each
-//! chapter teaches, lives in the stage crates, and so do the scenes of Part II and
-//! their geometry: chapter 9's scene adds a pixel filter, chapter 13's its meshes
-//! (triangles, models, the hit on a triangle), chapter 14 its tree, chapter 15 its
-//! textures and pictures. Scene files describe those parts ([`scene_file::MeshFile`],
-//! [`scene_file::TextureFile`]); the chapters make them.
+//! Chapter 1's ground: the vector type (glam's [`DVec3`]), rays, the course camera,
+//! spheres and their intersection, the hit, and chapter 1's scene of spheres
+//! ([`Scene`], whose hit is the first sphere a ray meets). The tool shell: the
+//! linear-RGB image and its output, the parallel render loop, the command line
+//! every stage shares, scene files ([`SceneFile`], read into a chapter's scene
+//! through [`CourseScene`]; meshes and textures as [`scene_file::MeshFile`] and
+//! [`scene_file::TextureFile`]), random numbers and a stable pixel hash. Every
+//! later chapter's code lives in its stage crate: chapter 2's closest hit, the
+//! shading, chapter 7's encoding, the scenes of Part II and their geometry, and
+//! Appendix A's fast engine (beside chapter 8).
 
 pub mod allocator;
 pub mod camera;
