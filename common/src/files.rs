@@ -30,7 +30,7 @@ impl fmt::Display for LoadError {
 impl std::error::Error for LoadError {}
 
 impl LoadError {
-    /// The same error, its message starting with `what` ("meshes[0]", a scene
+    /// The same error, its message starting with `what` (`meshes[0]`, a scene
     /// file's path): where the trouble is.
     pub fn within(self, what: &str) -> LoadError {
         match self {
