@@ -2,11 +2,11 @@
 
 use common::random::{PixelRng, mix, path_seed};
 
+// ANCHOR: camera_stream
 /// Tells the camera's stream apart from the path's: one more mixing with this
 /// constant (the first 64 bits of the fractional part of pi).
 pub const CAMERA: u64 = 0x243f_6a88_85a3_08d3;
 
-// ANCHOR: camera_stream
 /// The stream of the camera's choices for sample `sample` of pixel (x, y): where
 /// in the pixel the path starts (chapter 9) and where on the lens (chapter 11).
 /// It is another stream than the path's own (`PixelRng::new`, made from
