@@ -9,10 +9,10 @@ use stage13_meshes::{Hit, Surface};
 use crate::Scene;
 
 // ANCHOR: sphere_uv
-/// The texture coordinates of `point` on the sphere, as on a
-/// globe: `u` the longitude, from 0 to 1 around the vertical axis, 0.5 facing
-/// +z (the course's camera) and growing towards +x; `v` the latitude, from 0 at
-/// the bottom (-y) to 1 at the top.
+/// The texture coordinates of `point` on the sphere, as on a globe: `u` the
+/// longitude, from 0 to 1 around the vertical axis, 0.5 facing +z (the course's
+/// camera) and growing towards +x; `v` the latitude, from 0 at the bottom (-y) to
+/// 1 at the top.
 pub fn sphere_uv(sphere: &Sphere, point: DVec3) -> DVec2 {
     let n = sphere.normal(point);
     let longitude = libm::atan2(n.x, n.z); // from -pi to pi, 0 facing +z
@@ -24,10 +24,10 @@ pub fn sphere_uv(sphere: &Sphere, point: DVec3) -> DVec2 {
 
 // ANCHOR: uv
 /// The texture coordinates of the hit: on a sphere, its longitude and latitude
-/// ([`sphere_uv`]); on a triangle, its vertices' coordinates
-/// blended by the barycentric coordinates of the hit, as the normal is. (A mesh
-/// without texture coordinates is refused before rendering if it is textured; it
-/// gets `(0, 0)` here.)
+/// ([`sphere_uv`]); on a triangle, its vertices' coordinates blended by the
+/// barycentric coordinates of the hit, as the normal is. (A mesh without texture
+/// coordinates is refused before rendering if it is textured; it gets `(0, 0)`
+/// here.)
 pub fn uv(scene: &Scene, hit: &Hit) -> DVec2 {
     match hit.surface {
         Surface::Sphere { index } => sphere_uv(&scene.spheres[index], hit.point),
