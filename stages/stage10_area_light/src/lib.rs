@@ -27,7 +27,7 @@ pub use cone::Cone;
 pub use direct::{direct_at, direct_from_lamp};
 pub use lamp::Lamp;
 pub use mistakes::Mistake;
-pub use options::{LampOption, Options};
+pub use options::{Flags, Options};
 pub use path::radiance;
 pub use scene::{LAMP_RADIUS, scene};
 

@@ -1,10 +1,10 @@
-//! The command line of `stage10_area_light`: the options every stage shares,
-//! chapters 8 and 9's, and this chapter's own.
+//! The command line of `stage10_area_light`: the options every stage shares, the
+//! chapter's [`Flags`] (chapter 9's and the lamp's size, which every later stage
+//! keeps), and this chapter's own.
 
 use clap::{Args, Parser};
 use common::cli::{self, CommonArgs, StageCommand};
-use stage4_shadows::Offset;
-use stage9_antialiasing::{FilterOption, PathOptions};
+use stage9_antialiasing::SAMPLES;
 
 use crate::{Mistake, Stage10};
 
@@ -25,21 +25,9 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How many paths, and their random numbers.
+    /// The chapter's flags, which every later stage keeps.
     #[command(flatten)]
-    pub paths: PathOptions,
-
-    /// Where rays leaving a surface start.
-    #[command(flatten)]
-    pub offset: Offset,
-
-    /// The pixel filter.
-    #[command(flatten)]
-    pub filter: FilterOption,
-
-    /// The lamp's size.
-    #[command(flatten)]
-    pub lamp: LampOption,
+    pub flags: Flags,
 
     /// Gather the lamp's light only when a bounce happens to meet it, without
     /// shadow rays: the same image on average, far noisier
@@ -66,9 +54,9 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage10 {
         Stage10 {
-            paths: self.paths.paths(&self.offset),
-            filter: self.filter.filter(),
-            lamp_radius: self.lamp.lamp_radius,
+            paths: self.flags.paths(SAMPLES),
+            filter: self.flags.filter(),
+            lamp_radius: self.flags.lamp_radius,
             by_chance: self.by_chance,
             mistake: self.mistake,
         }
@@ -79,13 +67,27 @@ impl StageCommand for Options {
     }
 }
 
-/// The size of the chapter's lamp, chosen on the command line: an option of
-/// chapters 10 to 12.
+/// Chapter 10's flags, which every later stage keeps: chapter 9's (the offset, the
+/// paths, the filter) and the size of the lamp.
 #[derive(Args, Clone, Copy, Debug)]
-pub struct LampOption {
+#[group(skip)]
+pub struct Flags {
+    /// The flags of the chapters before.
+    #[command(flatten)]
+    pub earlier: stage9_antialiasing::Flags,
+
     /// The radius of the chapter's lamp; 0 makes it chapter 9's point light
     /// [default: 5]. A --scene file gives its own
     #[arg(long, value_name = "R", allow_negative_numbers = true,
           value_parser = cli::length, conflicts_with = "scene")]
     pub lamp_radius: Option<f64>,
+}
+
+/// Chapter 10's flags read as the earlier chapters' too (`flags.epsilon`, chapter 4's).
+impl std::ops::Deref for Flags {
+    type Target = stage9_antialiasing::Flags;
+
+    fn deref(&self) -> &Self::Target {
+        &self.earlier
+    }
 }

@@ -19,7 +19,7 @@ mod scene;
 
 pub use lens::{Lens, disc_point, through_lens};
 pub use mistakes::Mistake;
-pub use options::{LensOptions, Options};
+pub use options::{Flags, Options};
 pub use scene::{APERTURE_RADIUS, FOCUS_DISTANCE, scene};
 
 use std::time::Duration;

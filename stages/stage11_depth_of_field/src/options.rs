@@ -1,11 +1,10 @@
 //! The command line of `stage11_depth_of_field`: the options every stage shares,
-//! chapters 8 to 10's, and this chapter's own.
+//! the chapter's [`Flags`] (chapter 10's and the lens, which every later stage
+//! keeps), and this chapter's own.
 
 use clap::{Args, Parser};
 use common::cli::{self, CommonArgs, StageCommand};
-use stage4_shadows::Offset;
-use stage9_antialiasing::{FilterOption, PathOptions};
-use stage10_area_light::LampOption;
+use stage9_antialiasing::SAMPLES;
 
 use crate::{Mistake, Stage11};
 
@@ -26,25 +25,9 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How many paths, and their random numbers.
+    /// The chapter's flags, which every later stage keeps.
     #[command(flatten)]
-    pub paths: PathOptions,
-
-    /// Where rays leaving a surface start.
-    #[command(flatten)]
-    pub offset: Offset,
-
-    /// The pixel filter.
-    #[command(flatten)]
-    pub filter: FilterOption,
-
-    /// The lamp's size.
-    #[command(flatten)]
-    pub lamp: LampOption,
-
-    /// The lens.
-    #[command(flatten)]
-    pub lens: LensOptions,
+    pub flags: Flags,
 
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
@@ -66,12 +49,8 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage11 {
         Stage11 {
-            paths: self.paths.paths(&self.offset),
-            filter: self.filter.filter(),
-            aperture_radius: self.lens.aperture,
-            focus_distance: self.lens.focus,
-            lamp_radius: self.lamp.lamp_radius,
             mistake: self.mistake,
+            ..self.flags.stage11(SAMPLES)
         }
     }
 
@@ -80,10 +59,15 @@ impl StageCommand for Options {
     }
 }
 
-/// The lens of the chapter's scene, chosen on the command line: options of chapters
-/// 11 and 12.
+/// Chapter 11's flags, which every later stage keeps: chapter 10's (the offset, the
+/// paths, the filter, the lamp) and the lens.
 #[derive(Args, Clone, Copy, Debug)]
-pub struct LensOptions {
+#[group(skip)]
+pub struct Flags {
+    /// The flags of the chapters before.
+    #[command(flatten)]
+    pub earlier: stage10_area_light::Flags,
+
     /// The radius of the chapter's lens aperture; 0 makes it chapter 10's pinhole
     /// [default: 1.5]. A --scene file gives its own
     #[arg(long, value_name = "R", allow_negative_numbers = true,
@@ -95,4 +79,28 @@ pub struct LensOptions {
     #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = cli::distance,
           conflicts_with = "scene")]
     pub focus: Option<f64>,
+}
+
+impl Flags {
+    /// Chapter 11's stage as these flags set it up, `samples` paths per pixel unless
+    /// `--samples` says otherwise, without a mistake.
+    pub fn stage11(&self, samples: u32) -> Stage11 {
+        Stage11 {
+            paths: self.paths(samples),
+            filter: self.filter(),
+            aperture_radius: self.aperture,
+            focus_distance: self.focus,
+            lamp_radius: self.lamp_radius,
+            mistake: None,
+        }
+    }
+}
+
+/// Chapter 11's flags read as the earlier chapters' too (`flags.epsilon`, chapter 4's).
+impl std::ops::Deref for Flags {
+    type Target = stage10_area_light::Flags;
+
+    fn deref(&self) -> &Self::Target {
+        &self.earlier
+    }
 }

@@ -24,6 +24,8 @@ pub use mistakes::Mistake;
 pub use options::Options;
 pub use path::radiance;
 pub use scene::{FURNACE_RADIANCE, FURNACE_RADIUS, furnace, scene};
+/// The flags every later stage keeps: stage11_depth_of_field's, since chapter 12 adds none.
+pub use stage11_depth_of_field::Flags;
 
 use std::time::Duration;
 

@@ -1,14 +1,11 @@
-//! The command line of `stage12_fresnel`: the options every stage shares, chapters
-//! 8 to 11's, and this chapter's own.
+//! The command line of `stage12_fresnel`: the options every stage shares, chapter
+//! 11's flags, and this chapter's own.
 
 use clap::Parser;
 use common::cli::{self, CommonArgs, StageCommand};
-use stage4_shadows::Offset;
-use stage9_antialiasing::{FilterOption, PathOptions};
-use stage10_area_light::LampOption;
-use stage11_depth_of_field::{LensOptions, Stage11};
+use stage9_antialiasing::SAMPLES;
 
-use crate::{Mistake, Stage12};
+use crate::{Flags, Mistake, Stage12};
 
 /// Chapter 12, Fresnel: glass that reflects as well as refracts.
 ///
@@ -26,25 +23,10 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How many paths, and their random numbers.
+    /// The flags of the chapters before (chapter 11's); this chapter adds none that
+    /// later stages keep.
     #[command(flatten)]
-    pub paths: PathOptions,
-
-    /// Where rays leaving a surface start.
-    #[command(flatten)]
-    pub offset: Offset,
-
-    /// The pixel filter.
-    #[command(flatten)]
-    pub filter: FilterOption,
-
-    /// The lamp's size.
-    #[command(flatten)]
-    pub lamp: LampOption,
-
-    /// The lens.
-    #[command(flatten)]
-    pub lens: LensOptions,
+    pub flags: Flags,
 
     /// Render a glass ball inside a furnace, a sphere glowing evenly all around it,
     /// instead of the chapter's scene: glass that loses or makes no light vanishes
@@ -65,14 +47,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage12 {
         Stage12 {
-            chapter11: Stage11 {
-                paths: self.paths.paths(&self.offset),
-                filter: self.filter.filter(),
-                aperture_radius: self.lens.aperture,
-                focus_distance: self.lens.focus,
-                lamp_radius: self.lamp.lamp_radius,
-                mistake: None,
-            },
+            chapter11: self.flags.stage11(SAMPLES),
             furnace: self.furnace,
             mistake: self.mistake,
         }

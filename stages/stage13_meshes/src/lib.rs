@@ -36,7 +36,7 @@ pub use light::{above, direct_at, direct_from_lamp, direct_light};
 pub use mesh::{Accelerator, Mesh};
 pub use meshes::Scene;
 pub use mistakes::{Mistake, path_through_the_plane};
-pub use options::Options;
+pub use options::{Flags, Options};
 pub use path::{Seen, path, radiance};
 pub use scene::{Centre, ICOSPHERE_SUBDIVISIONS, TEAPOT_STEPS, in_room, scene};
 pub use side::leaves;

@@ -1,12 +1,9 @@
-//! The command line of `stage13_meshes`: the options every stage shares, chapters 8
-//! to 12's, and this chapter's own.
+//! The command line of `stage13_meshes`: the options every stage shares, the
+//! chapter's [`Flags`] (chapter 12's and the model, which every later stage keeps),
+//! and this chapter's own.
 
-use clap::Parser;
+use clap::{Args, Parser};
 use common::cli::{CommonArgs, StageCommand};
-use stage4_shadows::Offset;
-use stage9_antialiasing::{FilterOption, PathOptions};
-use stage10_area_light::LampOption;
-use stage11_depth_of_field::{LensOptions, Stage11};
 use stage12_fresnel::Stage12;
 
 use crate::{Centre, Mistake, Stage13};
@@ -20,30 +17,31 @@ use crate::{Centre, Mistake, Stage13};
 /// makes it fast.
 #[derive(Parser)]
 #[command(name = "stage13_meshes", version)]
+#[command(mut_arg("samples", |a| {
+    a.help("Paths per pixel, averaged [default: 4, since every ray tests every triangle]")
+}))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How many paths, and their random numbers.
+    /// The chapter's flags, which every later stage keeps.
     #[command(flatten)]
-    pub paths: PathOptions,
+    pub flags: Flags,
 
-    /// Where rays leaving a surface start.
-    #[command(flatten)]
-    pub offset: Offset,
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
+}
 
-    /// The pixel filter.
+/// Chapter 13's flags, which every later stage keeps: chapter 12's (the offset, the
+/// paths, the filter, the lamp, the lens) and the model in the middle of the room.
+#[derive(Args, Clone, Copy, Debug)]
+#[group(skip)]
+pub struct Flags {
+    /// The flags of the chapters before.
     #[command(flatten)]
-    pub filter: FilterOption,
-
-    /// The lamp's size.
-    #[command(flatten)]
-    pub lamp: LampOption,
-
-    /// The lens.
-    #[command(flatten)]
-    pub lens: LensOptions,
+    pub earlier: stage12_fresnel::Flags,
 
     /// What stands in the middle of the chapter's room
     #[arg(
@@ -60,25 +58,20 @@ pub struct Options {
     #[arg(long, value_name = "N", conflicts_with = "scene",
           value_parser = clap::value_parser!(u32).range(0..=128))]
     pub detail: Option<u32>,
-
-    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
-    #[arg(long, value_name = "NAME")]
-    pub mistake: Option<Mistake>,
 }
 
-impl Options {
-    /// Chapter 12's stage, as these options set it up.
-    pub fn chapter12(&self) -> Stage12 {
-        Stage12 {
-            chapter11: Stage11 {
-                paths: self.paths.paths_by_default(&self.offset, BARE_SAMPLES),
-                filter: self.filter.filter(),
-                aperture_radius: self.lens.aperture,
-                focus_distance: self.lens.focus,
-                lamp_radius: self.lamp.lamp_radius,
+impl Flags {
+    /// Chapter 13's stage as these flags set it up, `samples` paths per pixel unless
+    /// `--samples` says otherwise, without a mistake.
+    pub fn stage13(&self, samples: u32) -> Stage13 {
+        Stage13 {
+            chapter12: Stage12 {
+                chapter11: self.earlier.stage11(samples),
+                furnace: false,
                 mistake: None,
             },
-            furnace: false,
+            centre: self.model,
+            detail: self.detail,
             mistake: None,
         }
     }
@@ -93,15 +86,13 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage13 {
         Stage13 {
-            chapter12: self.chapter12(),
-            centre: self.model,
-            detail: self.detail,
             mistake: self.mistake,
+            ..self.flags.stage13(BARE_SAMPLES)
         }
     }
 
     fn note(&self) -> Option<String> {
-        let bare = self.paths.samples.is_none() && self.common.scene.is_none();
+        let bare = self.flags.samples.is_none() && self.common.scene.is_none();
         bare.then(|| {
             format!(
                 "{BARE_SAMPLES} paths per pixel, for a first look; the chapter's figure has {FIGURE_SAMPLES}: cargo run --release -p stage13_meshes -- --samples {FIGURE_SAMPLES} (about five minutes on two cores)"
@@ -119,3 +110,12 @@ pub const BARE_SAMPLES: u32 = 4;
 
 /// Paths per pixel of the chapter's figure.
 pub const FIGURE_SAMPLES: u32 = 16;
+
+/// Chapter 13's flags read as the earlier chapters' too (`flags.epsilon`, chapter 4's).
+impl std::ops::Deref for Flags {
+    type Target = stage12_fresnel::Flags;
+
+    fn deref(&self) -> &Self::Target {
+        &self.earlier
+    }
+}

@@ -22,6 +22,8 @@ pub use aabb::Aabb;
 pub use bvh::Bvh;
 pub use mistakes::Mistake;
 pub use options::Options;
+/// The flags every later stage keeps: stage13_meshes's, since chapter 14 adds none.
+pub use stage13_meshes::Flags;
 
 use std::sync::Arc;
 use std::time::Duration;

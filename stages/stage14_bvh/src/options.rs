@@ -1,17 +1,11 @@
-//! The command line of `stage14_bvh`: the options every stage shares, chapters 8
-//! to 13's, and this chapter's own.
+//! The command line of `stage14_bvh`: the options every stage shares, chapter
+//! 13's flags, and this chapter's own.
 
 use clap::Parser;
 use common::cli::{CommonArgs, StageCommand};
-use stage4_shadows::Offset;
-use stage9_antialiasing::{FilterOption, PathOptions};
-use stage10_area_light::LampOption;
-use stage11_depth_of_field::{LensOptions, Stage11};
-use stage12_fresnel::Stage12;
+use stage9_antialiasing::SAMPLES;
 
-use stage13_meshes::{Centre, Stage13};
-
-use crate::{Mistake, Stage14};
+use crate::{Flags, Mistake, Stage14};
 
 /// Chapter 14, a bounding volume hierarchy over each mesh.
 ///
@@ -19,46 +13,16 @@ use crate::{Mistake, Stage14};
 /// renders/stage14_bvh.png. Every image is chapter 13's, bit for bit, sooner.
 #[derive(Parser)]
 #[command(name = "stage14_bvh", version)]
+#[command(mut_arg("model", |a| a.default_value("bunny")))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How many paths, and their random numbers.
+    /// The flags of the chapters before (chapter 13's); this chapter adds none that
+    /// later stages keep.
     #[command(flatten)]
-    pub paths: PathOptions,
-
-    /// Where rays leaving a surface start.
-    #[command(flatten)]
-    pub offset: Offset,
-
-    /// The pixel filter.
-    #[command(flatten)]
-    pub filter: FilterOption,
-
-    /// The lamp's size.
-    #[command(flatten)]
-    pub lamp: LampOption,
-
-    /// The lens.
-    #[command(flatten)]
-    pub lens: LensOptions,
-
-    /// What stands in the middle of the chapter's room
-    #[arg(
-        long,
-        value_name = "MODEL",
-        default_value = "bunny",
-        conflicts_with = "scene"
-    )]
-    pub model: Centre,
-
-    /// How finely the teapot or the icosphere is made: squares along each side of a
-    /// teapot patch (1 to 128, default 4), or subdivisions of the icosphere (0 to 7,
-    /// default 2)
-    #[arg(long, value_name = "N", conflicts_with = "scene",
-          value_parser = clap::value_parser!(u32).range(0..=128))]
-    pub detail: Option<u32>,
+    pub flags: Flags,
 
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
@@ -72,24 +36,6 @@ pub struct Options {
     pub check_tree: Option<u32>,
 }
 
-impl Options {
-    /// Chapter 12's stage, as these options set it up.
-    pub fn chapter12(&self) -> Stage12 {
-        Stage12 {
-            chapter11: Stage11 {
-                paths: self.paths.paths(&self.offset),
-                filter: self.filter.filter(),
-                aperture_radius: self.lens.aperture,
-                focus_distance: self.lens.focus,
-                lamp_radius: self.lamp.lamp_radius,
-                mistake: None,
-            },
-            furnace: false,
-            mistake: None,
-        }
-    }
-}
-
 impl StageCommand for Options {
     type Stage = Stage14;
 
@@ -99,12 +45,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage14 {
         Stage14 {
-            chapter13: Stage13 {
-                chapter12: self.chapter12(),
-                centre: self.model,
-                detail: self.detail,
-                mistake: None,
-            },
+            chapter13: self.flags.stage13(SAMPLES),
             mistake: self.mistake,
         }
     }

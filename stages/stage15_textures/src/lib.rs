@@ -22,7 +22,7 @@ mod textured;
 mod uv;
 
 pub use mistakes::Mistake;
-pub use options::Options;
+pub use options::{Flags, Options};
 pub use path::{LookUp, path, radiance};
 pub use picture::Picture;
 pub use scene::{Pattern, dressed, scene};

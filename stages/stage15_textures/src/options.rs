@@ -1,15 +1,9 @@
 //! The command line of `stage15_textures`: the options every stage shares,
-//! chapters 8 to 14's, and this chapter's own.
+//! the chapter's [`Flags`] (chapter 14's and the texture), and this chapter's own.
 
-use clap::Parser;
+use clap::{Args, Parser};
 use common::cli::{CommonArgs, StageCommand};
-use stage4_shadows::Offset;
-use stage9_antialiasing::{FilterOption, PathOptions};
-use stage10_area_light::LampOption;
-use stage11_depth_of_field::{LensOptions, Stage11};
-use stage12_fresnel::Stage12;
-
-use stage13_meshes::{Centre, Stage13};
+use stage9_antialiasing::SAMPLES;
 use stage14_bvh::Stage14;
 
 use crate::{Mistake, Pattern, Stage15};
@@ -21,46 +15,29 @@ use crate::{Mistake, Pattern, Stage15};
 /// chapter 14's image, bit for bit.
 #[derive(Parser)]
 #[command(name = "stage15_textures", version)]
+#[command(mut_arg("model", |a| a.default_value("sphere")))]
 pub struct Options {
     /// The options every stage shares.
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How many paths, and their random numbers.
+    /// The chapter's flags, which a later stage would keep.
     #[command(flatten)]
-    pub paths: PathOptions,
+    pub flags: Flags,
 
-    /// Where rays leaving a surface start.
+    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
+    #[arg(long, value_name = "NAME")]
+    pub mistake: Option<Mistake>,
+}
+
+/// Chapter 15's flags: chapter 14's (the offset, the paths, the filter, the lamp,
+/// the lens, the model) and what the centre of the room wears.
+#[derive(Args, Clone, Copy, Debug)]
+#[group(skip)]
+pub struct Flags {
+    /// The flags of the chapters before.
     #[command(flatten)]
-    pub offset: Offset,
-
-    /// The pixel filter.
-    #[command(flatten)]
-    pub filter: FilterOption,
-
-    /// The lamp's size.
-    #[command(flatten)]
-    pub lamp: LampOption,
-
-    /// The lens.
-    #[command(flatten)]
-    pub lens: LensOptions,
-
-    /// What stands in the middle of the chapter's room
-    #[arg(
-        long,
-        value_name = "MODEL",
-        default_value = "sphere",
-        conflicts_with = "scene"
-    )]
-    pub model: Centre,
-
-    /// How finely the teapot or the icosphere is made: squares along each side of a
-    /// teapot patch (1 to 128, default 4), or subdivisions of the icosphere (0 to 7,
-    /// default 2)
-    #[arg(long, value_name = "N", conflicts_with = "scene",
-          value_parser = clap::value_parser!(u32).range(0..=128))]
-    pub detail: Option<u32>,
+    pub earlier: stage14_bvh::Flags,
 
     /// What the centre of the chapter's room wears: the test card, or a checker
     #[arg(
@@ -70,27 +47,14 @@ pub struct Options {
         conflicts_with = "scene"
     )]
     pub texture: Pattern,
-
-    /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
-    #[arg(long, value_name = "NAME")]
-    pub mistake: Option<Mistake>,
 }
 
-impl Options {
-    /// Chapter 12's stage, as these options set it up.
-    pub fn chapter12(&self) -> Stage12 {
-        Stage12 {
-            chapter11: Stage11 {
-                paths: self.paths.paths(&self.offset),
-                filter: self.filter.filter(),
-                aperture_radius: self.lens.aperture,
-                focus_distance: self.lens.focus,
-                lamp_radius: self.lamp.lamp_radius,
-                mistake: None,
-            },
-            furnace: false,
-            mistake: None,
-        }
+/// Chapter 15's flags read as the earlier chapters' too.
+impl std::ops::Deref for Flags {
+    type Target = stage14_bvh::Flags;
+
+    fn deref(&self) -> &Self::Target {
+        &self.earlier
     }
 }
 
@@ -104,15 +68,10 @@ impl StageCommand for Options {
     fn stage(&self) -> Stage15 {
         Stage15 {
             chapter14: Stage14 {
-                chapter13: Stage13 {
-                    chapter12: self.chapter12(),
-                    centre: self.model,
-                    detail: self.detail,
-                    mistake: None,
-                },
+                chapter13: self.flags.stage13(SAMPLES),
                 mistake: None,
             },
-            pattern: self.texture,
+            pattern: self.flags.texture,
             mistake: self.mistake,
         }
     }

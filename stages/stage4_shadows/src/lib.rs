@@ -16,7 +16,7 @@ mod options;
 mod shading;
 
 pub use mistakes::Mistake;
-pub use options::{Offset, Options};
+pub use options::{Flags, Options};
 pub use shading::{direct_light, light_visible, radiance};
 /// Chapter 3's scene: only the shading changes.
 pub use stage3_colors::scene;

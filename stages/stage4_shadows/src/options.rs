@@ -22,9 +22,9 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// Where rays leaving a surface start.
+    /// The chapter's flags, which every later stage keeps.
     #[command(flatten)]
-    pub offset: Offset,
+    pub flags: Flags,
 
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
@@ -40,7 +40,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage4 {
         Stage4 {
-            epsilon: self.offset.epsilon,
+            epsilon: self.flags.epsilon,
             mistake: self.mistake,
         }
     }
@@ -50,9 +50,11 @@ impl StageCommand for Options {
     }
 }
 
-/// The offset of the rays that leave a surface: an option of chapters 4 to 8.
+/// Chapter 4's flags, which every later stage keeps (each stage's `Flags` is the
+/// stage before it's plus its own): where the rays that leave a surface start.
 #[derive(Args, Clone, Copy, Debug)]
-pub struct Offset {
+#[group(skip)]
+pub struct Flags {
     /// How far from a surface, along its normal, the rays that leave it start
     /// (shadow rays, then reflected and refracted ones); 0 gives the speckle of
     /// Figure 4

@@ -18,6 +18,8 @@ pub use options::Options;
 pub use reflect::reflect;
 pub use scene::{mirror_sphere, on_the_floor, scene};
 pub use shading::radiance;
+/// The flags every later stage keeps: stage4_shadows's, since chapter 5 adds none.
+pub use stage4_shadows::Flags;
 
 use common::{CameraRays, DVec3, Material, Stage};
 use stage2_spheres::Scene;

@@ -1,11 +1,10 @@
 //! The command line of `stage5_mirror`: the options every stage shares, and this
 //! chapter's own.
 
-use crate::{Mistake, Stage5};
+use crate::{Flags, Mistake, Stage5};
 use clap::Parser;
 use common::cli::StageCommand;
 use common::cli::{self, CommonArgs};
-use stage4_shadows::Offset;
 
 /// Chapter 5, a mirror: the room reflected in a mirror sphere (Figure 6).
 ///
@@ -21,9 +20,10 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// Where rays leaving a surface start.
+    /// The flags of the chapters before (chapter 4's offset); this chapter adds
+    /// none that later stages keep.
     #[command(flatten)]
-    pub offset: Offset,
+    pub flags: Flags,
 
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
@@ -39,7 +39,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage5 {
         Stage5 {
-            epsilon: self.offset.epsilon,
+            epsilon: self.flags.epsilon,
             mistake: self.mistake,
         }
     }

@@ -24,6 +24,8 @@ pub use reflections::{Reflections, count_reflections};
 pub use refract::refract;
 pub use scene::{IOR, air_bubble, glass_sphere, scene, scene_with_bubble};
 pub use shading::{radiance, through_glass};
+/// The flags every later stage keeps: stage5_mirror's, since chapter 6 adds none.
+pub use stage5_mirror::Flags;
 
 use std::time::Duration;
 

@@ -1,11 +1,10 @@
 //! The command line of `stage6_refraction`: the options every stage shares, and
 //! this chapter's own.
 
-use crate::{Mistake, Stage6};
+use crate::{Flags, Mistake, Stage6};
 use clap::Parser;
 use common::cli::StageCommand;
 use common::cli::{self, CommonArgs};
-use stage4_shadows::Offset;
 
 /// Chapter 6, a glass sphere: the room upside down through refracting glass (Figure
 /// 7).
@@ -22,9 +21,10 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// Where rays leaving a surface start.
+    /// The flags of the chapters before (chapter 4's offset); this chapter adds
+    /// none that later stages keep.
     #[command(flatten)]
-    pub offset: Offset,
+    pub flags: Flags,
 
     /// Put an air bubble (radius 6) inside the glass sphere: light inside the glass
     /// that meets the bubble beyond the critical angle is totally reflected
@@ -45,7 +45,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage6 {
         Stage6 {
-            epsilon: self.offset.epsilon,
+            epsilon: self.flags.epsilon,
             bubble: self.bubble,
             mistake: self.mistake,
         }

@@ -23,6 +23,8 @@ pub use channel::channel;
 pub use mistakes::Mistake;
 pub use options::Options;
 pub use scene::{GAMMA, POWER, scene};
+/// The flags every later stage keeps: stage6_refraction's, since chapter 7 adds none.
+pub use stage6_refraction::Flags;
 pub use stage6_refraction::radiance;
 
 use common::encode::Channel;

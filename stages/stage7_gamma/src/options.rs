@@ -1,11 +1,10 @@
 //! The command line of `stage7_gamma`: the options every stage shares, and this
 //! chapter's own.
 
-use crate::{Mistake, POWER, Stage7};
+use crate::{Flags, Mistake, POWER, Stage7};
 use clap::Parser;
 use common::cli::CommonArgs;
 use common::cli::{self, StageCommand};
-use stage4_shadows::Offset;
 
 /// Chapter 7, gamma correction: chapter 6's scene encoded for the display (Figure
 /// 8).
@@ -22,9 +21,10 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// Where rays leaving a surface start.
+    /// The flags of the chapters before (chapter 4's offset); this chapter adds
+    /// none that later stages keep.
     #[command(flatten)]
-    pub offset: Offset,
+    pub flags: Flags,
 
     /// The light's power; 5e4, chapter 6's, shows what gamma does alone
     #[arg(long, value_name = "WATTS", default_value_t = POWER, allow_negative_numbers = true, value_parser = cli::power)]
@@ -44,7 +44,7 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage7 {
         Stage7 {
-            epsilon: self.offset.epsilon,
+            epsilon: self.flags.epsilon,
             power: self.power,
             mistake: self.mistake,
         }

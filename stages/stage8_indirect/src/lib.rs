@@ -22,7 +22,7 @@ mod scene;
 pub mod side_by_side;
 
 pub use mistakes::Mistake;
-pub use options::Options;
+pub use options::{Flags, Options};
 pub use packed_scene::PackedScene;
 pub use path::radiance;
 pub use roulette::survives;

@@ -27,7 +27,7 @@ pub use camera_stream::camera_stream;
 pub use filter::{box_offset, filter_offset, filter_weight, gaussian_offset};
 pub use magnify::Magnifier;
 pub use mistakes::Mistake;
-pub use options::{FilterKind, FilterOption, Options, PathOptions};
+pub use options::{FilterKind, Flags, Options};
 pub use pixel::{Paths, pixel_point};
 pub use scene::{BOX_WIDTH, SIGMA, Scene, scene};
 

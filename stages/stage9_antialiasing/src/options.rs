@@ -1,11 +1,10 @@
-//! The command line of `stage9_antialiasing`: the options every stage shares,
-//! chapter 8's, and this chapter's own. Chapters 10 to 12 reuse [`PathOptions`] and
-//! [`FilterOption`].
+//! The command line of `stage9_antialiasing`: the options every stage shares, the
+//! chapter's [`Flags`] (chapter 8's and the filter, which every later stage keeps),
+//! and this chapter's own.
 
 use clap::{Args, Parser, ValueEnum};
 use common::Filter;
 use common::cli::{self, CommonArgs, StageCommand};
-use stage4_shadows::Offset;
 
 use crate::magnify::Magnifier;
 use crate::pixel::Paths;
@@ -29,17 +28,9 @@ pub struct Options {
     #[command(flatten)]
     pub common: CommonArgs,
 
-    /// How many paths, and their random numbers.
+    /// The chapter's flags, which every later stage keeps.
     #[command(flatten)]
-    pub paths: PathOptions,
-
-    /// Where rays leaving a surface start.
-    #[command(flatten)]
-    pub offset: Offset,
-
-    /// The pixel filter.
-    #[command(flatten)]
-    pub filter: FilterOption,
+    pub flags: Flags,
 
     /// Draw a part of the image K times larger, each pixel as a K x K block (the
     /// same pixels as the full image): aliasing is too small to see otherwise
@@ -64,53 +55,15 @@ pub struct Options {
     pub check_sampler: Option<u32>,
 }
 
-/// Chapter 8's options for the paths of a pixel, shared by chapters 9 to 12.
+/// Chapter 9's flags, which every later stage keeps: chapter 8's (the offset and
+/// the paths) and the pixel filter.
 #[derive(Args, Clone, Copy, Debug)]
-pub struct PathOptions {
-    /// Paths per pixel, averaged [default: 100; 4 in chapter 13, whose every ray
-    /// tests every triangle]
-    #[arg(long, value_name = "N", allow_negative_numbers = true,
-          value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
-    pub samples: Option<u32>,
+#[group(skip)]
+pub struct Flags {
+    /// The flags of the chapters before.
+    #[command(flatten)]
+    pub earlier: stage8_indirect::Flags,
 
-    /// Seed of the random numbers: the same seed gives the same image, on any
-    /// number of threads
-    #[arg(
-        long,
-        default_value_t = 0,
-        value_name = "S",
-        allow_negative_numbers = true
-    )]
-    pub seed: u64,
-
-    /// End paths at random at diffuse bounces (Russian roulette): faster, unbiased,
-    /// noisier
-    #[arg(long)]
-    pub roulette: bool,
-}
-
-impl PathOptions {
-    /// The paths these options and the offset ask for, 100 per pixel unless
-    /// `--samples` says otherwise.
-    pub fn paths(&self, offset: &Offset) -> Paths {
-        self.paths_by_default(offset, SAMPLES)
-    }
-
-    /// The paths these options and the offset ask for, `samples` per pixel unless
-    /// `--samples` says otherwise.
-    pub fn paths_by_default(&self, offset: &Offset, samples: u32) -> Paths {
-        Paths {
-            samples: self.samples.unwrap_or(samples),
-            seed: self.seed,
-            epsilon: offset.epsilon,
-            roulette: self.roulette,
-        }
-    }
-}
-
-/// The filter of the chapter's scene, chosen on the command line.
-#[derive(Args, Clone, Copy, Debug)]
-pub struct FilterOption {
     /// The pixel filter of the chapter's scene: centre (every path through the
     /// pixel's centre, as in chapter 8), box (spread evenly over the pixel) or
     /// gaussian (sigma 0.5 pixel) [default: the scene's, gaussian]. A --scene file
@@ -119,7 +72,18 @@ pub struct FilterOption {
     pub filter: Option<FilterKind>,
 }
 
-impl FilterOption {
+impl Flags {
+    /// The paths these flags ask for, `samples` per pixel unless `--samples` says
+    /// otherwise.
+    pub fn paths(&self, samples: u32) -> Paths {
+        Paths {
+            samples: self.samples_or(samples),
+            seed: self.seed,
+            epsilon: self.epsilon,
+            roulette: self.roulette,
+        }
+    }
+
     /// The filter asked for, if any.
     pub fn filter(&self) -> Option<Filter> {
         self.filter.map(FilterKind::filter)
@@ -168,8 +132,8 @@ impl StageCommand for Options {
 
     fn stage(&self) -> Stage9 {
         Stage9 {
-            paths: self.paths.paths(&self.offset),
-            filter: self.filter.filter(),
+            paths: self.flags.paths(SAMPLES),
+            filter: self.flags.filter(),
             magnifier: self.magnify.map(|factor| Magnifier {
                 factor,
                 at: self.magnify_at,
@@ -180,5 +144,14 @@ impl StageCommand for Options {
 
     fn cases(count: u32) -> Vec<common::cases::Case> {
         crate::function_check::cases(count)
+    }
+}
+
+/// Chapter 9's flags read as the earlier chapters' too (`flags.epsilon`, chapter 4's).
+impl std::ops::Deref for Flags {
+    type Target = stage8_indirect::Flags;
+
+    fn deref(&self) -> &Self::Target {
+        &self.earlier
     }
 }
