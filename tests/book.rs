@@ -332,23 +332,22 @@ fn every_listing_fits_the_page() {
     );
 }
 
-/// Chapters 9 to 12, Part II.
-fn part_two() -> Vec<(PathBuf, String)> {
-    let mut part: Vec<(PathBuf, String)> = chapters()
-        .into_iter()
-        .filter(|(path, _)| {
-            let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
-            (9..=12).any(|n| name.starts_with(&format!("chapter{n}-")))
+/// Every chapter of the course's list of stages, its page and text.
+fn every_chapter() -> Vec<(PathBuf, String)> {
+    figures::stages::STAGES
+        .iter()
+        .map(|stage| {
+            let path = book().join(stage.chapter.page);
+            let text = std::fs::read_to_string(&path)
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            (path, text)
         })
-        .collect();
-    part.sort();
-    assert_eq!(part.len(), 4, "chapters 9 to 12");
-    part
+        .collect()
 }
 
 #[test]
-fn every_chapter_of_part_two_has_a_diagram_its_mistakes_a_summary_and_exercises() {
-    for (chapter, text) in part_two() {
+fn every_chapter_has_a_diagram_its_mistakes_a_summary_and_exercises() {
+    for (chapter, text) in every_chapter() {
         let shown = chapter.display();
         let section = |title: &str| {
             let start = text
@@ -376,7 +375,7 @@ fn every_chapter_of_part_two_has_a_diagram_its_mistakes_a_summary_and_exercises(
     }
     let summary =
         std::fs::read_to_string(book().join("SUMMARY.md")).expect("SUMMARY.md");
-    for (chapter, _) in part_two() {
+    for (chapter, _) in every_chapter() {
         let name = chapter.file_name().and_then(|n| n.to_str()).expect("name");
         assert!(
             summary.contains(&format!("({name})")),
@@ -386,10 +385,10 @@ fn every_chapter_of_part_two_has_a_diagram_its_mistakes_a_summary_and_exercises(
 }
 
 #[test]
-fn the_part_two_listings_show_the_plain_code() {
-    // Part II runs its chapters' own code: none of chapter 8's fast machinery in
-    // its listings.
-    for (chapter, text) in part_two() {
+fn the_chapters_listings_show_the_plain_code() {
+    // Every chapter's listings are its own plain code: none of Appendix A's fast
+    // machinery.
+    for (chapter, text) in every_chapter() {
         for (target, listing) in listings(&chapter, &text) {
             for word in [
                 "side_by_side",

@@ -18,7 +18,7 @@ fn both_ways(stage: &str, arguments: &[&str]) -> (String, String) {
 #[test]
 fn every_figure_of_a_fast_stage_is_the_same_with_the_chapters_code() {
     let mut compared = 0;
-    for figure in FIGURES {
+    for figure in FIGURES.iter() {
         if !stages::find(figure.stage).expect("stage").fast_engine {
             continue;
         }

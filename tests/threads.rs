@@ -5,7 +5,7 @@ use figures::{FIGURES, stages};
 
 #[test]
 fn every_figure_is_the_same_on_any_number_of_threads() {
-    for figure in FIGURES {
+    for figure in FIGURES.iter() {
         // An odd size, so that rows do not split evenly between threads.
         let mut arguments: Vec<&str> =
             figure.arguments.split_whitespace().collect();

@@ -14,6 +14,7 @@
 pub mod allocator;
 pub mod camera;
 pub mod cases;
+pub mod course;
 pub mod course_scene;
 pub mod encode;
 pub mod feature;

@@ -90,7 +90,7 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
         _ => here.clone(),
     };
     let mut entries = Vec::new();
-    for figure in FIGURES {
+    for figure in FIGURES.iter() {
         let wanted = options.only.is_empty()
             || options.only.iter().any(|f| f == figure.file);
         if !wanted {

@@ -1,10 +1,13 @@
-//! The one list of the course's stages. The figures, the snapshot tests, the thread
-//! tests and the tests of the fast engines all go through it, so a new stage is one
-//! line here (and its figures in [`FIGURES`](crate::FIGURES)).
+//! The one list of the course's chapters: a row for each stage crate, with the
+//! chapter its crate describes (its `chapter.rs`: title, page, the learner's
+//! functions and checks, the figures). The figures, the snapshot, thread and engine
+//! tests, the book's tests and `cargo learn` all go through it, so a new chapter is
+//! its crate, one row here and its page.
 
 use std::time::Instant;
 
 use common::cli::StageCommand;
+use common::course::Chapter;
 use common::hash::pixel_hash;
 use common::render::{self, Watch};
 use common::run::check_scene;
@@ -22,6 +25,8 @@ pub struct StageEntry {
     /// in which case `--plain` runs the chapter's code and must give the same
     /// pixels.
     pub fast_engine: bool,
+    /// The chapter the stage is the code of.
+    pub chapter: &'static Chapter,
     render: fn(&[&str], usize) -> Result<Rendered, FigureError>,
     describe: fn(&[&str]) -> Result<SceneFile, FigureError>,
     accepts: fn(&[&str]) -> bool,
@@ -55,10 +60,14 @@ impl StageEntry {
     }
 }
 
-const fn entry<C: StageCommand>(fast_engine: bool) -> StageEntry {
+const fn entry<C: StageCommand>(
+    chapter: &'static Chapter,
+    fast_engine: bool,
+) -> StageEntry {
     StageEntry {
         name: <C::Stage as Stage>::NAME,
         fast_engine,
+        chapter,
         render: render_with::<C>,
         describe: scene_of::<C>,
         accepts: accepts::<C>,
@@ -67,21 +76,33 @@ const fn entry<C: StageCommand>(fast_engine: bool) -> StageEntry {
 
 /// Every stage, in the book's order.
 pub const STAGES: &[StageEntry] = &[
-    entry::<stage1_light::Options>(false),
-    entry::<stage2_spheres::Options>(false),
-    entry::<stage3_colors::Options>(false),
-    entry::<stage4_shadows::Options>(false),
-    entry::<stage5_mirror::Options>(false),
-    entry::<stage6_refraction::Options>(false),
-    entry::<stage7_gamma::Options>(false),
-    entry::<stage8_indirect::Options>(true),
-    entry::<stage9_antialiasing::Options>(false),
-    entry::<stage10_area_light::Options>(false),
-    entry::<stage11_depth_of_field::Options>(false),
-    entry::<stage12_fresnel::Options>(false),
-    entry::<stage13_meshes::Options>(false),
-    entry::<stage14_bvh::Options>(false),
-    entry::<stage15_textures::Options>(false),
+    entry::<stage1_light::Options>(&stage1_light::chapter::CHAPTER, false),
+    entry::<stage2_spheres::Options>(&stage2_spheres::chapter::CHAPTER, false),
+    entry::<stage3_colors::Options>(&stage3_colors::chapter::CHAPTER, false),
+    entry::<stage4_shadows::Options>(&stage4_shadows::chapter::CHAPTER, false),
+    entry::<stage5_mirror::Options>(&stage5_mirror::chapter::CHAPTER, false),
+    entry::<stage6_refraction::Options>(
+        &stage6_refraction::chapter::CHAPTER,
+        false,
+    ),
+    entry::<stage7_gamma::Options>(&stage7_gamma::chapter::CHAPTER, false),
+    entry::<stage8_indirect::Options>(&stage8_indirect::chapter::CHAPTER, true),
+    entry::<stage9_antialiasing::Options>(
+        &stage9_antialiasing::chapter::CHAPTER,
+        false,
+    ),
+    entry::<stage10_area_light::Options>(
+        &stage10_area_light::chapter::CHAPTER,
+        false,
+    ),
+    entry::<stage11_depth_of_field::Options>(
+        &stage11_depth_of_field::chapter::CHAPTER,
+        false,
+    ),
+    entry::<stage12_fresnel::Options>(&stage12_fresnel::chapter::CHAPTER, false),
+    entry::<stage13_meshes::Options>(&stage13_meshes::chapter::CHAPTER, false),
+    entry::<stage14_bvh::Options>(&stage14_bvh::chapter::CHAPTER, false),
+    entry::<stage15_textures::Options>(&stage15_textures::chapter::CHAPTER, false),
 ];
 
 /// How the course writes an image of the given gamma: chapter 7's channel (with

@@ -357,7 +357,7 @@ fn list(out: &mut dyn Write, copy: Option<&LearnerCopy>) -> Result<(), Failure> 
             ),
         );
     }
-    for chapter in CHAPTERS {
+    for chapter in CHAPTERS.iter() {
         say(
             out,
             &format!(

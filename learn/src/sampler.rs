@@ -4,8 +4,6 @@
 //! density fails it plainly; one written differently but with the right density
 //! passes (its counts differ only by noise).
 
-use common::histogram::{BANDS, BINS, SECTORS};
-
 /// How many standard deviations of the chi-square statistic (after the
 /// Wilson-Hilferty transformation) fail a sampler: 5, a chance of about 3e-7 that a
 /// right one fails.
@@ -65,76 +63,10 @@ pub fn compare(yours: &[u64], reference: &[u64]) -> Fit {
     }
 }
 
-/// Where bin `index` of a histogram of directions is, in words: which axis, and where
-/// about it (`band` says it of the band), or on its wrong side.
-pub fn place(
-    index: usize,
-    axis_name: &str,
-    band: fn(usize, &str) -> String,
-) -> String {
-    let (axis, bin) = (index / BINS, index % BINS);
-    let axis_name = format!("{axis_name} {}", axis + 1);
-    if bin == BINS - 1 {
-        return format!("outside the cone or hemisphere of {axis_name}");
-    }
-    let (ring, sector) = (bin / SECTORS, bin % SECTORS);
-    format!(
-        "{} (sector {} of {SECTORS} around it)",
-        band(ring, &axis_name),
-        sector + 1
-    )
-}
-
-/// The angles of band `band` of equal `sin^2` (a cosine-law sampler's bands).
-pub fn cosine_bands(band: usize) -> (f64, f64) {
-    let edge = |b: usize| libm::asin((b as f64 / BANDS as f64).sqrt()).to_degrees();
-    (edge(band), edge(band + 1))
-}
-
-/// Where bin `index` of a cosine sampler's counts is.
-pub fn cosine_place(index: usize) -> String {
-    place(index, "normal", cosine_band)
-}
-
-/// Where bin `index` of a cone sampler's counts is.
-pub fn cone_place(index: usize) -> String {
-    place(index, "cone", cone_band)
-}
-
-/// Where bin `index` of a grid of points (`common::histogram::grid_bin`) is: its
-/// cell, counted from the bottom left, or outside the grid.
-pub fn grid_place(index: usize) -> String {
-    use common::histogram::CELLS;
-    if index >= CELLS * CELLS {
-        return "outside the square the check counts in".to_string();
-    }
-    let (column, row) = (index % CELLS, index / CELLS);
-    let middle = |v: usize| 2.0 * (v as f64 + 0.5) / CELLS as f64 - 1.0;
-    format!(
-        "near ({:.2}, {:.2}) of the square the check counts in (-1 to 1 each way)",
-        middle(column),
-        middle(row)
-    )
-}
-
-/// A cosine-law band in words: "from 41 to 48 degrees from normal 2".
-pub fn cosine_band(band: usize, axis: &str) -> String {
-    let (from, to) = cosine_bands(band);
-    format!("from {from:.0} to {to:.0} degrees from {axis}")
-}
-
-/// A ring of a cone in words: "in ring 3 of 8 of equal solid angle, from the axis of
-/// cone 2 out".
-pub fn cone_band(band: usize, axis: &str) -> String {
-    format!(
-        "in ring {} of {BANDS} of equal solid angle, counted from the axis of {axis} out to its rim",
-        band + 1
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use common::histogram::cosine_bands;
 
     #[test]
     fn noise_passes_and_a_wrong_density_fails() {

@@ -270,7 +270,10 @@ fn a_monte_carlo_estimate_passes_with_other_noise_and_fails_when_biased_or_noisy
     let result = montecarlo::compare(&converged, &darker, &same);
     assert!(!result.passes());
     assert!(says(
-        &learn::estimate::likely_causes(&result, &learn::chapters::INDIRECT),
+        &learn::estimate::likely_causes(
+            &result,
+            &stage8_indirect::chapter::INDIRECT
+        ),
         "too dark overall"
     ));
 
@@ -278,14 +281,20 @@ fn a_monte_carlo_estimate_passes_with_other_noise_and_fails_when_biased_or_noisy
     let result = montecarlo::compare(&converged, &redder, &same);
     assert!(!result.passes());
     assert!(says(
-        &learn::estimate::likely_causes(&result, &learn::chapters::INDIRECT),
+        &learn::estimate::likely_causes(
+            &result,
+            &stage8_indirect::chapter::INDIRECT
+        ),
         "colours drift"
     ));
 
     let result = montecarlo::compare(&converged, &at(2, 5), &same);
     assert!(!result.passes() && result.noise > 3.0, "{}", result.noise);
     assert!(says(
-        &learn::estimate::likely_causes(&result, &learn::chapters::INDIRECT),
+        &learn::estimate::likely_causes(
+            &result,
+            &stage8_indirect::chapter::INDIRECT
+        ),
         "times as noisy"
     ));
 }

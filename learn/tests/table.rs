@@ -18,7 +18,7 @@ fn repository(relative: &str) -> String {
 
 #[test]
 fn every_function_of_the_table_is_in_its_file() {
-    for chapter in CHAPTERS {
+    for chapter in CHAPTERS.iter() {
         for function in chapter.functions {
             let text = repository(function.file);
             let found = source::find(&text, function.name);
@@ -35,7 +35,7 @@ fn every_function_of_the_table_is_in_its_file() {
 
 #[test]
 fn every_section_of_the_table_is_a_heading_of_its_chapter() {
-    for chapter in CHAPTERS {
+    for chapter in CHAPTERS.iter() {
         let page = repository(&format!("book/src/{}", chapter.page));
         let headings: Vec<&str> = page
             .lines()
@@ -130,7 +130,7 @@ fn an_exact_check_renders_a_scene_that_draws_no_random_number() {
     // A pinhole, a point light, every path through the pixel's centre and no bounce: the
     // reference and a right answer give the same pixels, whatever the order in which the
     // learner's code would draw random numbers.
-    for chapter in CHAPTERS {
+    for chapter in CHAPTERS.iter() {
         for check in chapter.checks {
             let Check::Exact {
                 name,
@@ -172,7 +172,7 @@ fn an_exact_check_renders_a_scene_that_draws_no_random_number() {
 #[test]
 fn every_function_a_learner_writes_has_a_check_of_its_own() {
     let mut unchecked = Vec::new();
-    for chapter in CHAPTERS {
+    for chapter in CHAPTERS.iter() {
         let cased: Vec<&str> = chapter
             .checks
             .iter()
@@ -216,7 +216,7 @@ fn every_function_a_learner_writes_has_a_check_of_its_own() {
 fn the_books_cases_name_only_the_functions_their_check_lists() {
     // And each function a check lists has cases: the book's own code answers them,
     // and none of its answers is a panic.
-    for chapter in CHAPTERS {
+    for chapter in CHAPTERS.iter() {
         for check in chapter.checks {
             let Check::Functions(called) = check else {
                 continue;

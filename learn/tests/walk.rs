@@ -693,7 +693,7 @@ fn a_learner_writes_every_chapter_and_the_check_tells_right_from_wrong() {
     assert_eq!(code, 0, "{text}");
     assert!(text.contains("CameraRays::through_pixel"), "{text}");
 
-    for chapter in CHAPTERS {
+    for chapter in CHAPTERS.iter() {
         let n = chapter.number;
         let chapter_start = Instant::now();
         if n > 1 {

@@ -12,6 +12,7 @@
 //! renders chapter 9's pixels bit for bit.
 
 mod chance;
+pub mod chapter;
 mod cone;
 mod direct;
 pub mod function_check;

@@ -10,6 +10,7 @@
 //! of radius 0 the stage draws no point of the lens and renders chapter 10's
 //! pixels, bit for bit.
 
+pub mod chapter;
 pub mod function_check;
 mod lens;
 mod mistakes;

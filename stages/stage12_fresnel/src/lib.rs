@@ -10,6 +10,7 @@
 //! chapter 11's pixels, bit for bit. Schlick's approximation of the Fresnel
 //! equations is in [`schlick`], for the book's comparison.
 
+pub mod chapter;
 mod fresnel;
 pub mod function_check;
 mod glass;

@@ -12,6 +12,7 @@
 //! they could start below it. Without meshes the stage renders chapter 12's pixels,
 //! bit for bit.
 
+pub mod chapter;
 mod file;
 pub mod function_check;
 mod glass;

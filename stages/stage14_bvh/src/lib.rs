@@ -13,6 +13,7 @@
 
 pub mod aabb;
 pub mod bvh;
+pub mod chapter;
 pub mod function_check;
 mod mistakes;
 mod options;

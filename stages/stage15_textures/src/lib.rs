@@ -10,6 +10,7 @@
 //! gamma, and blended between their centres (bilinear). Without textures the stage
 //! renders chapter 14's pixels, bit for bit.
 
+pub mod chapter;
 mod file;
 pub mod function_check;
 mod mistakes;

@@ -6,6 +6,7 @@
 //! With `--flat`, the pixel is simply white wherever the ray hits, which is the
 //! step before any lighting.
 
+pub mod chapter;
 pub mod function_check;
 mod mistakes;
 mod options;

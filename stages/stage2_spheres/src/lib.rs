@@ -7,6 +7,7 @@
 //! 1's, whose hit is the closest of the spheres (`Scene::closest_hit`). Shading is
 //! still chapter 1's (Figure 2).
 
+pub mod chapter;
 mod closest;
 mod file;
 pub mod function_check;

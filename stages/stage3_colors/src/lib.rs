@@ -4,6 +4,7 @@
 //! channel. The white diffuse surface of chapter 1 had a BRDF of `1 / pi`; a
 //! coloured one has `albedo / pi` (Figure 3).
 
+pub mod chapter;
 pub mod function_check;
 mod mistakes;
 mod options;

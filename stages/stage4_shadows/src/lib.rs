@@ -10,6 +10,7 @@
 //! speckle of Figure 4 (`--epsilon 0`). Starting the shadow ray at `P + epsilon N`,
 //! a little above the surface, removes it.
 
+pub mod chapter;
 pub mod function_check;
 mod mistakes;
 mod options;

@@ -6,6 +6,7 @@
 //! brings back. That ray may hit the mirror again, so shading becomes recursive,
 //! bounded by the scene's number of bounces (Figure 6).
 
+pub mod chapter;
 pub mod function_check;
 mod mistakes;
 mod options;

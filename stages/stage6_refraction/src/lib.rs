@@ -10,6 +10,7 @@
 //! square root in the formula has a negative argument. The light is then reflected
 //! entirely, inside the glass (total internal reflection), and so is our ray.
 
+pub mod chapter;
 pub mod function_check;
 mod mistakes;
 mod options;

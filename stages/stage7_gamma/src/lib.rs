@@ -14,6 +14,7 @@
 //! and less contrasted (Figure 8). The shading is chapter 6's, unchanged.
 
 mod channel;
+pub mod chapter;
 pub mod function_check;
 mod mistakes;
 mod options;

@@ -9,6 +9,7 @@
 //! Averaged over many paths per pixel, the noise fades as `1 / sqrt(n)` (Figures 9
 //! to 12: 1, 10, 100 and 1000 paths per pixel).
 
+pub mod chapter;
 mod fast;
 mod mistakes;
 mod options;

@@ -14,6 +14,7 @@
 //! engine (Appendix A) stays with chapter 8.
 
 mod camera_stream;
+pub mod chapter;
 mod filter;
 pub mod function_check;
 mod magnify;
