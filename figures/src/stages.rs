@@ -101,8 +101,8 @@ pub const STAGES: &[StageEntry] = &[
     ),
     entry::<stage12_fresnel::Options>(&stage12_fresnel::chapter::CHAPTER, false),
     entry::<stage13_meshes::Options>(&stage13_meshes::chapter::CHAPTER, false),
-    entry::<stage14_bvh::Options>(&stage14_bvh::chapter::CHAPTER, false),
-    entry::<stage15_textures::Options>(&stage15_textures::chapter::CHAPTER, false),
+    entry::<stage14_bvh::Options>(&stage14_bvh::chapter::CHAPTER, true),
+    entry::<stage15_textures::Options>(&stage15_textures::chapter::CHAPTER, true),
 ];
 
 /// How the course writes an image of the given gamma: chapter 7's channel (with

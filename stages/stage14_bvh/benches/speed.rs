@@ -81,6 +81,7 @@ fn main() {
     let bvh = Stage14 {
         chapter13: brute,
         mistake: None,
+        plain: true, // chapter 14's own code
     };
     let bunny = brute.scene(); // chapter 13's: no trees
     let triangles = bunny.meshes[0].triangles.triangles.len();
@@ -117,6 +118,7 @@ fn main() {
             ..Stage13::default()
         },
         mistake: None,
+        plain: true,
     };
     let build = build_time(&teapot);
     let teapot = stage.with_bvhs(&teapot);

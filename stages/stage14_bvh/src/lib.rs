@@ -14,6 +14,7 @@
 pub mod aabb;
 pub mod bvh;
 pub mod chapter;
+pub mod fast;
 pub mod function_check;
 mod mistakes;
 mod options;
@@ -39,6 +40,9 @@ pub struct Stage14 {
     pub chapter13: Stage13,
     /// Draw the chapter's classic mistake instead.
     pub mistake: Option<Mistake>,
+    /// Run the chapters' own code (the book's listings) instead of the fast engine
+    /// of Appendix A, part two: the same pixels, later.
+    pub plain: bool,
 }
 
 impl Default for Stage14 {
@@ -49,6 +53,7 @@ impl Default for Stage14 {
                 ..Stage13::default()
             },
             mistake: None,
+            plain: false,
         }
     }
 }
@@ -93,9 +98,14 @@ impl Stage for Stage14 {
     }
 
     /// Chapter 13's pixel: its loop asks the scene, whose meshes now answer through
-    /// their BVH.
+    /// their BVH; by the fast engine unless `--plain` asks for the chapter's code.
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
-        self.chapter13.pixel(scene, camera, x, y)
+        if self.plain {
+            self.chapter13.pixel(scene, camera, x, y)
+        } else {
+            let chapter11 = &self.chapter13.chapter12.chapter11;
+            fast::mean_radiance(chapter11, scene, camera, x, y)
+        }
     }
 
     fn summary(

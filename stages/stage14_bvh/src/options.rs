@@ -24,6 +24,11 @@ pub struct Options {
     #[command(flatten)]
     pub flags: Flags,
 
+    /// Run the chapters' own code (the book's listings), one path at a time, instead
+    /// of the fast engine of the book's Appendix A: slower, and the same pixels
+    #[arg(long)]
+    pub plain: bool,
+
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
     pub mistake: Option<Mistake>,
@@ -47,6 +52,7 @@ impl StageCommand for Options {
         Stage14 {
             chapter13: self.flags.stage13(SAMPLES),
             mistake: self.mistake,
+            plain: self.plain,
         }
     }
 

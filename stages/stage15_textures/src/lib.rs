@@ -11,6 +11,7 @@
 //! renders chapter 14's pixels, bit for bit.
 
 pub mod chapter;
+mod fast;
 mod file;
 pub mod function_check;
 mod mistakes;
@@ -105,10 +106,20 @@ impl Stage for Stage15 {
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
+        let chapter11 = &self.chapter14.chapter13.chapter12.chapter11;
+        if !self.chapter14.plain {
+            // Appendix A's fast engine: the same paths, the same pixels.
+            let look_up = self
+                .mistake
+                .map_or(Texture::albedo as LookUp, Mistake::look_up);
+            let surfaces = fast::Textured { scene, look_up };
+            return stage14_bvh::fast::mean_radiance(
+                chapter11, &surfaces, camera, x, y,
+            );
+        }
         match self.mistake {
             Some(mistake) => {
                 let look_up = mistake.look_up();
-                let chapter11 = &self.chapter14.chapter13.chapter12.chapter11;
                 chapter11.mean_of(scene, camera, x, y, |s, r, rng, e, ro| {
                     path(s, r, rng, e, ro, look_up)
                 })

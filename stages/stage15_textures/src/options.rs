@@ -25,6 +25,11 @@ pub struct Options {
     #[command(flatten)]
     pub flags: Flags,
 
+    /// Run the chapters' own code (the book's listings), one path at a time, instead
+    /// of the fast engine of the book's Appendix A: slower, and the same pixels
+    #[arg(long)]
+    pub plain: bool,
+
     /// Draw one of the chapter's classic mistakes (the book's "What goes wrong")
     #[arg(long, value_name = "NAME")]
     pub mistake: Option<Mistake>,
@@ -70,6 +75,7 @@ impl StageCommand for Options {
             chapter14: Stage14 {
                 chapter13: self.flags.stage13(SAMPLES),
                 mistake: None,
+                plain: self.plain,
             },
             pattern: self.flags.texture,
             mistake: self.mistake,
