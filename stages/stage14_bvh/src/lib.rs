@@ -78,6 +78,16 @@ impl Stage14 {
         scene
     }
     // ANCHOR_END: prepare
+
+    /// The scene this stage renders: chapter 14's (`with_bvhs`) for `--plain`, its
+    /// trees made four-wide for the fast engine.
+    pub fn prepared(&self, scene: &Scene) -> Scene {
+        if self.plain {
+            self.with_bvhs(scene)
+        } else {
+            fast::widened(self, scene)
+        }
+    }
 }
 
 impl Stage for Stage14 {
@@ -86,7 +96,7 @@ impl Stage for Stage14 {
 
     fn scene(&self) -> Scene {
         let chapter13 = &self.chapter13;
-        self.with_bvhs(&in_room(
+        self.prepared(&in_room(
             chapter13.chapter12.scene(),
             chapter13.centre,
             chapter13.detail,
