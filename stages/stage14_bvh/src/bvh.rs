@@ -356,28 +356,6 @@ fn split(items: &mut [Item], bounds: &Aabb) -> Option<(usize, usize)> {
 }
 // ANCHOR_END: split
 
-/// A node of the tree as the fast engine reads it (Appendix A, part two): its box,
-/// and either its two children (`Err`) or its leaf's triangles (`Ok`: where they
-/// start in the tree's order, and how many).
-pub(crate) type NodeParts = (Aabb, Result<(u32, u32), (usize, usize)>);
-
-impl Bvh {
-    /// Node `node` of the tree, for the fast engine to read (not for the chapter).
-    pub(crate) fn node_parts(&self, node: usize) -> Option<NodeParts> {
-        let n = self.nodes.get(node)?;
-        Some(if n.count > 0 {
-            (n.bounds, Ok((n.first, n.count)))
-        } else {
-            (n.bounds, Err((node + 1, n.first as usize)))
-        })
-    }
-
-    /// The triangle numbers and corners of the tree's leaves, in the tree's order.
-    pub(crate) fn leaves(&self) -> (&[u32], &[[DVec3; 3]]) {
-        (&self.order, &self.corners)
-    }
-}
-
 // ANCHOR: accelerator
 /// The tree answers a mesh's questions in place of testing every triangle, once a
 /// stage installs it (`Stage14::with_bvhs`).

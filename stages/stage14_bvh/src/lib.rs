@@ -78,16 +78,6 @@ impl Stage14 {
         scene
     }
     // ANCHOR_END: prepare
-
-    /// The scene this stage renders: chapter 14's (`with_bvhs`) for `--plain`, its
-    /// trees made four-wide for the fast engine.
-    pub fn prepared(&self, scene: &Scene) -> Scene {
-        if self.plain {
-            self.with_bvhs(scene)
-        } else {
-            fast::widened(self, scene)
-        }
-    }
 }
 
 impl Stage for Stage14 {
@@ -96,7 +86,7 @@ impl Stage for Stage14 {
 
     fn scene(&self) -> Scene {
         let chapter13 = &self.chapter13;
-        self.prepared(&in_room(
+        self.with_bvhs(&in_room(
             chapter13.chapter12.scene(),
             chapter13.centre,
             chapter13.detail,

@@ -79,11 +79,10 @@ impl Stage15 {
 }
 
 impl Stage15 {
-    /// The scene with chapter 14's tree over each of its meshes (made four-wide for
-    /// the fast engine, unless `--plain`).
+    /// The scene with chapter 14's tree over each of its meshes.
     pub fn with_bvhs(&self, scene: &Scene) -> Scene {
         Scene {
-            earlier: self.chapter14.prepared(&scene.earlier),
+            earlier: self.chapter14.with_bvhs(&scene.earlier),
             textures: scene.textures.clone(),
         }
     }

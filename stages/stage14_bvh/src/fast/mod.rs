@@ -13,20 +13,13 @@
 
 mod light_path;
 mod queries;
-mod wide;
-
-pub use wide::WideBvh;
-
-use std::sync::Arc;
 
 use common::random::PixelRng;
 use common::{CameraRays, DVec3, Material, Ray, rays};
 use stage9_antialiasing::{camera_stream, pixel_point};
 use stage10_area_light::Lamp;
 use stage11_depth_of_field::{Lens, Stage11, through_lens};
-use stage13_meshes::{Hit, Scene, TriangleMesh};
-
-use crate::{Bvh, Stage14};
+use stage13_meshes::{Hit, Scene};
 
 use light_path::{Along, LightPath};
 use queries::Queries;
@@ -150,18 +143,4 @@ fn follow<S: Surfaces>(
             }
         }
     }
-}
-
-/// The scene as the fast engine renders it: chapter 14's tree over each mesh (the
-/// chapter's mistake's, when it draws one), made four-wide ([`WideBvh`]).
-pub fn widened(stage: &Stage14, scene: &Scene) -> Scene {
-    let tree = |triangles: &TriangleMesh| match stage.mistake {
-        Some(mistake) => mistake.build(triangles),
-        None => Bvh::build(triangles),
-    };
-    let mut scene = scene.clone();
-    for mesh in scene.meshes.iter_mut() {
-        mesh.accelerator = Some(Arc::new(WideBvh::of(&tree(&mesh.triangles))));
-    }
-    scene
 }
