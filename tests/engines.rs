@@ -1,7 +1,7 @@
 //! Where a stage runs faster code than its chapter shows, the two give the same
-//! pixels: every figure of such a stage is rendered with its fast engine and with
-//! `--plain` (the chapter's code, one path at a time), at 64 x 64, and Figure 11 at
-//! 512 x 512 too.
+//! pixels: every figure of such a stage (8, 14 and 15) is rendered with its fast
+//! engine and with `--plain` (the chapter's code, one path at a time), at 64 x 64;
+//! Figure 11, chapter 14's bunny and chapter 15's test card at 512 x 512 too.
 
 use figures::{FIGURES, stages};
 
@@ -36,6 +36,17 @@ fn every_figure_of_a_fast_stage_is_the_same_with_the_chapters_code() {
 fn figure_11_is_the_same_with_the_chapters_code_at_full_size() {
     let (fast, plain) = both_ways("stage8_indirect", &["--samples", "100"]);
     assert_eq!(fast, plain);
+}
+
+#[test]
+fn the_bunny_and_the_test_card_are_the_same_with_the_chapters_code_at_full_size() {
+    // Part II's fast engine (Appendix A, part two), on the default figures of
+    // chapters 14 and 15; 8 paths per pixel rather than 100, each path being
+    // followed alike.
+    for stage in ["stage14_bvh", "stage15_textures"] {
+        let (fast, plain) = both_ways(stage, &["--samples", "8"]);
+        assert_eq!(fast, plain, "{stage} at 512 x 512");
+    }
 }
 
 #[test]

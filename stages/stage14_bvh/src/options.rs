@@ -10,7 +10,9 @@ use crate::{Flags, Mistake, Stage14};
 /// Chapter 14, a bounding volume hierarchy over each mesh.
 ///
 /// Run with no options to render the chapter's figure (the bunny in the room) to
-/// renders/stage14_bvh.png. Every image is chapter 13's, bit for bit, sooner.
+/// renders/stage14_bvh.png. Every image is chapter 13's, bit for bit, sooner. It
+/// runs the fast engine of the book's Appendix A, part two; --plain runs the
+/// chapter's code, with the same pixels.
 #[derive(Parser)]
 #[command(name = "stage14_bvh", version)]
 #[command(mut_arg("model", |a| a.default_value("bunny")))]

@@ -12,7 +12,8 @@ use crate::{Mistake, Pattern, Stage15};
 ///
 /// Run with no options to render the chapter's figure (the centre sphere wearing
 /// the test card) to renders/stage15_textures.png; a scene without textures gives
-/// chapter 14's image, bit for bit.
+/// chapter 14's image, bit for bit. It runs the fast engine of the book's Appendix
+/// A, part two; --plain runs the chapter's code, with the same pixels.
 #[derive(Parser)]
 #[command(name = "stage15_textures", version)]
 #[command(mut_arg("model", |a| a.default_value("sphere")))]

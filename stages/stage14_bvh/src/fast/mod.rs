@@ -52,6 +52,7 @@ impl Surfaces for Scene {
     }
 }
 
+// ANCHOR: mean_radiance
 /// The mean of the pixel's paths, as chapter 11's `Stage11::mean_of` takes it: each
 /// through its point of the pixel and of the lens, then chapter 15's loop; the
 /// paths followed [`SIDE_BY_SIDE`] at a time.
@@ -99,7 +100,9 @@ pub fn mean_radiance<S: Surfaces>(
     }
     sum / f64::from(paths.samples)
 }
+// ANCHOR_END: mean_radiance
 
+// ANCHOR: follow
 /// Follows the paths to their ends, a bounce of each in turn: the closest hits of
 /// all their rays, four at once, then what each path does at its hit.
 fn follow<S: Surfaces>(
@@ -144,3 +147,4 @@ fn follow<S: Surfaces>(
         }
     }
 }
+// ANCHOR_END: follow

@@ -29,6 +29,7 @@ impl<'a> Queries<'a> {
         self.packed.closest_of_four(rays)
     }
 
+    // ANCHOR: with_meshes
     /// The second half: the first surface the ray meets, given the sphere it meets
     /// first: that sphere's hit, or a triangle's that is closer.
     pub fn with_meshes(
@@ -45,6 +46,7 @@ impl<'a> Queries<'a> {
         }
         self.scene.closer_mesh_hit(ray, hit)
     }
+    // ANCHOR_END: with_meshes
 
     /// Chapter 13's `Scene::blocked`: whether anything lies on the ray closer than
     /// `distance`. Counted as a ray.

@@ -7,7 +7,13 @@
 //! A pass is one path per pixel: the time of a render divided by its samples per
 //! pixel. Each measurement is the median of `--repeat` rounds; the machine is
 //! shared, so each round renders every stage and engine in turn, rather than one
-//! stage's renders one after the other.
+//! stage's renders one after the other. The table ends with the ratio of the
+//! fast engines' passes, chapter 14's figure scene against chapter 8's.
+//!
+//! With `--growth`, instead: how the fast engine's time per pass, its tree's build
+//! and the peak memory grow with a mesh's triangles (`growth.rs`).
+
+mod growth;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -31,11 +37,21 @@ struct Options {
     /// Also write the table into the book, book/src/figures/speed.md (Appendix A)
     #[arg(long)]
     book: bool,
+
+    /// Instead, measure how the fast engine's time per pass and memory grow with a
+    /// mesh's triangles, up to ten million (book/src/figures/growth.md with --book)
+    #[arg(long)]
+    growth: bool,
 }
 
 fn main() -> ExitCode {
     let options: Options = common::cli::parse();
-    match run(&options) {
+    let (table, file) = if options.growth {
+        (growth::table(figures::cores()), "growth.md")
+    } else {
+        (run(&options), "speed.md")
+    };
+    match table {
         Ok(table) => {
             print!("{table}");
             if !options.book {
@@ -43,8 +59,9 @@ fn main() -> ExitCode {
             }
             let out = PathBuf::from(concat!(
                 env!("CARGO_MANIFEST_DIR"),
-                "/../book/src/figures/speed.md"
-            ));
+                "/../book/src/figures"
+            ))
+            .join(file);
             match figures::write::atomically(&out, table.as_bytes()) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
@@ -133,9 +150,13 @@ fn run(options: &Options) -> Result<String, Box<dyn std::error::Error>> {
     let mut table = String::from(
         "| stage | the chapter's code | the fast engine | ratio |\n|---|---|---|---|\n",
     );
+    let mut fast_of = std::collections::HashMap::new();
     for measured in all {
         let name = measured.stage.name;
         let times: Vec<f64> = measured.times.into_iter().map(median).collect();
+        if let [_, fast] = times.as_slice() {
+            fast_of.insert(name, *fast);
+        }
         let row = match times.as_slice() {
             [plain, fast] => format!(
                 "| `{name}` | {plain:.4} s | {fast:.4} s | {:.1} |\n",
@@ -155,5 +176,14 @@ fn run(options: &Options) -> Result<String, Box<dyn std::error::Error>> {
         options.repeat,
         figures::machine()
     ));
+    if let (Some(chapter8), Some(chapter14)) =
+        (fast_of.get("stage8_indirect"), fast_of.get("stage14_bvh"))
+    {
+        table.push_str(&format!(
+            "\nBy the fast engines, a pass of chapter 14's figure scene takes {:.2} times a pass of \
+             chapter 8's (Figure 12's scene).\n",
+            chapter14 / chapter8
+        ));
+    }
     Ok(table)
 }
