@@ -54,7 +54,7 @@ pub fn table(threads: usize) -> Result<String, Box<dyn std::error::Error>> {
         render(&stage, &scene, SIZE, SIZE, threads, &Watch::default())?;
         let pass = start.elapsed().as_secs_f64() / f64::from(SAMPLES);
         let peak = peak_kilobytes().map_or("?".to_string(), |kb| {
-            format!("{} MB", figures::spaced(kb / 1000))
+            format!("{} MB", unbroken(&figures::spaced(kb / 1000)))
         });
         let name = match (centre, detail) {
             (Centre::Bunny, _) => "the bunny".to_string(),
@@ -63,7 +63,7 @@ pub fn table(threads: usize) -> Result<String, Box<dyn std::error::Error>> {
         };
         let row = format!(
             "| {name} | {} | {build:.3} s | {pass:.4} s | {peak} |\n",
-            figures::spaced(triangles as u64)
+            unbroken(&figures::spaced(triangles as u64))
         );
         eprint!("{row}");
         rows.push_str(&row);
@@ -83,4 +83,9 @@ fn peak_kilobytes() -> Option<u64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = status.lines().find(|line| line.starts_with("VmHWM:"))?;
     line.split_whitespace().nth(1)?.parse().ok()
+}
+
+/// A spaced number whose groups stay on one line in a table's narrow cell.
+fn unbroken(number: &str) -> String {
+    number.replace(' ', "\u{a0}")
 }
