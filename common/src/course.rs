@@ -33,6 +33,10 @@ pub struct Chapter {
     pub checks: &'static [Check],
     /// The chapter's figures, in the book's order.
     pub figures: &'static [Figure],
+    /// The files of the stage's `src/` that run behind the chapter, not in it: the fast
+    /// engine of the book's Appendix A. `cargo learn diff` names them without showing
+    /// them, as it does the crate's `chapter.rs`.
+    pub behind: &'static [&'static str],
 }
 
 /// One function a learner writes.

@@ -1,7 +1,9 @@
 //! `learn diff N`: chapter N's step, as the difference between its stage's sources and
 //! those of the stages before it. Each file of stage N's `src/` is compared with the same
 //! file of the nearest earlier stage that has one (chapter 14's `lib.rs` with chapter 13's,
-//! its `bvh.rs` with nothing: all of it is new), as a unified diff.
+//! its `bvh.rs` with nothing: all of it is new), as a unified diff. The crate's
+//! `chapter.rs` (the course's row for the chapter) and the files that run behind the
+//! chapter (Appendix A's engines, [`Chapter::behind`]) are named at the end, not shown.
 
 use std::path::Path;
 
@@ -21,6 +23,14 @@ pub fn diff(repository: &Repository, chapter: &Chapter) -> Result<String, Failur
     let mut files = Vec::new();
     list(&repository.path(&folder), Path::new(""), &mut files)?;
     files.sort();
+    let left_out: Vec<String> = files
+        .iter()
+        .filter(|file| {
+            *file == "chapter.rs" || chapter.behind.contains(&file.as_str())
+        })
+        .cloned()
+        .collect();
+    files.retain(|file| !left_out.contains(file));
     let earlier: Vec<&Chapter> = CHAPTERS
         .iter()
         .filter(|c| c.number < chapter.number)
@@ -68,6 +78,24 @@ pub fn diff(repository: &Repository, chapter: &Chapter) -> Result<String, Failur
         chapter.title,
         files.len()
     ));
+    let mut not_shown = Vec::new();
+    if left_out.iter().any(|file| file == "chapter.rs") {
+        not_shown.push("chapter.rs (the course's row for the chapter)".to_string());
+    }
+    let engine: Vec<&str> = left_out
+        .iter()
+        .map(String::as_str)
+        .filter(|file| *file != "chapter.rs")
+        .collect();
+    if !engine.is_empty() {
+        not_shown.push(format!(
+            "{} (Appendix A's engine, which runs behind the chapter)",
+            engine.join(", ")
+        ));
+    }
+    if !not_shown.is_empty() {
+        out.push_str(&format!("# not shown: {}\n", not_shown.join("; ")));
+    }
     Ok(out)
 }
 

@@ -24,7 +24,7 @@ fn every_function_of_the_table_is_in_its_file() {
             let found = source::find(&text, function.name);
             assert!(
                 found.is_ok(),
-                "chapter {}: {} is not in {} ({found:?}): change its row in learn/src/chapters.rs",
+                "chapter {}: {} is not in {} ({found:?}): change its row in the stage's src/chapter.rs",
                 chapter.number,
                 function.name,
                 function.file
@@ -51,7 +51,7 @@ fn every_section_of_the_table_is_a_heading_of_its_chapter() {
         for function in chapter.functions {
             assert!(
                 headings.contains(&function.section),
-                "{}: no heading \"{}\" (for {}): change its row in learn/src/chapters.rs",
+                "{}: no heading \"{}\" (for {}): change its row in the stage's src/chapter.rs",
                 chapter.page,
                 function.section,
                 function.name
@@ -254,5 +254,39 @@ fn the_books_cases_name_only_the_functions_their_check_lists() {
                 );
             }
         }
+    }
+}
+
+#[test]
+fn the_diff_of_each_chapter_is_its_step_without_the_engines() {
+    let repository = learn::repository::Repository::here();
+    for chapter in CHAPTERS.iter() {
+        let diff = learn::diff::diff(&repository, chapter).expect("diff");
+        for file in chapter.behind.iter().chain(&["chapter.rs"]) {
+            let shown = format!("+++ stages/{}/src/{file}\n", chapter.stage);
+            assert!(
+                !diff.contains(&shown),
+                "chapter {} shows {file}",
+                chapter.number
+            );
+        }
+        for file in chapter.behind {
+            let path = format!("stages/{}/src/{file}", chapter.stage);
+            assert!(repository.path(&path).is_file(), "{path} is not a file");
+            assert!(
+                diff.contains(file),
+                "chapter {}: {file} is not named",
+                chapter.number
+            );
+        }
+    }
+    let tree = CHAPTERS
+        .iter()
+        .find(|c| c.number == 14)
+        .expect("chapter 14");
+    let diff = learn::diff::diff(&repository, tree).expect("diff");
+    for file in ["aabb.rs", "bvh.rs"] {
+        let shown = format!("+++ stages/stage14_bvh/src/{file}\n");
+        assert!(diff.contains(&shown), "chapter 14's diff lacks {file}");
     }
 }

@@ -116,6 +116,7 @@ pub const CHAPTER: Chapter = Chapter {
         },
     ],
     figures: FIGURES,
+    behind: &["fast/light_path.rs", "fast/mod.rs", "fast/queries.rs"],
 };
 
 /// The crate that renders the chapter's figures: this one.

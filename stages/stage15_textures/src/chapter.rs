@@ -95,6 +95,7 @@ pub const CHAPTER: Chapter = Chapter {
         },
     ],
     figures: FIGURES,
+    behind: &["fast.rs"],
 };
 
 /// The crate that renders the chapter's figures: this one.

@@ -97,6 +97,7 @@ pub const CHAPTER: Chapter = Chapter {
         Check::Figure("fig01-light.png"),
     ],
     figures: FIGURES,
+    behind: &[],
 };
 
 /// The crate that renders the chapter's figures: this one.

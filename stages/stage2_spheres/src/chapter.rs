@@ -51,6 +51,7 @@ pub const CHAPTER: Chapter = Chapter {
         Check::Figure("fig02-spheres.png"),
     ],
     figures: FIGURES,
+    behind: &[],
 };
 
 /// The crate that renders the chapter's figures: this one.

@@ -55,6 +55,7 @@ pub const CHAPTER: Chapter = Chapter {
         },
     ],
     figures: FIGURES,
+    behind: &[],
 };
 
 /// The crate that renders the chapter's figures: this one.

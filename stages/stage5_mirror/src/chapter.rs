@@ -39,6 +39,7 @@ pub const CHAPTER: Chapter = Chapter {
         Check::Figure("fig06-mirror.png"),
     ],
     figures: FIGURES,
+    behind: &[],
 };
 
 /// The crate that renders the chapter's figures: this one.

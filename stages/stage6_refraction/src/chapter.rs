@@ -52,6 +52,7 @@ pub const CHAPTER: Chapter = Chapter {
         Check::Figure("ch6-bubble.png"),
     ],
     figures: FIGURES,
+    behind: &[],
 };
 
 /// The crate that renders the chapter's figures: this one.

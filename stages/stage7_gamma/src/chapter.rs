@@ -30,6 +30,7 @@ pub const CHAPTER: Chapter = Chapter {
         Check::Figure("fig08-gamma.png"),
     ],
     figures: FIGURES,
+    behind: &[],
 };
 
 /// The crate that renders the chapter's figures: this one.

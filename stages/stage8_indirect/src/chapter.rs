@@ -56,6 +56,7 @@ pub const CHAPTER: Chapter = Chapter {
         },
     ],
     figures: FIGURES,
+    behind: &["fast.rs", "packed.rs", "packed_scene.rs", "side_by_side.rs"],
 };
 
 /// The crate that renders the chapter's figures: this one.
