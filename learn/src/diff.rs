@@ -23,14 +23,16 @@ pub fn diff(repository: &Repository, chapter: &Chapter) -> Result<String, Failur
     let mut files = Vec::new();
     list(&repository.path(&folder), Path::new(""), &mut files)?;
     files.sort();
-    let left_out: Vec<String> = files
+    let has_row = files.iter().any(|file| file == "chapter.rs");
+    let engine = files
         .iter()
-        .filter(|file| {
-            *file == "chapter.rs" || chapter.behind.contains(&file.as_str())
-        })
-        .cloned()
-        .collect();
-    files.retain(|file| !left_out.contains(file));
+        .map(String::as_str)
+        .filter(|file| chapter.behind.contains(file))
+        .collect::<Vec<_>>()
+        .join(", ");
+    files.retain(|file| {
+        file != "chapter.rs" && !chapter.behind.contains(&file.as_str())
+    });
     let earlier: Vec<&Chapter> = CHAPTERS
         .iter()
         .filter(|c| c.number < chapter.number)
@@ -79,18 +81,12 @@ pub fn diff(repository: &Repository, chapter: &Chapter) -> Result<String, Failur
         files.len()
     ));
     let mut not_shown = Vec::new();
-    if left_out.iter().any(|file| file == "chapter.rs") {
+    if has_row {
         not_shown.push("chapter.rs (the course's row for the chapter)".to_string());
     }
-    let engine: Vec<&str> = left_out
-        .iter()
-        .map(String::as_str)
-        .filter(|file| *file != "chapter.rs")
-        .collect();
     if !engine.is_empty() {
         not_shown.push(format!(
-            "{} (Appendix A's engine, which runs behind the chapter)",
-            engine.join(", ")
+            "{engine} (Appendix A's engine, which runs behind the chapter)"
         ));
     }
     if !not_shown.is_empty() {
