@@ -2,6 +2,9 @@
 //! pixels: every figure of such a stage (8, 14 and 15) is rendered with its fast
 //! engine and with `--plain` (the chapter's code, one path at a time), at 64 x 64;
 //! Figure 11, chapter 14's bunny and chapter 15's test card at 512 x 512 too.
+//! Where the figure job renders a chapter's figures another way (chapters 12 and
+//! 13, `figures/src/sooner.rs`), every figure it renders that way is rendered by
+//! the stage's own code too, and compared.
 
 use figures::{FIGURES, stages};
 
@@ -70,4 +73,93 @@ fn figure_5_is_the_same_from_the_fast_shadow_test() {
         both_ways("stage8_indirect", &["--samples", "1", "--scene", scene]);
     assert_eq!(fast, figure5, "the fast engine");
     assert_eq!(plain, figure5, "chapter 8's code");
+}
+
+/// The figures the figure job renders by a faster way than their stage's own
+/// code, rendered at `size` both ways: the number compared.
+fn sooner_and_own(size: &str, samples: Option<&str>) -> usize {
+    let mut compared = 0;
+    for figure in FIGURES.iter() {
+        let stage = stages::find(figure.stage).expect("stage");
+        let Some(sooner) = stage.sooner else {
+            continue;
+        };
+        let mut arguments: Vec<&str> =
+            figure.arguments.split_whitespace().collect();
+        if let Some(samples) = samples {
+            if arguments.contains(&"--samples") {
+                continue; // the figure's own number of paths would be overridden
+            }
+            arguments.extend(["--samples", samples]);
+        }
+        arguments.extend(["--width", size, "--height", size]);
+        let Some(faster) = sooner(&arguments, 2) else {
+            continue;
+        };
+        let own = stage.render(&arguments, 2).expect("render").hash;
+        assert_eq!(
+            faster.expect("render").hash,
+            own,
+            "{} at {size} x {size}",
+            figure.command()
+        );
+        compared += 1;
+    }
+    compared
+}
+
+#[test]
+fn every_figure_the_figure_job_renders_sooner_is_the_stages_own() {
+    // Chapter 12's figure and chapter 13's four.
+    let compared = sooner_and_own("64", None);
+    assert!(compared >= 5, "only {compared} figures compared");
+}
+
+#[test]
+fn chapter_12s_figure_by_the_fast_engine_is_the_chapters_at_full_size() {
+    let chapter12 = stages::find("stage12_fresnel").expect("stage");
+    let sooner = chapter12.sooner.expect("a faster way");
+    let arguments = ["--samples", "8"];
+    let faster = sooner(&arguments, 2).expect("rendered").expect("render");
+    let own = chapter12.render(&arguments, 2).expect("render");
+    assert_eq!(faster.hash, own.hash);
+}
+
+#[test]
+fn the_teapot_through_the_tree_is_chapter_13s_at_a_larger_size() {
+    // Chapter 13's brute force takes a minute a pass at 512 x 512; 160 x 160 at 2
+    // paths per pixel gives every ray of the figure's kinds.
+    let chapter13 = stages::find("stage13_meshes").expect("stage");
+    let sooner = chapter13.sooner.expect("a faster way");
+    let arguments = ["--samples", "2", "--width", "160", "--height", "160"];
+    let faster = sooner(&arguments, 2).expect("rendered").expect("render");
+    let own = chapter13.render(&arguments, 2).expect("render");
+    assert_eq!(faster.hash, own.hash);
+}
+
+#[test]
+fn without_an_offset_the_fast_engines_give_the_chapters_acne() {
+    // At --epsilon 0 every ray leaving a surface starts on it, and whether it meets
+    // that surface again is decided by rounding: the fast engines must round as
+    // the chapters do (their shadow rays are asked from their own end there).
+    for stage in ["stage8_indirect", "stage14_bvh", "stage15_textures"] {
+        for extra in [&[][..], &["--lamp-radius", "0"][..]] {
+            if stage == "stage8_indirect" && !extra.is_empty() {
+                continue;
+            }
+            let mut arguments = vec![
+                "--samples",
+                "2",
+                "--epsilon",
+                "0",
+                "--width",
+                "64",
+                "--height",
+                "64",
+            ];
+            arguments.extend(extra);
+            let (fast, plain) = both_ways(stage, &arguments);
+            assert_eq!(fast, plain, "{stage} {arguments:?}");
+        }
+    }
 }

@@ -27,6 +27,31 @@ fn every_figure_is_the_same_on_any_number_of_threads() {
 }
 
 #[test]
+fn the_figure_jobs_faster_ways_are_the_same_on_any_number_of_threads() {
+    let mut compared = 0;
+    for figure in FIGURES.iter() {
+        let Some(sooner) = stages::find(figure.stage).expect("stage").sooner else {
+            continue;
+        };
+        let mut arguments: Vec<&str> =
+            figure.arguments.split_whitespace().collect();
+        arguments.extend(["--width", "37", "--height", "29"]);
+        let render =
+            |threads| sooner(&arguments, threads).map(|r| r.expect("render").image);
+        let Some(one) = render(1) else { continue };
+        for threads in [2, 3] {
+            assert!(
+                render(threads) == Some(one.clone()),
+                "{} differs on {threads} threads by the figure job's way",
+                figure.command()
+            );
+        }
+        compared += 1;
+    }
+    assert!(compared >= 5, "only {compared} figures compared");
+}
+
+#[test]
 fn russian_roulette_is_the_same_on_any_number_of_threads() {
     let arguments = [
         "--samples",

@@ -8,6 +8,7 @@ pub mod diagrams;
 pub mod listings;
 pub mod manifest;
 pub mod pages;
+mod sooner;
 pub mod stages;
 pub mod write;
 
@@ -42,6 +43,9 @@ pub struct Rendered {
     pub seconds: f64,
     /// Rays traced.
     pub rays: u64,
+    /// The later chapter's code that rendered it, when not the stage's own
+    /// (`sooner.rs`: the same pixels).
+    pub by: Option<&'static str>,
 }
 
 /// Why a figure could not be rendered.
@@ -56,11 +60,13 @@ impl std::fmt::Display for FigureError {
 
 impl std::error::Error for FigureError {}
 
-/// Renders the figure on `threads` threads, as its stage's binary would with its
-/// arguments.
+/// Renders the figure on `threads` threads: the pixels its stage's binary renders
+/// with its arguments, by the faster way to them where there is one
+/// ([`stages::StageEntry::render_sooner`]).
 pub fn render(figure: &Figure, threads: usize) -> Result<Rendered, FigureError> {
     let arguments: Vec<&str> = figure.arguments.split_whitespace().collect();
-    stages::render(figure.stage, &arguments, threads)
+    stages::find(figure.stage)
+        .and_then(|stage| stage.render_sooner(&arguments, threads))
         .map_err(|FigureError(why)| FigureError(format!("{}: {why}", figure.file)))
 }
 

@@ -129,6 +129,7 @@ fn run(options: &Options) -> Result<(), Box<dyn std::error::Error>> {
             seconds: rendered.seconds,
             rays: rendered.rays,
             machine: (here != machine).then(|| here.clone()),
+            by: rendered.by.map(str::to_string),
         });
     }
     let manifest = Manifest {

@@ -42,6 +42,10 @@ pub struct Entry {
     /// figure made again alone, with `--only`, on another machine).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub machine: Option<String>,
+    /// How the figure job rendered it, when not by its stage's own code: a later
+    /// chapter's, which gives the same pixels (`figures/src/sooner.rs`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub by: Option<String>,
 }
 
 impl Manifest {
@@ -55,8 +59,11 @@ impl Manifest {
                 .machine
                 .as_ref()
                 .map_or_else(String::new, |machine| format!(" (on {machine})"));
+            let by =
+                e.by.as_ref()
+                    .map_or_else(String::new, |by| format!(" by {by}"));
             text.push_str(&format!(
-                "| {} | `{}` | `{}` | {:.3} s{elsewhere} | {:.1} M | `{}` |\n",
+                "| {} | `{}` | `{}` | {:.3} s{by}{elsewhere} | {:.1} M | `{}` |\n",
                 e.report.map_or_else(|| "-".to_string(), |n| n.to_string()),
                 e.file,
                 e.command,

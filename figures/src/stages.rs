@@ -16,6 +16,11 @@ use common::{CourseScene, SceneFile, Stage};
 
 use crate::{FigureError, Rendered};
 
+/// A faster way to a stage's pixels: renders `arguments` on `threads` threads as
+/// the stage would, or answers `None` when it cannot render them (a classic
+/// mistake drawn by the chapter's own code, say).
+pub type Sooner = fn(&[&str], usize) -> Option<Result<Rendered, FigureError>>;
+
 /// A stage of the course, as the figures and the tests use it.
 #[derive(Clone, Copy, Debug)]
 pub struct StageEntry {
@@ -27,6 +32,9 @@ pub struct StageEntry {
     pub fast_engine: bool,
     /// The chapter the stage is the code of.
     pub chapter: &'static Chapter,
+    /// A faster way to the same pixels that the book's figure job takes, where
+    /// there is one (`sooner.rs`: a later chapter's code behind this one's).
+    pub sooner: Option<Sooner>,
     render: fn(&[&str], usize) -> Result<Rendered, FigureError>,
     describe: fn(&[&str]) -> Result<SceneFile, FigureError>,
     accepts: fn(&[&str]) -> bool,
@@ -41,6 +49,29 @@ impl StageEntry {
         threads: usize,
     ) -> Result<Rendered, FigureError> {
         (self.render)(arguments, threads)
+    }
+
+    /// Renders what the stage renders with `arguments`, by the faster way to the
+    /// same pixels where the stage has one and it can render them
+    /// ([`StageEntry::sooner`]); otherwise as [`StageEntry::render`]. The book's
+    /// figure job renders this way.
+    pub fn render_sooner(
+        &self,
+        arguments: &[&str],
+        threads: usize,
+    ) -> Result<Rendered, FigureError> {
+        match self.sooner.and_then(|sooner| sooner(arguments, threads)) {
+            Some(rendered) => rendered,
+            None => self.render(arguments, threads),
+        }
+    }
+
+    /// The same row, its figures rendered by `sooner` where it can.
+    const fn with_sooner(self, sooner: Sooner) -> StageEntry {
+        StageEntry {
+            sooner: Some(sooner),
+            ..self
+        }
     }
 
     /// Whether the stage's command line accepts `arguments`.
@@ -68,6 +99,7 @@ const fn entry<C: StageCommand>(
         name: <C::Stage as Stage>::NAME,
         fast_engine,
         chapter,
+        sooner: None,
         render: render_with::<C>,
         describe: scene_of::<C>,
         accepts: accepts::<C>,
@@ -99,8 +131,10 @@ pub const STAGES: &[StageEntry] = &[
         &stage11_depth_of_field::chapter::CHAPTER,
         false,
     ),
-    entry::<stage12_fresnel::Options>(&stage12_fresnel::chapter::CHAPTER, false),
-    entry::<stage13_meshes::Options>(&stage13_meshes::chapter::CHAPTER, false),
+    entry::<stage12_fresnel::Options>(&stage12_fresnel::chapter::CHAPTER, false)
+        .with_sooner(crate::sooner::chapter12),
+    entry::<stage13_meshes::Options>(&stage13_meshes::chapter::CHAPTER, false)
+        .with_sooner(crate::sooner::chapter13),
     entry::<stage14_bvh::Options>(&stage14_bvh::chapter::CHAPTER, true),
     entry::<stage15_textures::Options>(&stage15_textures::chapter::CHAPTER, true),
 ];
@@ -149,12 +183,29 @@ fn render_with<C: StageCommand>(
     arguments: &[&str],
     threads: usize,
 ) -> Result<Rendered, FigureError> {
+    let (command, stage, scene) = prepare::<C>(arguments)?;
+    render_prepared(&stage, &scene, command.common(), threads)
+}
+
+/// A stage's command line, its stage, and the scene it renders.
+pub(crate) type Prepared<C> = (
+    C,
+    <C as StageCommand>::Stage,
+    <<C as StageCommand>::Stage as Stage>::Scene,
+);
+
+/// A stage's command line parsed from `arguments`, its stage, and the scene it
+/// renders (its own, or the `--scene` file's, checked as the stage's binary checks
+/// it).
+pub(crate) fn prepare<C: StageCommand>(
+    arguments: &[&str],
+) -> Result<Prepared<C>, FigureError> {
     let args =
         std::iter::once(<C::Stage as Stage>::NAME).chain(arguments.iter().copied());
     let command =
         C::try_parse_from(args).map_err(|e| FigureError(e.to_string()))?;
-    let (stage, common) = (command.stage(), command.common());
-    let scene = match &common.scene {
+    let stage = command.stage();
+    let scene = match &command.common().scene {
         Some(path) => {
             let path = from_the_root(path);
             let file =
@@ -171,11 +222,22 @@ fn render_with<C: StageCommand>(
             scene
         }
     };
+    Ok((command, stage, scene))
+}
+
+/// Renders `stage` on `scene` at the size `common` asks, on `threads` threads,
+/// timed, its 8-bit pixels hashed.
+pub(crate) fn render_prepared<S: Stage>(
+    stage: &S,
+    scene: &S::Scene,
+    common: &common::cli::CommonArgs,
+    threads: usize,
+) -> Result<Rendered, FigureError> {
     let gamma = scene.spheres_scene().gamma;
     let start = Instant::now();
     let rendered = render::render(
-        &stage,
-        &scene,
+        stage,
+        scene,
         common.width,
         common.height,
         threads,
@@ -194,6 +256,7 @@ fn render_with<C: StageCommand>(
         hash,
         seconds,
         rays: rendered.rays,
+        by: None,
     })
 }
 

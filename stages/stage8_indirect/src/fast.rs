@@ -63,9 +63,16 @@ impl LightPath {
     }
 }
 
+/// The smallest offset from which a shadow ray is asked from the light's end: a
+/// ray that starts closer to its surface (`--epsilon 0`, Figure 4) is asked from
+/// its own, with chapter 4's arithmetic, since there the two ends' roundings part.
+/// Chapter 4's offset is 1e-4.
+const OFF_THE_SURFACE: f64 = 1e-6;
+
 /// Chapter 4's direct light (`stage4_shadows::direct_light`), with the shadow test
 /// asked from the light's end
-/// ([`Packed::any_between`](crate::packed::Packed::any_between)).
+/// ([`Packed::any_between`](crate::packed::Packed::any_between)) for rays that
+/// start off their surface.
 fn direct_light(
     scene: &PackedScene,
     hit: &Hit,
@@ -81,7 +88,17 @@ fn direct_light(
     }
     rays::count(); // the shadow ray
     let origin = hit.point + epsilon * hit.normal;
-    if scene.packed.any_between(light.position, origin) {
+    if epsilon < OFF_THE_SURFACE {
+        // A shadow ray that starts on its surface, or within rounding of it
+        // (Figure 4's acne), is decided by rounding, and the light's end rounds
+        // otherwise: asked as chapter 4 asks.
+        let to_light = light.position - origin;
+        let distance = to_light.length();
+        let ray = Ray::new(origin, to_light / distance);
+        if scene.packed.any_closer_than(&ray, distance) {
+            return DVec3::ZERO;
+        }
+    } else if scene.packed.any_between(light.position, origin) {
         return DVec3::ZERO;
     }
     albedo * (light.power * cos / (4.0 * PI * PI * d2))

@@ -111,20 +111,13 @@ fn crosses(b: Lanes, k: Lanes, a2: Lanes) -> Lanes {
 
 impl Group {
     /// For each sphere of the group, whether the ray meets it closer than
-    /// `distance` (the segment from the origin to `distance` along the unit
-    /// direction).
+    /// `distance`: its hit's distance as `Sphere::intersect` computes it, to the
+    /// bit ([`Group::distances`]), below `distance`. (Chapter 4's question, with
+    /// its rounding: asked without the square root, as the light's end asks it, a
+    /// ray that starts on a sphere, with no offset, would be answered otherwise.)
     #[inline(always)]
     fn closer_than(&self, ray: &Spread, distance: Lanes) -> Lanes {
-        let [ox, oy, oz] = [
-            ray.origin[0] - self.x,
-            ray.origin[1] - self.y,
-            ray.origin[2] - self.z,
-        ];
-        let [dx, dy, dz] = ray.direction;
-        let (ax, ay, az) = (dx * distance, dy * distance, dz * distance);
-        let b = ax * ox + ay * oy + az * oz;
-        let k = (ox * ox + oy * oy + oz * oz) - self.radius2;
-        crosses(b, k, ax * ax + ay * ay + az * az)
+        self.distances(ray).simd_lt(distance)
     }
 }
 

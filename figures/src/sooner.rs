@@ -1,0 +1,102 @@
+//! Faster ways to two chapters' pixels, for the book's figure job: a later
+//! chapter's code run behind the chapter, where it gives the same pixels.
+//!
+//! - Chapter 13 tests every triangle for every ray, which is its point; its
+//!   figures take minutes that way. Behind it, chapter 14's tree answers the same
+//!   questions with the same hits ([`stage14_bvh::Bvh`]), and Part II's fast
+//!   engine follows chapter 13's loop ([`stage14_bvh::fast`]); a classic mistake
+//!   of chapter 13 keeps chapter 13's own loop, its meshes asked through the tree.
+//! - Chapter 12's scene is chapter 13's without a mesh, whose loop gives chapter
+//!   12's pixels, bit for bit (chapter 13's page says so, `tests/ladder.rs`
+//!   checks it); so Part II's fast engine renders it too. Its furnace and its
+//!   mistakes keep chapter 12's code.
+//!
+//! The command under each figure still runs the chapter's code; `tests/engines.rs`
+//! renders every figure that these routes can render both ways and compares them.
+
+use stage12_fresnel::Stage12;
+use stage13_meshes::{Centre, Stage13, in_room};
+use stage14_bvh::Stage14;
+
+use crate::stages::{prepare, render_prepared};
+use crate::{FigureError, Rendered};
+
+/// Chapter 12's figure, by Part II's fast engine on chapter 13's scene without a
+/// mesh; `None` for the furnace and the mistakes.
+pub fn chapter12(
+    arguments: &[&str],
+    threads: usize,
+) -> Option<Result<Rendered, FigureError>> {
+    let (command, stage, scene) =
+        match prepare::<stage12_fresnel::Options>(arguments) {
+            Ok(prepared) => prepared,
+            Err(e) => return Some(Err(e)),
+        };
+    let Stage12 {
+        chapter11,
+        furnace: false,
+        mistake: None,
+    } = stage
+    else {
+        return None;
+    };
+    let chapter13 = Stage13 {
+        chapter12: Stage12 {
+            chapter11,
+            furnace: false,
+            mistake: None,
+        },
+        centre: Centre::Sphere,
+        detail: None,
+        mistake: None,
+    };
+    let fast = Stage14 {
+        chapter13,
+        mistake: None,
+        plain: false,
+    };
+    let scene = in_room(scene, Centre::Sphere, None);
+    Some(by(
+        render_prepared(&fast, &scene, &command.common, threads),
+        "Part II's fast engine",
+    ))
+}
+
+/// Chapter 13's figure with chapter 14's tree over each mesh: by Part II's fast
+/// engine, or, for a mistake of chapter 13, by chapter 13's loop.
+pub fn chapter13(
+    arguments: &[&str],
+    threads: usize,
+) -> Option<Result<Rendered, FigureError>> {
+    let (command, chapter13, scene) =
+        match prepare::<stage13_meshes::Options>(arguments) {
+            Ok(prepared) => prepared,
+            Err(e) => return Some(Err(e)),
+        };
+    let with_trees = Stage14 {
+        chapter13,
+        mistake: None,
+        plain: chapter13.mistake.is_some(),
+    };
+    let scene = with_trees.with_bvhs(&scene);
+    let rendered = render_prepared(&with_trees, &scene, &command.common, threads);
+    Some(by(
+        rendered,
+        if with_trees.plain {
+            "chapter 14's tree"
+        } else {
+            "chapter 14's tree and Part II's fast engine"
+        },
+    ))
+}
+
+/// The render, marked as made by `code`.
+fn by(
+    rendered: Result<Rendered, FigureError>,
+    code: &'static str,
+) -> Result<Rendered, FigureError> {
+    rendered.map(|rendered| Rendered {
+        by: Some(code),
+        ..rendered
+    })
+}
