@@ -8,6 +8,7 @@ pub mod diagrams;
 pub mod listings;
 pub mod manifest;
 pub mod pages;
+mod prepared;
 mod sooner;
 pub mod stages;
 pub mod write;

@@ -18,7 +18,7 @@ use stage12_fresnel::Stage12;
 use stage13_meshes::{Centre, Stage13, in_room};
 use stage14_bvh::Stage14;
 
-use crate::stages::{prepare, render_prepared};
+use crate::prepared::{prepare, render_prepared};
 use crate::{FigureError, Rendered};
 
 /// Chapter 12's figure, by Part II's fast engine on chapter 13's scene without a
