@@ -2,7 +2,7 @@
 //! pixels: every figure of such a stage (8, 14 and 15) is rendered with its fast
 //! engine and with `--plain` (the chapter's code, one path at a time), at 64 x 64;
 //! Figure 11, chapter 14's bunny and chapter 15's test card at 512 x 512 too.
-//! Where the figure job renders a chapter's figures another way (chapters 12 and
+//! Where the figure job renders a chapter's figures another way (chapters 9 to
 //! 13, `figures/src/sooner.rs`), every figure it renders that way is rendered by
 //! the stage's own code too, and compared.
 
@@ -110,19 +110,27 @@ fn sooner_and_own(size: &str, samples: Option<&str>) -> usize {
 
 #[test]
 fn every_figure_the_figure_job_renders_sooner_is_the_stages_own() {
-    // Chapter 12's figure and chapter 13's four.
+    // Chapter 9's four figures, 10's four, 11's three, 12's one and 13's four.
     let compared = sooner_and_own("64", None);
-    assert!(compared >= 5, "only {compared} figures compared");
+    assert_eq!(compared, 16, "figures compared");
 }
 
 #[test]
-fn chapter_12s_figure_by_the_fast_engine_is_the_chapters_at_full_size() {
-    let chapter12 = stages::find("stage12_fresnel").expect("stage");
-    let sooner = chapter12.sooner.expect("a faster way");
-    let arguments = ["--samples", "8"];
-    let faster = sooner(&arguments, 2).expect("rendered").expect("render");
-    let own = chapter12.render(&arguments, 2).expect("render");
-    assert_eq!(faster.hash, own.hash);
+fn chapters_9_to_12_by_the_fast_engine_are_the_chapters_at_full_size() {
+    // Each chapter's own figure at 512 x 512, 4 paths per pixel.
+    for name in [
+        "stage9_antialiasing",
+        "stage10_area_light",
+        "stage11_depth_of_field",
+        "stage12_fresnel",
+    ] {
+        let stage = stages::find(name).expect("stage");
+        let sooner = stage.sooner.expect("a faster way");
+        let arguments = ["--samples", "4"];
+        let faster = sooner(&arguments, 2).expect("rendered").expect("render");
+        let own = stage.render(&arguments, 2).expect("render");
+        assert_eq!(faster.hash, own.hash, "{name} at 512 x 512");
+    }
 }
 
 #[test]

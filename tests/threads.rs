@@ -48,7 +48,7 @@ fn the_figure_jobs_faster_ways_are_the_same_on_any_number_of_threads() {
         }
         compared += 1;
     }
-    assert!(compared >= 5, "only {compared} figures compared");
+    assert_eq!(compared, 16, "figures compared");
 }
 
 #[test]

@@ -118,15 +118,18 @@ pub const STAGES: &[StageEntry] = &[
     entry::<stage9_antialiasing::Options>(
         &stage9_antialiasing::chapter::CHAPTER,
         false,
-    ),
+    )
+    .with_sooner(crate::sooner::chapter9),
     entry::<stage10_area_light::Options>(
         &stage10_area_light::chapter::CHAPTER,
         false,
-    ),
+    )
+    .with_sooner(crate::sooner::chapter10),
     entry::<stage11_depth_of_field::Options>(
         &stage11_depth_of_field::chapter::CHAPTER,
         false,
-    ),
+    )
+    .with_sooner(crate::sooner::chapter11),
     entry::<stage12_fresnel::Options>(&stage12_fresnel::chapter::CHAPTER, false)
         .with_sooner(crate::sooner::chapter12),
     entry::<stage13_meshes::Options>(&stage13_meshes::chapter::CHAPTER, false)

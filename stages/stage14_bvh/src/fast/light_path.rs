@@ -10,7 +10,7 @@ use common::{DVec3, Material, Ray};
 use stage5_mirror::reflect;
 use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::{Cone, Lamp};
-use stage13_meshes::{Hit, above, glass, leaves};
+use stage13_meshes::{Hit, above, leaves};
 
 use super::Surfaces;
 use super::queries::Queries;
@@ -130,7 +130,9 @@ impl LightPath {
             }
             (None, Material::Glass { ior }) => {
                 self.lamp_counts = true;
-                glass(&ray, &hit, ior, epsilon, &mut self.rng)?
+                along
+                    .surfaces
+                    .glass(&ray, &hit, ior, epsilon, &mut self.rng)?
             }
             _ => return None,
         };

@@ -36,6 +36,20 @@ pub trait Surfaces: Sync {
     /// The albedo of the surface at `hit` if it is diffuse (`None` for a mirror,
     /// glass, or a material the stage does not shade).
     fn diffuse_albedo(&self, hit: &Hit) -> Option<DVec3>;
+
+    /// The ray a path goes on along from glass of index `ior` at `hit`, if it goes
+    /// on: chapter 12's Fresnel glass ([`stage13_meshes::glass`]), unless the scene
+    /// is of a chapter before it ([`BeforeFresnel`]).
+    fn glass(
+        &self,
+        ray: &Ray,
+        hit: &Hit,
+        ior: f64,
+        epsilon: f64,
+        rng: &mut PixelRng,
+    ) -> Option<Ray> {
+        stage13_meshes::glass(ray, hit, ior, epsilon, rng)
+    }
 }
 
 /// Chapter 13's scene shades its diffuse materials with their albedo.
@@ -49,6 +63,34 @@ impl Surfaces for Scene {
             Material::Diffuse { albedo } => Some(albedo),
             _ => None,
         }
+    }
+}
+
+/// A scene of spheres of chapters 9 to 11, whose glass refracts without Fresnel's
+/// reflection (chapter 6's `through_glass`): with it the engine follows chapter
+/// 10's loop (chapter 11's, chapter 9's with a point light and a pinhole), which
+/// is chapter 13's but for the glass. The book's figure job renders those chapters'
+/// figures so (Appendix B); `tests/engines.rs` compares them with the chapters'.
+pub struct BeforeFresnel<'a>(pub &'a Scene);
+
+impl Surfaces for BeforeFresnel<'_> {
+    fn meshes(&self) -> &Scene {
+        self.0
+    }
+
+    fn diffuse_albedo(&self, hit: &Hit) -> Option<DVec3> {
+        self.0.diffuse_albedo(hit)
+    }
+
+    fn glass(
+        &self,
+        ray: &Ray,
+        hit: &Hit,
+        ior: f64,
+        epsilon: f64,
+        _rng: &mut PixelRng,
+    ) -> Option<Ray> {
+        Some(stage6_refraction::through_glass(ray, hit, ior, epsilon))
     }
 }
 
