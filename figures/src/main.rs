@@ -13,7 +13,7 @@ use figures::manifest::{Entry, Manifest};
 use figures::{FIGURES, cores, render};
 
 /// Renders the figures of the book, their manifest, and the convergence plot of
-/// chapter 8: about ten minutes on two cores (`--only FILE` for one figure).
+/// chapter 8: about eight minutes on two cores (`--only FILE` for one figure).
 /// `--book` writes them into the book
 /// (book/src/figures/), `--out DIR` into another folder.
 #[derive(Parser)]

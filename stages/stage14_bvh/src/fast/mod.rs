@@ -66,6 +66,7 @@ impl Surfaces for Scene {
     }
 }
 
+// ANCHOR: before_fresnel
 /// A scene of spheres of chapters 9 to 11, whose glass refracts without Fresnel's
 /// reflection (chapter 6's `through_glass`): with it the engine follows chapter
 /// 10's loop (chapter 11's, chapter 9's with a point light and a pinhole), which
@@ -93,6 +94,7 @@ impl Surfaces for BeforeFresnel<'_> {
         Some(stage6_refraction::through_glass(ray, hit, ior, epsilon))
     }
 }
+// ANCHOR_END: before_fresnel
 
 // ANCHOR: mean_radiance
 /// The mean of the pixel's paths, as chapter 11's `Stage11::mean_of` takes it: each
