@@ -118,6 +118,8 @@ struct BeforeFresnelStage {
 }
 
 impl Stage for BeforeFresnelStage {
+    /// The last of the chapters whose scenes it renders (the figure job names each
+    /// figure by its own stage; this name is not written anywhere).
     const NAME: &'static str = "stage11_depth_of_field";
     type Scene = Scene;
 

@@ -95,7 +95,7 @@ impl StageCommand for Options {
         let bare = self.flags.samples.is_none() && self.common.scene.is_none();
         bare.then(|| {
             format!(
-                "{BARE_SAMPLES} paths per pixel, for a first look; the chapter's figure has {FIGURE_SAMPLES}: cargo run --release -p stage13_meshes -- --samples {FIGURE_SAMPLES} (about five minutes on two cores)"
+                "{BARE_SAMPLES} paths per pixel, for a first look; the chapter's figure has {FIGURE_SAMPLES}: cargo run --release -p stage13_meshes -- --samples {FIGURE_SAMPLES} (five to eight minutes on two cores)"
             )
         })
     }
