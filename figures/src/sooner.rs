@@ -1,4 +1,4 @@
-//! Faster ways to two chapters' pixels, for the book's figure job: a later
+//! Faster ways to chapters 9 to 13's pixels, for the book's figure job: a later
 //! chapter's code run behind the chapter, where it gives the same pixels.
 //!
 //! - Chapter 13 tests every triangle for every ray, which is its point; its

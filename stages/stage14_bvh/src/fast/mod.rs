@@ -10,6 +10,11 @@
 //! the paths' light summed in the order of their samples. So the two give the same
 //! pixels; `tests/engines.rs` renders every figure of both stages both ways and
 //! compares them. `--plain` runs the chapters' code.
+//!
+//! The book's figure job also renders most figures of chapters 9 to 13 by this
+//! engine (`figures/src/sooner.rs`): chapter 12's scene is chapter 13's without a
+//! mesh, and chapters 9 to 11's differ from it only by their glass
+//! ([`BeforeFresnel`]).
 
 mod light_path;
 mod queries;
