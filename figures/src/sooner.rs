@@ -87,7 +87,7 @@ pub fn chapter13(
         mistake: None,
         plain: chapter13.mistake.is_some(),
     };
-    let scene = with_trees.with_bvhs(&scene);
+    let scene = with_trees.prepared(&scene);
     let rendered = render_prepared(&with_trees, &scene, &command.common, threads);
     Some(by(
         rendered,

@@ -16,8 +16,11 @@
 //! mesh, and chapters 9 to 11's differ from it only by their glass
 //! ([`BeforeFresnel`]).
 
+mod behind_spheres;
 mod light_path;
 mod queries;
+
+pub use behind_spheres::behind_spheres;
 
 use common::random::PixelRng;
 use common::{CameraRays, DVec3, Material, Ray, rays};
