@@ -22,17 +22,20 @@ struct BehindSphere {
     radius2: f64,
 }
 
+// ANCHOR: passed_by
 impl BehindSphere {
     /// Whether the ray cannot meet the sphere: its line passes farther from the
     /// centre than the radius, or it starts outside and goes away from the centre.
     fn passed_by(&self, ray: &Ray) -> bool {
         let oc = ray.origin - self.centre;
         let along = ray.direction.dot(oc);
-        let beside = oc - along * ray.direction; // from the centre to the line, square to it
+        // From the centre to the line, at right angles to it.
+        let beside = oc - along * ray.direction;
         beside.length_squared() > self.radius2
             || (along > 0.0 && oc.length_squared() > self.radius2)
     }
 }
+// ANCHOR_END: passed_by
 
 impl Accelerator for BehindSphere {
     fn closest(&self, ray: &Ray, t_max: f64) -> Option<(usize, TriangleHit)> {
