@@ -18,11 +18,10 @@
 //! The command under each figure still runs the chapter's code; `tests/engines.rs`
 //! renders every figure that these routes can render both ways and compares them.
 
+use common::cli::StageCommand;
 use common::{CameraRays, DVec3, Material, Stage};
-use stage9_antialiasing::{Magnifier, Paths, Stage9};
-use stage10_area_light::Stage10;
+use stage9_antialiasing::{Magnifier, Paths};
 use stage11_depth_of_field::Stage11;
-use stage12_fresnel::Stage12;
 use stage13_meshes::{Centre, Scene, Stage13, in_room};
 use stage14_bvh::Stage14;
 use stage14_bvh::fast::{self, BeforeFresnel};
@@ -30,45 +29,54 @@ use stage14_bvh::fast::{self, BeforeFresnel};
 use crate::prepared::{prepare, render_prepared};
 use crate::{FigureError, Rendered};
 
+/// What a route needs to render a figure another way: the stage to render, the
+/// scene it renders, and what to call that way in the manifest.
+type Route<S> = (S, <S as Stage>::Scene, &'static str);
+
+/// Parses `arguments` with stage `C`'s command line and makes its scene, as its
+/// binary does; `route` turns its stage and scene into another stage that gives the
+/// same pixels, or answers `None` when it cannot. Renders that.
+fn render_by<C: StageCommand, S: Stage>(
+    arguments: &[&str],
+    threads: usize,
+    route: impl FnOnce(C::Stage, <C::Stage as Stage>::Scene) -> Option<Route<S>>,
+) -> Option<Result<Rendered, FigureError>> {
+    let (command, stage, scene) = match prepare::<C>(arguments) {
+        Ok(prepared) => prepared,
+        Err(e) => return Some(Err(e)),
+    };
+    let (faster, scene, by) = route(stage, scene)?;
+    let rendered = render_prepared(&faster, &scene, command.common(), threads);
+    Some(rendered.map(|rendered| Rendered {
+        by: Some(by),
+        ..rendered
+    }))
+}
+
 /// Chapter 12's figure, by Part II's fast engine on chapter 13's scene without a
 /// mesh; `None` for the furnace and the mistakes.
 pub fn chapter12(
     arguments: &[&str],
     threads: usize,
 ) -> Option<Result<Rendered, FigureError>> {
-    let (command, stage, scene) =
-        match prepare::<stage12_fresnel::Options>(arguments) {
-            Ok(prepared) => prepared,
-            Err(e) => return Some(Err(e)),
-        };
-    let Stage12 {
-        chapter11,
-        furnace: false,
-        mistake: None,
-    } = stage
-    else {
-        return None;
-    };
-    let chapter13 = Stage13 {
-        chapter12: Stage12 {
-            chapter11,
-            furnace: false,
+    render_by::<stage12_fresnel::Options, _>(arguments, threads, |stage, scene| {
+        if stage.furnace || stage.mistake.is_some() {
+            return None;
+        }
+        let chapter13 = Stage13 {
+            chapter12: stage,
+            centre: Centre::Sphere,
+            detail: None,
             mistake: None,
-        },
-        centre: Centre::Sphere,
-        detail: None,
-        mistake: None,
-    };
-    let fast = Stage14 {
-        chapter13,
-        mistake: None,
-        plain: false,
-    };
-    let scene = in_room(scene, Centre::Sphere, None);
-    Some(by(
-        render_prepared(&fast, &scene, &command.common, threads),
-        "Part II's fast engine",
-    ))
+        };
+        let fast = Stage14 {
+            chapter13,
+            mistake: None,
+            plain: false,
+        };
+        let scene = in_room(scene, Centre::Sphere, None);
+        Some((fast, scene, "Part II's fast engine"))
+    })
 }
 
 /// Chapter 13's figure with chapter 14's tree over each mesh: by Part II's fast
@@ -77,37 +85,24 @@ pub fn chapter13(
     arguments: &[&str],
     threads: usize,
 ) -> Option<Result<Rendered, FigureError>> {
-    let (command, chapter13, scene) =
-        match prepare::<stage13_meshes::Options>(arguments) {
-            Ok(prepared) => prepared,
-            Err(e) => return Some(Err(e)),
-        };
-    let with_trees = Stage14 {
-        chapter13,
-        mistake: None,
-        plain: chapter13.mistake.is_some(),
-    };
-    let scene = with_trees.prepared(&scene);
-    let rendered = render_prepared(&with_trees, &scene, &command.common, threads);
-    Some(by(
-        rendered,
-        if with_trees.plain {
-            "chapter 14's tree"
-        } else {
-            "chapter 14's tree and Part II's fast engine"
+    render_by::<stage13_meshes::Options, _>(
+        arguments,
+        threads,
+        |chapter13, scene| {
+            let with_trees = Stage14 {
+                chapter13,
+                mistake: None,
+                plain: chapter13.mistake.is_some(),
+            };
+            let scene = with_trees.prepared(&scene);
+            let by = if with_trees.plain {
+                "chapter 14's tree"
+            } else {
+                "chapter 14's tree and Part II's fast engine"
+            };
+            Some((with_trees, scene, by))
         },
-    ))
-}
-
-/// The render, marked as made by `code`.
-fn by(
-    rendered: Result<Rendered, FigureError>,
-    code: &'static str,
-) -> Result<Rendered, FigureError> {
-    rendered.map(|rendered| Rendered {
-        by: Some(code),
-        ..rendered
-    })
+    )
 }
 
 /// Chapters 9 to 11's paths, followed by Part II's fast engine on their scene
@@ -128,10 +123,7 @@ impl Stage for BeforeFresnelStage {
     }
 
     fn shades(&self, material: &Material) -> bool {
-        matches!(
-            material,
-            Material::Diffuse { .. } | Material::Mirror | Material::Glass { .. }
-        )
+        Stage11::default().shades(material) // what chapters 9 to 11 shade
     }
 
     fn pixel(&self, scene: &Scene, camera: &CameraRays, x: u32, y: u32) -> DVec3 {
@@ -151,18 +143,21 @@ impl Stage for BeforeFresnelStage {
     }
 }
 
-/// Renders a scene of chapters 9 to 11 by [`BeforeFresnelStage`].
+/// A scene of chapters 9 to 11 made into chapter 13's, for [`BeforeFresnelStage`]
+/// with `paths` and `magnifier`; `None` when `drawn_by_its_own` says the chapter's
+/// own code must draw it.
 fn before_fresnel(
-    stage: BeforeFresnelStage,
+    drawn_by_its_own: bool,
+    paths: Paths,
+    magnifier: Option<Magnifier>,
     scene: stage9_antialiasing::Scene,
-    common: &common::cli::CommonArgs,
-    threads: usize,
-) -> Option<Result<Rendered, FigureError>> {
+) -> Option<Route<BeforeFresnelStage>> {
+    if drawn_by_its_own {
+        return None;
+    }
     let scene = in_room(scene, Centre::Sphere, None);
-    Some(by(
-        render_prepared(&stage, &scene, common, threads),
-        "Part II's fast engine",
-    ))
+    let fast = BeforeFresnelStage { paths, magnifier };
+    Some((fast, scene, "Part II's fast engine"))
 }
 
 /// Chapter 9's figure by Part II's fast engine; `None` for its mistake.
@@ -170,22 +165,14 @@ pub fn chapter9(
     arguments: &[&str],
     threads: usize,
 ) -> Option<Result<Rendered, FigureError>> {
-    let (command, stage, scene) =
-        match prepare::<stage9_antialiasing::Options>(arguments) {
-            Ok(prepared) => prepared,
-            Err(e) => return Some(Err(e)),
-        };
-    let Stage9 {
-        paths,
-        magnifier,
-        mistake: None,
-        ..
-    } = stage
-    else {
-        return None;
-    };
-    let fast = BeforeFresnelStage { paths, magnifier };
-    before_fresnel(fast, scene, &command.common, threads)
+    render_by::<stage9_antialiasing::Options, _>(
+        arguments,
+        threads,
+        |stage, scene| {
+            let own = stage.mistake.is_some();
+            before_fresnel(own, stage.paths, stage.magnifier, scene)
+        },
+    )
 }
 
 /// Chapter 10's figure by Part II's fast engine; `None` for its mistakes and for
@@ -194,25 +181,14 @@ pub fn chapter10(
     arguments: &[&str],
     threads: usize,
 ) -> Option<Result<Rendered, FigureError>> {
-    let (command, stage, scene) =
-        match prepare::<stage10_area_light::Options>(arguments) {
-            Ok(prepared) => prepared,
-            Err(e) => return Some(Err(e)),
-        };
-    let Stage10 {
-        paths,
-        by_chance: false,
-        mistake: None,
-        ..
-    } = stage
-    else {
-        return None;
-    };
-    let fast = BeforeFresnelStage {
-        paths,
-        magnifier: None,
-    };
-    before_fresnel(fast, scene, &command.common, threads)
+    render_by::<stage10_area_light::Options, _>(
+        arguments,
+        threads,
+        |stage, scene| {
+            let own = stage.mistake.is_some() || stage.by_chance;
+            before_fresnel(own, stage.paths, None, scene)
+        },
+    )
 }
 
 /// Chapter 11's figure by Part II's fast engine; `None` for its mistakes.
@@ -220,22 +196,11 @@ pub fn chapter11(
     arguments: &[&str],
     threads: usize,
 ) -> Option<Result<Rendered, FigureError>> {
-    let (command, stage, scene) =
-        match prepare::<stage11_depth_of_field::Options>(arguments) {
-            Ok(prepared) => prepared,
-            Err(e) => return Some(Err(e)),
-        };
-    let Stage11 {
-        paths,
-        mistake: None,
-        ..
-    } = stage
-    else {
-        return None;
-    };
-    let fast = BeforeFresnelStage {
-        paths,
-        magnifier: None,
-    };
-    before_fresnel(fast, scene, &command.common, threads)
+    render_by::<stage11_depth_of_field::Options, _>(
+        arguments,
+        threads,
+        |stage, scene| {
+            before_fresnel(stage.mistake.is_some(), stage.paths, None, scene)
+        },
+    )
 }
