@@ -5,8 +5,9 @@
 //!
 //! The sphere is a little larger than the one around the mesh's box, by a millionth
 //! of its radius and a millionth of a unit: far more than the rounding of the two
-//! tests below, for any scene the course reads (coordinates up to a million), so a
-//! ray the sphere turns away misses the box too.
+//! tests below and of the triangle test (about 1e-10 at the course's largest
+//! coordinates, a million), so a ray the sphere turns away is one that no
+//! triangle's test would accept.
 
 use std::sync::Arc;
 
