@@ -94,7 +94,7 @@ pub fn chapter13(
                 mistake: None,
                 plain: chapter13.mistake.is_some(),
             };
-            let scene = with_trees.prepared(&scene);
+            let scene = with_trees.with_bvhs(&scene);
             let by = if with_trees.plain {
                 "chapter 14's tree"
             } else {

@@ -78,19 +78,6 @@ impl Stage14 {
         scene
     }
     // ANCHOR_END: prepare
-
-    /// The scene as the stage renders it: [`Stage14::with_bvhs`], and for the fast
-    /// engine each tree behind a sphere around its mesh
-    /// ([`fast::behind_spheres`]): the same answers, sooner for the rays that pass
-    /// the mesh by.
-    pub fn prepared(&self, scene: &Scene) -> Scene {
-        let scene = self.with_bvhs(scene);
-        if self.plain {
-            scene
-        } else {
-            fast::behind_spheres(scene)
-        }
-    }
 }
 
 impl Stage for Stage14 {
@@ -99,7 +86,7 @@ impl Stage for Stage14 {
 
     fn scene(&self) -> Scene {
         let chapter13 = &self.chapter13;
-        self.prepared(&in_room(
+        self.with_bvhs(&in_room(
             chapter13.chapter12.scene(),
             chapter13.centre,
             chapter13.detail,

@@ -64,7 +64,7 @@ impl StageCommand for Options {
         folder: &std::path::Path,
     ) -> Result<stage13_meshes::Scene, common::scene_file::LoadError> {
         let scene = common::CourseScene::from_file(file, folder)?;
-        Ok(self.stage().prepared(&scene))
+        Ok(self.stage().with_bvhs(&scene))
     }
 
     fn cases(count: u32) -> Vec<common::cases::Case> {

@@ -79,11 +79,11 @@ impl Stage15 {
 }
 
 impl Stage15 {
-    /// The scene with chapter 14's tree over each of its meshes (as stage 14
-    /// prepares it for the engine that runs: [`Stage14::prepared`]).
+    /// The scene with chapter 14's tree over each of its meshes
+    /// ([`Stage14::with_bvhs`]).
     pub fn with_bvhs(&self, scene: &Scene) -> Scene {
         Scene {
-            earlier: self.chapter14.prepared(&scene.earlier),
+            earlier: self.chapter14.with_bvhs(&scene.earlier),
             textures: scene.textures.clone(),
         }
     }

@@ -47,7 +47,7 @@ pub fn table(threads: usize) -> Result<String, Box<dyn std::error::Error>> {
         let room = in_room(chapter13.chapter12.scene(), centre, detail);
         let triangles = room.meshes[0].triangles.triangles.len();
         let start = Instant::now();
-        let scene = stage.prepared(&room);
+        let scene = stage.with_bvhs(&room);
         let build = start.elapsed().as_secs_f64();
         drop(room);
         let start = Instant::now();

@@ -11,8 +11,11 @@
 //! fast engines' passes, chapter 14's figure scene against chapter 8's.
 //!
 //! With `--growth`, instead: how the fast engine's time per pass, its tree's build
-//! and the peak memory grow with a mesh's triangles (`growth.rs`).
+//! and the peak memory grow with a mesh's triangles (`growth.rs`). With `--costs`:
+//! what each of Part II's features adds to a pass, from Figure 12's room to chapter
+//! 14's figure scene (`costs.rs`).
 
+mod costs;
 mod growth;
 
 use std::path::PathBuf;
@@ -40,14 +43,22 @@ struct Options {
 
     /// Instead, measure how the fast engine's time per pass and memory grow with a
     /// mesh's triangles, up to ten million (book/src/figures/growth.md with --book)
-    #[arg(long)]
+    #[arg(long, conflicts_with = "costs")]
     growth: bool,
+
+    /// Instead, measure what each of Part II's features adds to a pass of the fast
+    /// engine, from Figure 12's room to chapter 14's figure scene
+    /// (book/src/figures/costs.md with --book)
+    #[arg(long)]
+    costs: bool,
 }
 
 fn main() -> ExitCode {
     let options: Options = common::cli::parse();
     let (table, file) = if options.growth {
         (growth::table(figures::cores()), "growth.md")
+    } else if options.costs {
+        (costs::table(options.repeat, options.samples), "costs.md")
     } else {
         (run(&options), "speed.md")
     };

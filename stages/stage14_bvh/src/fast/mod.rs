@@ -20,8 +20,6 @@ mod behind_spheres;
 mod light_path;
 mod queries;
 
-pub use behind_spheres::behind_spheres;
-
 use common::random::PixelRng;
 use common::{CameraRays, DVec3, Material, Ray, rays};
 use stage9_antialiasing::{camera_stream, pixel_point};

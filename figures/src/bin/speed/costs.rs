@@ -1,0 +1,97 @@
+//! Where a pass of chapter 14's figure scene goes: Part II's fast engine on
+//! Figure 12's room, then with the features of Part II turned on one at a time
+//! (the lamp, the lens and the pixel filter, the bunny), beside chapter 8's fast
+//! engine on Figure 12 itself, all measured in turn in the same rounds.
+
+use figures::stages::STAGES;
+
+use crate::{Measured, measure_in_turn, median};
+
+/// The renders measured: a stage, its arguments, and what the row says of them.
+const STEPS: &[(&str, &[&str], &str)] = &[
+    (
+        "stage8_indirect",
+        &[],
+        "chapter 8's fast engine, Figure 12's room",
+    ),
+    (
+        "stage14_bvh",
+        &[
+            "--model",
+            "sphere",
+            "--filter",
+            "centre",
+            "--aperture",
+            "0",
+            "--lamp-radius",
+            "0",
+        ],
+        "Part II's fast engine, the same room (a point light, a pinhole, pixel centres, no mesh; Fresnel glass)",
+    ),
+    (
+        "stage14_bvh",
+        &["--model", "sphere", "--filter", "centre", "--aperture", "0"],
+        "and the lamp (chapter 10)",
+    ),
+    (
+        "stage14_bvh",
+        &["--model", "sphere"],
+        "and the lens and the Gaussian filter (chapters 9 and 11)",
+    ),
+    (
+        "stage14_bvh",
+        &[],
+        "and the bunny through its tree: chapter 14's figure scene",
+    ),
+];
+
+/// The table: each step's time per pass, what it adds, and its ratio to chapter
+/// 8's fast engine.
+pub fn table(
+    repeat: u32,
+    samples: u32,
+) -> Result<String, Box<dyn std::error::Error>> {
+    let samples_text = samples.to_string();
+    let mut all = Vec::new();
+    for &(name, arguments, _) in STEPS {
+        let stage = STAGES
+            .iter()
+            .find(|stage| stage.name == name)
+            .ok_or_else(|| format!("no stage {name}"))?;
+        let mut arguments = arguments.to_vec();
+        arguments.extend(["--samples", samples_text.as_str()]);
+        all.push(Measured {
+            stage,
+            arguments,
+            engines: &[&[]],
+            per_pass: samples,
+            times: vec![Vec::new()],
+        });
+    }
+    measure_in_turn(&mut all, repeat)?;
+    let passes: Vec<f64> = all
+        .into_iter()
+        .map(|measured| median(measured.times.into_iter().flatten().collect()))
+        .collect();
+    let mut table = String::from(
+        "| what is rendered | per pass | added | times chapter 8's |\n|---|---|---|---|\n",
+    );
+    for (i, (&(name, _, said), pass)) in STEPS.iter().zip(&passes).enumerate() {
+        let added = match i {
+            0 | 1 => String::new(),
+            _ => format!("{:+.4} s", pass - passes[i - 1]),
+        };
+        let row = format!(
+            "| {said} (`{name}`) | {pass:.4} s | {added} | {:.2} |\n",
+            pass / passes[0]
+        );
+        eprint!("{row}");
+        table.push_str(&row);
+    }
+    table.push_str(&format!(
+        "\nSeconds per pass at 512 x 512 (a render of {samples} samples divided by {samples}), \
+         median of {repeat} rounds in which every row is rendered in turn; {}.\n",
+        figures::machine()
+    ));
+    Ok(table)
+}
