@@ -13,18 +13,12 @@ use std::f64::consts::TAU;
 use std::sync::LazyLock;
 
 /// Entries of the table: one per 256th of a turn.
-pub const STEPS: usize = 256;
+const STEPS: usize = 256;
 
 /// `(sin, cos)` of `2 pi k / 256`, for k = 0 to 255.
 static TABLE: LazyLock<[(f64, f64); STEPS]> = LazyLock::new(|| {
     std::array::from_fn(|k| libm::sincos(TAU * k as f64 / STEPS as f64))
 });
-
-/// The table behind [`sin_cos_turns`], for code that evaluates it for several
-/// numbers at once with the same operations (Part II's fast engine).
-pub fn table() -> &'static [(f64, f64); STEPS] {
-    &TABLE
-}
 
 // ANCHOR: sin_cos_turns
 /// `(sin(2 pi r), cos(2 pi r))`, for any finite `r` (only its fractional part

@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 use common::random::PixelRng;
 use common::{DVec3, Material, Ray};
 use stage5_mirror::reflect;
-use stage8_indirect::survives;
+use stage8_indirect::{cosine_direction, survives};
 use stage10_area_light::{Cone, Lamp};
 use stage13_meshes::{Hit, above, leaves};
 
@@ -57,19 +57,24 @@ impl LightPath {
         }
     }
 
-    // ANCHOR: plan
-    /// The first half of one turn of the loop at `hit`, what the path's ray met
-    /// first (`None`: it left the scene). At a diffuse surface: the random numbers
-    /// of the turn, drawn in the chapter's order (the lamp's two, then the
-    /// roulette's, then the next direction's two), and what the turn still has to
-    /// do, returned for [`LightPath::finish`] once the directions are made. Anywhere
-    /// else, the whole turn: the path gathers light, goes on or ends.
-    pub fn plan<S: Surfaces>(
+    /// One turn of the loop at `hit`, what the path's ray met first (`None`: it left
+    /// the scene): gathers light, and sets the next ray or ends the path.
+    pub fn bounce<S: Surfaces>(
         &mut self,
         along: &Along<'_, '_, S>,
         hit: Option<Hit<'_>>,
-    ) -> Option<Diffuse> {
-        let ray = self.ray.take()?;
+    ) {
+        let Some(ray) = self.ray else { return };
+        self.ray = self.next(along, ray, hit);
+    }
+
+    fn next<S: Surfaces>(
+        &mut self,
+        along: &Along<'_, '_, S>,
+        ray: Ray,
+        hit: Option<Hit<'_>>,
+    ) -> Option<Ray> {
+        let epsilon = along.epsilon;
         if let Some(lamp) = &along.lamp
             && lamp.met_first(&ray, hit.map(|hit| hit.t))
         {
@@ -79,105 +84,55 @@ impl LightPath {
             return None;
         }
         let hit = hit?;
-        let Some(albedo) = along.surfaces.diffuse_albedo(&hit) else {
-            self.ray = self.elsewhere(along, ray, &hit);
-            return None;
-        };
-        let light = match &along.lamp {
-            None => Light::Point,
-            Some(lamp) => match Cone::towards(lamp, hit.point) {
-                Some(cone) => {
-                    let (u1, u2) = (self.rng.uniform(), self.rng.uniform());
-                    Light::Lamp { cone, u1, u2 }
+        let (normal, lift) = (hit.normal, above(&hit, epsilon));
+        let next = match (along.surfaces.diffuse_albedo(&hit), *hit.material) {
+            (Some(albedo), _) => {
+                let direct = match &along.lamp {
+                    None => {
+                        Some(direct_light(along.queries, &hit, albedo, epsilon))
+                    }
+                    Some(lamp) => direct_from_lamp(
+                        along.queries,
+                        &hit,
+                        albedo,
+                        lamp,
+                        epsilon,
+                        &mut self.rng,
+                    ),
+                };
+                if let Some(direct) = direct {
+                    self.radiance += self.weight * direct;
                 }
-                None => Light::Inside,
-            },
-        };
-        let weight = self.weight; // the weight of this turn's light
-        let onward = if self.bounces_left == 0 {
-            None
-        } else {
-            self.weight *= albedo;
-            if along.roulette && !survives(&mut self.weight, albedo, &mut self.rng)
-            {
-                None
-            } else {
-                Some((self.rng.uniform(), self.rng.uniform()))
-            }
-        };
-        Some(Diffuse {
-            spot: Spot::of(&hit, along.epsilon),
-            albedo,
-            light,
-            weight,
-            onward,
-        })
-    }
-    // ANCHOR_END: plan
-
-    // ANCHOR: finish
-    /// The second half of the turn at a diffuse surface, given the direction and
-    /// distance drawn towards the lamp (if the turn draws one) and the direction
-    /// the path goes on in (if it goes on): the light from the lamp, then the next
-    /// ray.
-    pub fn finish<S: Surfaces>(
-        &mut self,
-        along: &Along<'_, '_, S>,
-        diffuse: &Diffuse,
-        towards_lamp: Option<(DVec3, f64)>,
-        onward: Option<DVec3>,
-    ) {
-        let Diffuse { spot, albedo, .. } = diffuse;
-        let queries = along.queries;
-        let direct = match (&diffuse.light, &along.lamp, towards_lamp) {
-            (Light::Point, ..) => Some(direct_light(queries, spot, *albedo)),
-            (Light::Lamp { cone, .. }, Some(lamp), Some(sample)) => {
-                Some(light_from_lamp(queries, spot, *albedo, lamp, cone, sample))
-            }
-            _ => None,
-        };
-        if let Some(direct) = direct {
-            self.radiance += diffuse.weight * direct;
-        }
-        self.lamp_counts = direct.is_none();
-        if let Some(direction) = onward
-            && spot.leaves(direction)
-        {
-            self.ray = Some(Ray::new(spot.lift, direction));
-            self.bounces_left -= 1;
-        }
-    }
-    // ANCHOR_END: finish
-
-    /// The turn at a surface that is not diffuse: a mirror or glass sends the path
-    /// on, anything else ends it.
-    fn elsewhere<S: Surfaces>(
-        &mut self,
-        along: &Along<'_, '_, S>,
-        ray: Ray,
-        hit: &Hit<'_>,
-    ) -> Option<Ray> {
-        if self.bounces_left == 0 {
-            return None;
-        }
-        let next = match *hit.material {
-            Material::Mirror => {
-                self.lamp_counts = true;
-                let direction = reflect(ray.direction, hit.normal);
-                if !leaves(hit, direction, true) {
+                self.lamp_counts = direct.is_none();
+                if self.bounces_left == 0 {
                     return None;
                 }
-                Ray::new(above(hit, along.epsilon), direction)
+                self.weight *= albedo;
+                if along.roulette
+                    && !survives(&mut self.weight, albedo, &mut self.rng)
+                {
+                    return None;
+                }
+                let direction = cosine_direction(normal, &mut self.rng);
+                if !leaves(&hit, direction, true) {
+                    return None;
+                }
+                Ray::new(lift, direction)
             }
-            Material::Glass { ior } => {
+            _ if self.bounces_left == 0 => return None,
+            (None, Material::Mirror) => {
                 self.lamp_counts = true;
-                along.surfaces.glass(
-                    &ray,
-                    hit,
-                    ior,
-                    along.epsilon,
-                    &mut self.rng,
-                )?
+                let direction = reflect(ray.direction, normal);
+                if !leaves(&hit, direction, true) {
+                    return None;
+                }
+                Ray::new(lift, direction)
+            }
+            (None, Material::Glass { ior }) => {
+                self.lamp_counts = true;
+                along
+                    .surfaces
+                    .glass(&ray, &hit, ior, epsilon, &mut self.rng)?
             }
             _ => return None,
         };
@@ -186,75 +141,21 @@ impl LightPath {
     }
 }
 
-/// How a diffuse hit is lit.
-#[derive(Clone, Copy, Debug)]
-pub enum Light {
-    /// By the point light (chapter 4's direct light).
-    Point,
-    /// By the lamp, seen in `cone`, towards which the path drew `u1` and `u2`.
-    Lamp {
-        /// The directions in which the lamp is seen.
-        cone: Cone,
-        /// The first number drawn for the direction.
-        u1: f64,
-        /// The second.
-        u2: f64,
-    },
-    /// Not at all: the point is inside the lamp.
-    Inside,
-}
-
-/// What is left of a turn at a diffuse hit once its random numbers are drawn.
-#[derive(Clone, Copy, Debug)]
-pub struct Diffuse {
-    /// Where the hit is, and its normals.
-    pub spot: Spot,
-    albedo: DVec3,
-    /// How the hit is lit.
-    pub light: Light,
-    weight: DVec3,
-    /// The two numbers drawn for the next direction, if the path goes on.
-    pub onward: Option<(f64, f64)>,
-}
-
-/// What the rest of a turn needs of a hit.
-#[derive(Clone, Copy, Debug)]
-pub struct Spot {
-    point: DVec3,
-    /// The (smooth) normal.
-    pub normal: DVec3,
-    geometric_normal: DVec3,
-    /// Where the rays that leave it start: chapter 13's `above`.
-    lift: DVec3,
-}
-
-impl Spot {
-    fn of(hit: &Hit<'_>, epsilon: f64) -> Spot {
-        Spot {
-            point: hit.point,
-            normal: hit.normal,
-            geometric_normal: hit.geometric_normal,
-            lift: above(hit, epsilon),
-        }
-    }
-
-    /// Chapter 13's `leaves(hit, direction, true)`: whether a ray in `direction`
-    /// leaves the surface on the side it came from.
-    fn leaves(&self, direction: DVec3) -> bool {
-        direction.dot(self.geometric_normal) > 0.0
-    }
-}
-
 /// Chapter 13's `direct_light`, asking `queries`.
-fn direct_light(queries: &Queries, spot: &Spot, albedo: DVec3) -> DVec3 {
+fn direct_light(
+    queries: &Queries,
+    hit: &Hit,
+    albedo: DVec3,
+    epsilon: f64,
+) -> DVec3 {
     let light = &queries.scene.light;
-    let to_light = light.position - spot.point;
+    let to_light = light.position - hit.point;
     let d2 = to_light.length_squared();
-    let cos = to_light.dot(spot.normal) / d2.sqrt();
+    let cos = to_light.dot(hit.normal) / d2.sqrt();
     if cos <= 0.0 {
         return DVec3::ZERO;
     }
-    let origin = spot.lift;
+    let origin = above(hit, epsilon);
     let to_light = light.position - origin;
     let distance = to_light.length();
     if queries.blocked(&Ray::new(origin, to_light / distance), distance) {
@@ -263,22 +164,23 @@ fn direct_light(queries: &Queries, spot: &Spot, albedo: DVec3) -> DVec3 {
     albedo * (light.power * cos / (4.0 * PI * PI * d2))
 }
 
-/// Chapter 13's `direct_from_lamp`, asking `queries`, with the direction and
-/// distance towards the lamp already drawn in `cone`.
-fn light_from_lamp(
+/// Chapter 13's `direct_from_lamp`, asking `queries`.
+fn direct_from_lamp(
     queries: &Queries,
-    spot: &Spot,
+    hit: &Hit,
     albedo: DVec3,
     lamp: &Lamp,
-    cone: &Cone,
-    (direction, distance): (DVec3, f64),
-) -> DVec3 {
-    let cos = direction.dot(spot.normal);
+    epsilon: f64,
+    rng: &mut PixelRng,
+) -> Option<DVec3> {
+    let cone = Cone::towards(lamp, hit.point)?;
+    let (direction, distance) = cone.sample(rng);
+    let cos = direction.dot(hit.normal);
     if cos <= 0.0 {
-        return DVec3::ZERO;
+        return Some(DVec3::ZERO);
     }
-    if queries.blocked(&Ray::new(spot.lift, direction), distance) {
-        return DVec3::ZERO;
+    if queries.blocked(&Ray::new(above(hit, epsilon), direction), distance) {
+        return Some(DVec3::ZERO);
     }
-    albedo * (lamp.radiance * cos * cone.solid_angle() / PI)
+    Some(albedo * (lamp.radiance * cos * cone.solid_angle() / PI))
 }

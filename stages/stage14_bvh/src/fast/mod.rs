@@ -17,7 +17,6 @@
 //! ([`BeforeFresnel`]).
 
 mod behind_spheres;
-mod four_directions;
 mod light_path;
 mod queries;
 
@@ -28,7 +27,7 @@ use stage10_area_light::Lamp;
 use stage11_depth_of_field::{Lens, Stage11, through_lens};
 use stage13_meshes::{Hit, Scene};
 
-use light_path::{Along, Diffuse, Light, LightPath};
+use light_path::{Along, LightPath};
 use queries::Queries;
 
 /// How many paths of a pixel are followed side by side, a multiple of four.
@@ -155,8 +154,7 @@ pub fn mean_radiance<S: Surfaces>(
 
 // ANCHOR: follow
 /// Follows the paths to their ends, a bounce of each in turn: the closest hits of
-/// all their rays, four at once; what each path does at its hit up to the
-/// directions it draws; those directions, four at once; and the rest.
+/// all their rays, four at once, then what each path does at its hit.
 fn follow<S: Surfaces>(
     along: &Along<'_, '_, S>,
     paths: &mut [Option<LightPath>; SIDE_BY_SIDE],
@@ -188,70 +186,15 @@ fn follow<S: Surfaces>(
             let four: &[Ray; 4] =
                 rays[lanes.clone()].try_into().expect("four lanes");
             let spheres = along.queries.spheres_of_four(four);
-            let mut plans: [Option<Diffuse>; 4] = [None; 4];
-            for (i, sphere) in spheres.into_iter().enumerate() {
-                let lane = 4 * chunk + i;
+            for (lane, sphere) in lanes.zip(spheres) {
                 if going[lane]
                     && let Some(path) = &mut paths[lane]
                 {
                     let hit = along.queries.with_meshes(&rays[lane], sphere);
-                    plans[i] = path.plan(along, hit);
-                }
-            }
-            let (towards_lamp, onward) = directions(&plans);
-            for (i, plan) in plans.iter().enumerate() {
-                if let (Some(plan), Some(path)) = (plan, &mut paths[4 * chunk + i])
-                {
-                    path.finish(along, plan, towards_lamp[i], onward[i]);
+                    path.bounce(along, hit);
                 }
             }
         }
     }
 }
 // ANCHOR_END: follow
-
-/// The directions the diffuse hits of `plans` drew numbers for: towards the lamp,
-/// and onwards, each made for the four at once. A lane that draws none repeats a
-/// lane that does; its answer is not used.
-#[allow(clippy::type_complexity)]
-fn directions(
-    plans: &[Option<Diffuse>; 4],
-) -> ([Option<(DVec3, f64)>; 4], [Option<DVec3>; 4]) {
-    let cone = |plan: &Option<Diffuse>| match plan {
-        Some(Diffuse {
-            light: Light::Lamp { cone, u1, u2 },
-            ..
-        }) => Some((*cone, *u1, *u2)),
-        _ => None,
-    };
-    let cones = plans.each_ref().map(cone);
-    let mut towards_lamp = [None; 4];
-    if let Some(&Some(some)) = cones.iter().find(|c| c.is_some()) {
-        let drawn = cones.map(|c| c.unwrap_or(some));
-        let samples = four_directions::cone_samples(
-            drawn.each_ref().map(|(cone, _, _)| cone),
-            drawn.map(|(_, u1, _)| u1),
-            drawn.map(|(_, _, u2)| u2),
-        );
-        for i in 0..4 {
-            towards_lamp[i] = cones[i].map(|_| samples[i]);
-        }
-    }
-    let drawn = |plan: &Option<Diffuse>| {
-        plan.and_then(|plan| plan.onward.map(|numbers| (plan.spot.normal, numbers)))
-    };
-    let onwards = plans.each_ref().map(drawn);
-    let mut onward = [None; 4];
-    if let Some(&Some(some)) = onwards.iter().find(|o| o.is_some()) {
-        let drawn = onwards.map(|o| o.unwrap_or(some));
-        let directions = four_directions::cosine_directions(
-            drawn.map(|(normal, _)| normal),
-            drawn.map(|(_, (r1, _))| r1),
-            drawn.map(|(_, (_, r2))| r2),
-        );
-        for i in 0..4 {
-            onward[i] = onwards[i].map(|_| directions[i]);
-        }
-    }
-    (towards_lamp, onward)
-}
