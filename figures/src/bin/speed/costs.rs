@@ -69,28 +69,39 @@ pub fn table(
         });
     }
     measure_in_turn(&mut all, repeat)?;
-    let passes: Vec<f64> = all
+    // Each row's median, and its fastest and slowest round: the shared machine's
+    // noise, for the reader to weigh the differences by.
+    let rounds: Vec<(f64, f64, f64)> = all
         .into_iter()
-        .map(|measured| median(measured.times.into_iter().flatten().collect()))
+        .map(|measured| {
+            let times: Vec<f64> = measured.times.into_iter().flatten().collect();
+            let fastest = times.iter().copied().fold(f64::INFINITY, f64::min);
+            let slowest = times.iter().copied().fold(0.0, f64::max);
+            (median(times), fastest, slowest)
+        })
         .collect();
     let mut table = String::from(
-        "| what is rendered | per pass | added | times chapter 8's |\n|---|---|---|---|\n",
+        "| what is rendered | per pass | its rounds | added | times chapter 8's |\n|---|---|---|---|---|\n",
     );
-    for (i, (&(name, _, said), pass)) in STEPS.iter().zip(&passes).enumerate() {
+    let first = rounds[0].0;
+    for (i, (&(name, _, said), &(pass, fastest, slowest))) in
+        STEPS.iter().zip(&rounds).enumerate()
+    {
         let added = match i {
             0 | 1 => String::new(),
-            _ => format!("{:+.4} s", pass - passes[i - 1]),
+            _ => format!("{:+.4} s", pass - rounds[i - 1].0),
         };
         let row = format!(
-            "| {said} (`{name}`) | {pass:.4} s | {added} | {:.2} |\n",
-            pass / passes[0]
+            "| {said} (`{name}`) | {pass:.4} s | {fastest:.4} to {slowest:.4} s | {added} | {:.2} |\n",
+            pass / first
         );
         eprint!("{row}");
         table.push_str(&row);
     }
     table.push_str(&format!(
         "\nSeconds per pass at 512 x 512 (a render of {samples} samples divided by {samples}), \
-         median of {repeat} rounds in which every row is rendered in turn; {}.\n",
+         median of {repeat} rounds in which every row is rendered in turn, and the fastest and \
+         slowest round; {}.\n",
         figures::machine()
     ));
     Ok(table)
