@@ -12,7 +12,7 @@ const STEPS: &[(&str, &[&str], &str)] = &[
     (
         "stage8_indirect",
         &[],
-        "chapter 8's fast engine, Figure 12's room",
+        "Figure 12's room, chapter 8's engine",
     ),
     (
         "stage14_bvh",
@@ -26,23 +26,19 @@ const STEPS: &[(&str, &[&str], &str)] = &[
             "--lamp-radius",
             "0",
         ],
-        "Part II's fast engine, the same room (a point light, a pinhole, pixel centres, no mesh; Fresnel glass)",
+        "the same room, Part II's engine",
     ),
     (
         "stage14_bvh",
         &["--model", "sphere", "--filter", "centre", "--aperture", "0"],
-        "and the lamp (chapter 10)",
+        "+ the lamp",
     ),
     (
         "stage14_bvh",
         &["--model", "sphere"],
-        "and the lens and the Gaussian filter (chapters 9 and 11)",
+        "+ the lens and the filter",
     ),
-    (
-        "stage14_bvh",
-        &[],
-        "and the bunny through its tree: chapter 14's figure scene",
-    ),
+    ("stage14_bvh", &[], "+ the bunny: chapter 14's figure"),
 ];
 
 /// The table: each step's time per pass, what it adds, and its ratio to chapter
@@ -81,18 +77,18 @@ pub fn table(
         })
         .collect();
     let mut table = String::from(
-        "| what is rendered | per pass | its rounds | added | times chapter 8's |\n|---|---|---|---|---|\n",
+        "| rendered | per pass | its rounds | added | times the first |\n|---|---|---|---|---|\n",
     );
     let first = rounds[0].0;
-    for (i, (&(name, _, said), &(pass, fastest, slowest))) in
+    for (i, (&(_, _, said), &(pass, fastest, slowest))) in
         STEPS.iter().zip(&rounds).enumerate()
     {
         let added = match i {
             0 | 1 => String::new(),
-            _ => format!("{:+.4} s", pass - rounds[i - 1].0),
+            _ => format!("{:+.4}", pass - rounds[i - 1].0),
         };
         let row = format!(
-            "| {said} (`{name}`) | {pass:.4} s | {fastest:.4} to {slowest:.4} s | {added} | {:.2} |\n",
+            "| {said} | {pass:.4} | {fastest:.4} to {slowest:.4} | {added} | {:.2} |\n",
             pass / first
         );
         eprint!("{row}");
@@ -101,7 +97,10 @@ pub fn table(
     table.push_str(&format!(
         "\nSeconds per pass at 512 x 512 (a render of {samples} samples divided by {samples}), \
          median of {repeat} rounds in which every row is rendered in turn, and the fastest and \
-         slowest round; {}.\n",
+         slowest round; {}. The rows: `stage8_indirect`; then `stage14_bvh --model sphere \
+         --filter centre --aperture 0 --lamp-radius 0` (a point light, a pinhole, the pixels' \
+         centres, no mesh; Fresnel glass); without `--lamp-radius 0`; without `--filter centre \
+         --aperture 0` either; and `stage14_bvh` itself.\n",
         figures::machine()
     ));
     Ok(table)
