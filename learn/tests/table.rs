@@ -270,6 +270,19 @@ fn the_diff_of_each_chapter_is_its_step_without_the_engines() {
                 chapter.number
             );
         }
+        // Every file of an engine's folder runs behind the chapter.
+        let engine = repository.path(&format!("stages/{}/src/fast", chapter.stage));
+        if let Ok(files) = std::fs::read_dir(&engine) {
+            for entry in files {
+                let name = entry.expect("a file of fast/").file_name();
+                let file = format!("fast/{}", name.to_string_lossy());
+                assert!(
+                    chapter.behind.contains(&file.as_str()),
+                    "chapter {}: {file} is not listed as behind the chapter",
+                    chapter.number
+                );
+            }
+        }
         for file in chapter.behind {
             let path = format!("stages/{}/src/{file}", chapter.stage);
             assert!(repository.path(&path).is_file(), "{path} is not a file");

@@ -116,7 +116,12 @@ pub const CHAPTER: Chapter = Chapter {
         },
     ],
     figures: FIGURES,
-    behind: &["fast/light_path.rs", "fast/mod.rs", "fast/queries.rs"],
+    behind: &[
+        "fast/behind_spheres.rs",
+        "fast/light_path.rs",
+        "fast/mod.rs",
+        "fast/queries.rs",
+    ],
 };
 
 /// The crate that renders the chapter's figures: this one.
